@@ -38,10 +38,16 @@ add_test(NAME unstable_run_np2 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_u
 set_tests_properties(unstable_run_np1 PROPERTIES LABELS "runs;np1")
 set_tests_properties(unstable_run_np2 PROPERTIES LABELS "runs;mpi;np2" PROCESSORS 2)
 
-# The implicit thermal step conserves energy (flux, convection, radiation, latent heat), on 1 and 2 ranks.
-add_test(NAME thermal_energy_balance_np1 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thermal/run_energy.sh
-         ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:hotm_exe>)
-add_test(NAME thermal_energy_balance_np2 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thermal/run_energy.sh
-         ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:hotm_exe>)
-set_tests_properties(thermal_energy_balance_np1 PROPERTIES LABELS "thermal;np1")
-set_tests_properties(thermal_energy_balance_np2 PROPERTIES LABELS "thermal;mpi;np2" PROCESSORS 2)
+# The implicit thermal step conserves energy (flux, convection, radiation, latent heat; then with a prescribed
+# temperature, a volumetric source and adaptive sub-steps), on 1 and 2 ranks.
+foreach(case energy_balance:energy_run energy_balance_bc:energy_bc_run)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 xml)
+  list(GET parts 1 rundir)
+  foreach(np 1 2)
+    add_test(NAME thermal_${xml}_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thermal/run_energy.sh ${xml}.xml ${rundir}
+             ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
+  endforeach()
+  set_tests_properties(thermal_${xml}_np1 PROPERTIES LABELS "thermal;np1")
+  set_tests_properties(thermal_${xml}_np2 PROPERTIES LABELS "thermal;mpi;np2" PROCESSORS 2)
+endforeach()

@@ -21,6 +21,7 @@
   <ParameterList name="Regions">
     <ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>
   </ParameterList>
+  <ParameterList name="Thermal Solver"/>
   <ParameterList name="Heat Fluxes">
     <ParameterList name="Ramp">
       <Parameter name="Type" type="string" value="Linear Ramp Flux"/>

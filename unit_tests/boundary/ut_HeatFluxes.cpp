@@ -1,7 +1,7 @@
 // Heat-flux modules built through the registry from XML-like lists: laser normalisation on fine grids of surface
 // nodes (verification_formulas.md sec. 3.3), projected area on tilted and back-facing surfaces, scan paths
 // (polyline, hatching, CSV), convection and radiation against hand values and finite differences, the prescribed
-// flux's selection, and rejected inputs. Serial: every rank runs the same thing.
+// flux's and prescribed temperature's selection, the volumetric source, the stationary path, and rejected inputs. Serial: every rank runs the same thing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -100,7 +100,7 @@ Surface flatGrid(double reach) { return plane(400, reach, 400, reach, {1, 0, 0},
 TEST(HeatFluxes, AllFluxTypesRegistered) {
   const auto names = hotm::Registry<HeatFlux>::instance().typeNames();
   for (const char* t : {"Gaussian Laser", "Super-Gaussian Laser", "Convection", "Radiation", "Prescribed Flux",
-                        "Uniform Flux"})
+                        "Uniform Flux", "Prescribed Temperature", "Volumetric Source"})
     EXPECT_NE(std::find(names.begin(), names.end(), t), names.end()) << t;
 }
 
@@ -480,6 +480,94 @@ TEST(HeatFluxes, PrescribedFluxSelection) {
   bad = p;
   bad.set("Box Lower", arr({0, 0}));
   EXPECT_NE(rejection(bad).find("Box Lower"), std::string::npos);
+}
+
+TEST(HeatFluxes, PrescribedTemperatureSelectionAndRamp) {
+  Surface g;  // nodes: top centre, top outside the box, side (+x) inside the box
+  g.x = {0, 0, 1e-3, 5e-3, 0, 1e-3, 1e-3, 0, 0};
+  g.n = {0, 0, 1, 0, 0, 1, 1, 0, 0};
+  g.area = {0.5, 0.5, 1.0};
+  Teuchos::ParameterList p;
+  p.set("Type", std::string("Prescribed Temperature"));
+  p.set("Temperature", 400.0);
+  p.set("Temperature Rate", 100.0);
+  p.set("Box Lower", arr({-1e-3, -1e-3, -1e-3}));
+  p.set("Box Upper", arr({1e-3, 1e-3, 1e-3}));
+  p.set("Normal Direction", arr({0, 0, 1}));
+  p.set("Normal Max Angle", 10.0);
+  p.set("Start Time", 1.0);
+  const auto f = make(p);
+  EXPECT_TRUE(f->prescribesTemperature());
+  const double nan = std::nan("");
+  std::vector<double> fixed(3, nan);
+  f->prescribeTemperature(g.state(0.5), fixed.data());  // before the window: nothing
+  EXPECT_TRUE(std::isnan(fixed[0]) && std::isnan(fixed[1]) && std::isnan(fixed[2]));
+  f->prescribeTemperature(g.state(1.5), fixed.data());
+  EXPECT_DOUBLE_EQ(fixed[0], 450.0);  // 400 + 100 K/s * 0.5 s
+  EXPECT_TRUE(std::isnan(fixed[1]) && std::isnan(fixed[2]));
+  EXPECT_EQ(g.apply(*f, 1.5), 0.0);  // no heat of its own: the solver counts the constraint's
+  Teuchos::ParameterList bad = p;
+  bad.set("Temperature", -1.0);
+  EXPECT_NE(rejection(bad).find("Temperature"), std::string::npos);
+  bad = p;
+  bad.set("Projected Area", true);  // not a parameter of this type
+  EXPECT_NE(rejection(bad).find("Projected Area"), std::string::npos);
+  // A type without the constraint says so.
+  Teuchos::ParameterList q;
+  q.set("Type", std::string("Uniform Flux"));
+  q.set("Flux", 1.0);
+  EXPECT_FALSE(make(q)->prescribesTemperature());
+}
+
+TEST(HeatFluxes, VolumetricSourceBoxAndWindow) {
+  Teuchos::ParameterList p;
+  p.set("Type", std::string("Volumetric Source"));
+  p.set("Power Density", 1e12);
+  p.set("Box Lower", arr({0, 0, 0}));
+  p.set("Box Upper", arr({1e-3, 1e-3, 1e-3}));
+  p.set("End Time", 1.0);
+  const auto f = make(p);
+  std::vector<double> x = {5e-4, 5e-4, 5e-4, 2e-3, 5e-4, 5e-4}, v = {1e-12, 2e-12}, heat(2, 0.0);
+  hotm::PointState ps;
+  ps.count = 2;
+  ps.position = x.data();
+  ps.volume = v.data();
+  ps.time = 0.5;
+  f->addPointHeat(ps, heat.data());
+  EXPECT_DOUBLE_EQ(heat[0], 1.0);  // 1e12 W/m^3 * 1e-12 m^3
+  EXPECT_EQ(heat[1], 0.0);         // outside the box
+  ps.time = 1.0;                   // the window is closed at End Time
+  f->addPointHeat(ps, heat.data());
+  EXPECT_DOUBLE_EQ(heat[0], 1.0);
+  Teuchos::ParameterList bad = p;
+  bad.remove("Power Density");
+  EXPECT_NE(rejection(bad).find("Power Density"), std::string::npos);
+}
+
+TEST(HeatFluxes, StationaryPathStaysAndSwitchesOff) {
+  Teuchos::ParameterList p;
+  p.set("Path Type", std::string("Stationary"));
+  p.set("Path Points", arr({1e-4, 2e-4, 3e-4}));
+  p.set("Dwell Time", 2e-3);
+  p.set("Path Start Time", 1e-3);
+  Teuchos::ParameterList full = laser();
+  full.remove("Path Speeds");
+  for (auto it = p.begin(); it != p.end(); ++it) full.setEntry(p.name(it), p.entry(it));
+  const auto f = make(full);  // accepted through the laser schema
+  const ScanPath path(full);
+  EXPECT_FALSE(path.beamAt(0.5e-3).on);
+  const auto b = path.beamAt(2e-3);
+  EXPECT_TRUE(b.on);
+  EXPECT_EQ(b.centre[0], 1e-4);
+  EXPECT_EQ(b.centre[1], 2e-4);
+  EXPECT_EQ(b.centre[2], 3e-4);
+  EXPECT_FALSE(path.beamAt(3e-3).on);
+  Teuchos::ParameterList bad = full;
+  bad.set("Path Points", arr({0, 0, 0, 1, 1, 1}));
+  EXPECT_NE(rejection(bad).find("exactly one point"), std::string::npos);
+  bad = full;
+  bad.remove("Dwell Time");
+  EXPECT_NE(rejection(bad).find("Dwell Time"), std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #!/bin/sh
-# usage: run_energy.sh <launcher and hotm...>: runs energy_balance.xml and checks its energy balance.
+# usage: run_energy.sh <input.xml in this directory> <run directory it names> <launcher and hotm...>: runs the
+# input and checks the energy balance of its time history.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
+INPUT=$1
+RUN=$2
+shift 2
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
-"$@" --quiet "$HERE/energy_balance.xml"
-python3 "$HERE/check_energy.py" energy_run 1e-6
+"$@" --quiet "$HERE/$INPUT"
+python3 "$HERE/check_energy.py" "$RUN" 1e-6

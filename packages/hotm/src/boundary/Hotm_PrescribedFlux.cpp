@@ -1,13 +1,7 @@
 // Heat Flux Type "Prescribed Flux": a flux density q applied, Q_i = q A_i, to the surface nodes selected by an
 // axis-aligned box, a cone of normal directions and a time window (each optional; none = all nodes, always).
-#include <Teuchos_Array.hpp>
-
-#include <cmath>
-#include <limits>
-#include <stdexcept>
-
 #include "boundary/Hotm_HeatFlux.hpp"
-#include "boundary/Hotm_ScanPath.hpp"
+#include "boundary/Hotm_SurfaceSelection.hpp"
 
 namespace hotm {
 namespace {
@@ -18,83 +12,23 @@ class PrescribedFlux : public HeatFlux {
     ParameterSchema s("A prescribed heat flux density into the surface nodes inside a box, with normals within an "
                       "angle of a direction, during a time window; every criterion left out selects everything.");
     s.addDouble("Flux", "Heat flux density into the body (negative: out of it).", "W/m^2").isRequired();
-    exactlyThreeEntries(s.addDoubleArray("Box Lower", "Lower corner {x, y, z} of the box of selected nodes "
-                                         "(inclusive). Absent: no lower bound.", "m"));
-    exactlyThreeEntries(s.addDoubleArray("Box Upper", "Upper corner {x, y, z} of the box of selected nodes "
-                                         "(inclusive), not below Box Lower. Absent: no upper bound.", "m"));
-    exactlyThreeEntries(s.addDoubleArray("Normal Direction", "Select nodes whose outward normal is within Normal Max "
-                                         "Angle of this direction {x, y, z} (normalised here). Absent: any normal.",
-                                         "-"));
-    s.addDouble("Normal Max Angle", "Largest angle between a selected node's normal and Normal Direction; required "
-                "with Normal Direction.", "deg")
-        .atLeast(0)
-        .atMost(180);
-    s.addBool("Projected Area", false, "Apply the flux to each node's area projected on Normal Direction (the area "
-              "vector's component, positive part) instead of selecting nodes by their normal's angle: exact for the "
-              "faces of a polyhedron that face the direction, edges included. Needs Normal Direction; Normal Max "
-              "Angle is then not used.");
-    s.addDouble("Start Time", "The flux acts from this time on (inclusive). Absent: from the start.", "s");
-    s.addDouble("End Time", "The flux acts before this time (exclusive), after Start Time. Absent: to the end.", "s");
+    SurfaceSelection::addSchema(s, true);
     return s;
   }
 
-  explicit PrescribedFlux(const Teuchos::ParameterList& p) : flux_(p.get<double>("Flux")) {
-    const double inf = std::numeric_limits<double>::infinity();
-    lower_ = p.isParameter("Box Lower") ? vec3Parameter(p, "Box Lower") : Vec3{-inf, -inf, -inf};
-    upper_ = p.isParameter("Box Upper") ? vec3Parameter(p, "Box Upper") : Vec3{inf, inf, inf};
-    for (int c = 0; c < 3; ++c)
-      if (upper_[c] < lower_[c])
-        throw std::invalid_argument("'Box Upper' entry " + std::to_string(c) + " is below the same entry of 'Box "
-                                    "Lower'");
-    projected_ = p.get<bool>("Projected Area");
-    const bool hasDir = p.isParameter("Normal Direction"), hasAngle = p.isParameter("Normal Max Angle");
-    if (projected_ && !hasDir) throw std::invalid_argument("'Projected Area' needs 'Normal Direction'");
-    if (!projected_ && hasDir != hasAngle)
-      throw std::invalid_argument(hasDir ? "'Normal Max Angle' is required with 'Normal Direction'"
-                                         : "'Normal Direction' is required with 'Normal Max Angle'");
-    if (hasDir) {
-      direction_ = vec3Parameter(p, "Normal Direction");
-      const double len = std::sqrt(direction_[0] * direction_[0] + direction_[1] * direction_[1] +
-                                   direction_[2] * direction_[2]);
-      if (!(len > 0)) throw std::invalid_argument("'Normal Direction' is the zero vector");
-      for (double& c : direction_) c /= len;
-      // The slack keeps normals equal to the direction up to rounding selected at an angle of 0.
-      if (!projected_) minCosine_ = std::cos(p.get<double>("Normal Max Angle") * std::acos(-1.0) / 180.0) - 1e-12;
-    }
-    if (p.isParameter("Start Time")) start_ = p.get<double>("Start Time");
-    if (p.isParameter("End Time")) end_ = p.get<double>("End Time");
-    if (!(end_ > start_)) throw std::invalid_argument("'End Time' must be after 'Start Time'");
-  }
+  explicit PrescribedFlux(const Teuchos::ParameterList& p) : flux_(p.get<double>("Flux")), select_(p, true) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* /*dHeatdT: independent of T*/) const override {
-    if (s.time < start_ || s.time >= end_) return;
-    const double* x = s.position;
-    const double* n = s.normal;
+    if (!select_.active(s.time)) return;
     for (std::size_t i = 0; i < s.count; ++i) {
-      const double* xi = x + 3 * i;
-      if (xi[0] < lower_[0] || xi[1] < lower_[1] || xi[2] < lower_[2] || xi[0] > upper_[0] || xi[1] > upper_[1] ||
-          xi[2] > upper_[2])
-        continue;
-      if (projected_) {
-        const double* av = s.areaVector ? s.areaVector + 3 * i : n + 3 * i;
-        const double a = (av[0] * direction_[0] + av[1] * direction_[1] + av[2] * direction_[2]) *
-                         (s.areaVector ? 1.0 : s.area[i]);
-        if (a > 0) heat[i] += flux_ * a;
-        continue;
-      }
-      if (n[3 * i] * direction_[0] + n[3 * i + 1] * direction_[1] + n[3 * i + 2] * direction_[2] < minCosine_)
-        continue;
-      heat[i] += flux_ * s.area[i];
+      const double w = select_.weight(s, i);
+      if (w > 0) heat[i] += flux_ * w * s.area[i];
     }
   }
 
  private:
   double flux_;
-  bool projected_ = false;
-  Vec3 lower_, upper_;
-  Vec3 direction_{0, 0, 0};
-  double minCosine_ = -std::numeric_limits<double>::infinity();  // no normal criterion: every normal passes
-  double start_ = -std::numeric_limits<double>::infinity(), end_ = std::numeric_limits<double>::infinity();
+  SurfaceSelection select_;
 };
 
 }  // namespace

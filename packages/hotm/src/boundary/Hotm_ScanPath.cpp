@@ -50,13 +50,14 @@ T required(const Teuchos::ParameterList& p, const std::string& name, const std::
 void ScanPath::addSchema(ParameterSchema& s) {
   s.addString("Path Type", "Polyline",
               "How the scan path is given: 'Polyline' (Path Points, Path Speeds, Path Laser On), 'Hatching' (the "
-              "Hatch parameters) or 'CSV File' (Path File). Before Path Start Time and after the path's last "
-              "segment the laser is off.")
-      .oneOf({"Polyline", "Hatching", "CSV File"});
+              "Hatch parameters), 'CSV File' (Path File) or 'Stationary' (one Path Points point, on for Dwell "
+              "Time). Before Path Start Time and after the path's last segment the laser is off.")
+      .oneOf({"Polyline", "Hatching", "CSV File", "Stationary"});
+  s.addDouble("Dwell Time", "Stationary: how long the beam stays on at the point.", "s").positive();
   s.addDouble("Path Start Time", 0.0, "Time at which the beam leaves the first point of the path.", "s");
 
   s.addDoubleArray("Path Points", "Polyline: waypoints {x0, y0, z0, x1, y1, z1, ...}, at least 2, consecutive "
-                   "points distinct.", "m");
+                   "points distinct. Stationary: the beam's point {x, y, z}.", "m");
   s.addDoubleArray("Path Speeds", "Polyline: beam speed along each segment, one per segment (number of points - 1).",
                    "m/s")
       .positive();
@@ -118,11 +119,25 @@ ScanPath::ScanPath(const Teuchos::ParameterList& p, const std::string& baseDirec
     h.jumpSpeed = required<double>(p, "Hatch Jump Speed", type);
     h.bidirectional = p.get<bool>("Hatch Bidirectional");
     *this = hatching(h, t0);
+  } else if (type == "Stationary") {
+    const auto point = required<Teuchos::Array<double>>(p, "Path Points", type).toVector();
+    if (point.size() != 3)
+      throw std::invalid_argument("'Path Points' has " + std::to_string(point.size()) + " entries: a Stationary "
+                                  "path takes exactly one point {x, y, z}");
+    for (double x : point)
+      if (!std::isfinite(x)) throw std::invalid_argument("'Path Points' has an entry that is not a finite number");
+    if (!std::isfinite(t0)) throw std::invalid_argument("'Path Start Time' is not a finite number");
+    Segment g;
+    for (int c = 0; c < 3; ++c) g.start[c] = g.end[c] = point[c];
+    g.speed = 0;  // the one segment of zero length and speed: beamAt() interpolates in time, so it stays put
+    g.startTime = t0;
+    g.endTime = t0 + required<double>(p, "Dwell Time", type);
+    segments_ = {g};
   } else if (type == "CSV File") {
     const std::string name = required<std::string>(p, "Path File", type);
     *this = readCsv(name.empty() || name[0] == '/' ? name : baseDirectory + "/" + name, t0);
   } else {
-    throw std::invalid_argument("'Path Type' '" + type + "' is not one of 'Polyline', 'Hatching', 'CSV File'");
+    throw std::invalid_argument("'Path Type' '" + type + "' is not one of 'Polyline', 'Hatching', 'CSV File', 'Stationary'");
   }
 }
 

@@ -75,14 +75,26 @@ std::shared_ptr<ParameterSchema> makeSchema() {
   tractions->allowNamedSublists("each with a \"Type\" from the Traction registry");
   top->addSublist("Tractions", tractions);
 
-  auto fluxes = std::make_shared<ParameterSchema>("Surface heat fluxes.");
+  auto fluxes = std::make_shared<ParameterSchema>("Thermal loads: surface heat fluxes, prescribed temperatures, "
+                                                  "volumetric sources.");
   fluxes->allowNamedSublists("each with a \"Type\" from the Heat Flux registry");
   top->addSublist("Heat Fluxes", fluxes);
 
   auto time = std::make_shared<ParameterSchema>("Time stepping.");
   time->addDouble("Final Time", "Simulated time at which the run ends.", "s").isRequired().nonNegative();
-  time->addDouble("Time Step", "Time step size.", "s").isRequired().positive();
+  time->addDouble("Time Step", "Time step size (with Adaptive: the first step and, unless Maximum Time Step is "
+                  "given, the largest).", "s").isRequired().positive();
   time->addInt("Maximum Steps", 100000000, "The run stops after this many steps even if Final Time is not reached.").positive();
+  time->addBool("Adaptive", false, "Adapt the step to the thermal solution: a step whose largest nodal temperature "
+                "change exceeds Maximum Temperature Change, or whose Newton or Krylov solve fails, is redone in "
+                "smaller thermal sub-steps on the same geometry; the next step's size follows from the change "
+                "measured. Without it a failed thermal step stops the run.");
+  time->addDouble("Maximum Temperature Change", 50.0, "Adaptive: the largest nodal temperature change allowed in "
+                  "one (sub-)step.", "K").positive();
+  time->addDouble("Minimum Time Step", "Adaptive: the run stops when a (sub-)step smaller than this would be "
+                  "needed. Default: Time Step / 1e4.", "s").positive();
+  time->addDouble("Maximum Time Step", "Adaptive: the largest step. Default: Time Step.", "s").positive();
+  time->addDouble("Growth Factor", 1.5, "Adaptive: the largest ratio of a step to the previous one.", "-").atLeast(1.0);
   top->addSublist("Time", time, true);
 
   auto motion = std::make_shared<ParameterSchema>(
@@ -220,6 +232,14 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   Teuchos::ParameterList& hfs = top.sublist("Heat Fluxes");
   for (auto it = hfs.begin(); it != hfs.end(); ++it)
     heatFluxes_.push_back(Registry<HeatFlux>::instance().create(hfs.sublist(hfs.name(it)), ctx("Heat Fluxes").child(hfs.name(it))));
+  for (const auto& f : heatFluxes_) prescribedT_ = prescribedT_ || f->prescribesTemperature();
+  pointSources_ = !heatFluxes_.empty();
+  if (!heatFluxes_.empty() && !thermalOn) {
+    std::string first = hfs.name(hfs.begin());
+    throw InputError(ctx("Heat Fluxes").child(first), "Type",
+                     "a thermal load is given but there is no \"Thermal Solver\" list, so no temperature is computed",
+                     "add <ParameterList name=\"Thermal Solver\"/> (defaults) or remove the \"Heat Fluxes\" list");
+  }
 
   Teuchos::ParameterList& out = top.sublist("Output");
   bool anyWriter = false;
@@ -238,6 +258,19 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   finalTime_ = time.get<double>("Final Time");
   timeStep_ = time.get<double>("Time Step");
   maxSteps_ = time.get<int>("Maximum Steps");
+  adaptive_ = time.get<bool>("Adaptive");
+  maxChange_ = time.get<double>("Maximum Temperature Change");
+  minDt_ = time.isParameter("Minimum Time Step") ? time.get<double>("Minimum Time Step") : timeStep_ * 1e-4;
+  maxDt_ = time.isParameter("Maximum Time Step") ? time.get<double>("Maximum Time Step") : timeStep_;
+  growth_ = time.get<double>("Growth Factor");
+  if (adaptive_ && !(minDt_ <= timeStep_ && timeStep_ <= maxDt_))
+    throw InputError(ctx("Time"), "Minimum Time Step",
+                     "Minimum Time Step " + sci(minDt_) + " s, Time Step " + sci(timeStep_) + " s and Maximum Time Step " +
+                         sci(maxDt_) + " s are not in order",
+                     "Minimum Time Step <= Time Step <= Maximum Time Step");
+  if (adaptive_ && !top.isSublist("Thermal Solver"))
+    throw InputError(ctx("Time"), "Adaptive", "is true but there is no \"Thermal Solver\" list to adapt to",
+                     "false, or add a \"Thermal Solver\" list");
 
   connectivity_ = std::make_unique<MeshfreeConnectivity>(MeshfreeParameters::fromList(top.sublist("Meshfree")));
   motion_ = std::make_unique<Motion>();
@@ -515,21 +548,100 @@ double Simulation::totalEnthalpy(const std::vector<const Material*>& pm) {
   return g;
 }
 
+void Simulation::thermalLoads(double t, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap) {
+  pointHeat.clear();
+  fixedOverlap.clear();
+  if (pointSources_) {
+    pointHeat.assign(static_cast<std::size_t>(disc_.numPoints()), 0.0);
+    PointState ps;
+    ps.count = pointHeat.size();
+    ps.position = disc_.mpX.data();
+    ps.volume = disc_.mpVolume.data();
+    ps.temperature = mpTemperature_.data();
+    ps.time = t;
+    for (const auto& f : heatFluxes_) f->addPointHeat(ps, pointHeat.data());
+  }
+  if (prescribedT_) {
+    const std::size_t ns = disc_.surfaceNode.size();
+    std::vector<double> xs, fixedSurface(ns, std::numeric_limits<double>::quiet_NaN());
+    const SurfaceState ss = surfaceState(t, xs);
+    for (const auto& f : heatFluxes_)
+      if (f->prescribesTemperature()) f->prescribeTemperature(ss, fixedSurface.data());
+    mv_t owned(disc_.ownedNodeMap, 1), overlap(disc_.overlapNodeMap, 1);
+    {
+      auto o = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO i = 0; i < disc_.numOwnedNodes; ++i) o(i, 0) = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t k = 0; k < ns; ++k) o(disc_.surfaceNode[k], 0) = fixedSurface[k];
+    }
+    overlap.doImport(owned, *disc_.nodeImporter, Tpetra::INSERT);
+    auto v = overlap.getLocalViewHost(Tpetra::Access::ReadOnly);
+    fixedOverlap.assign(v.data(), v.data() + disc_.numOverlapNodes());
+  }
+}
+
 void Simulation::thermalStep(long long step, double t, double dt) {
+  // Sub-steps h on the step's geometry: one (h = dt) unless Adaptive rejects a sub-step (Newton/Krylov failure or
+  // a temperature change above the cap), which is then redone smaller. Each accepted sub-step's heat input
+  // h * Q(t_end) is summed into the heat input integral (backward Euler's quadrature; exact energy bookkeeping).
   mv_t& T = fields_->owned("temperature");
   mv_t Tn(T, Teuchos::Copy);
-  const ThermalStepResult r = thermal_->step(dt, disc_, *connectivity_, pointMaterial_, Tn, T,
-                                             [&](const double* To, double* q, double* dq) { surfaceHeat(t, To, q, dq); });
-  int ok = r.converged ? 1 : 0, all = 0;
-  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all));
-  if (!all) {
-    T.assign(Tn);
-    throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": the thermal step failed: " +
-                                        (r.failure.empty() ? std::string("on another rank") : r.failure) +
-                                        " (last good output kept; try a smaller Time Step)");
+  const double t0 = t - dt;
+  double tc = t0, h = adaptive_ ? std::min(dt, nextDt_ > 0 ? nextDt_ : dt) : dt;
+  std::vector<double> pointHeat, fixedT;
+  while (tc < t) {
+    double hh = std::min(h, t - tc);
+    if (t - (tc + hh) < 1e-3 * hh) hh = t - tc;  // no sliver at the end
+    const double tEnd = (hh == t - tc) ? t : tc + hh;
+    thermalLoads(tEnd, pointHeat, fixedT);
+    ThermalSolver::Loads loads;
+    loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(tEnd, To, q, dq); };
+    loads.pointHeat = pointHeat.empty() ? nullptr : pointHeat.data();
+    loads.fixedTemperature = fixedT.empty() ? nullptr : fixedT.data();
+    const ThermalStepResult r = thermal_->step(hh, disc_, *connectivity_, pointMaterial_, Tn, T, loads);
+    thermalTimes_[0] += r.patternSeconds;
+    thermalTimes_[1] += r.assemblySeconds;
+    thermalTimes_[2] += r.solveSeconds;
+    thermalTimes_[3] += r.residualSeconds;
+    int ok = r.converged ? 1 : 0, all = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all));
+    double change = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, r.maxChange, Teuchos::outArg(change));
+    thermalNewton_ += r.newtonIterations;
+    thermalKrylov_ += r.linearIterations;
+    const bool tooBig = adaptive_ && all && change > maxChange_;
+    if (!all || tooBig) {
+      T.assign(Tn);
+      const std::string why = !all ? (r.failure.empty() ? std::string("the thermal solve failed on another rank")
+                                                         : "the thermal solve failed: " + r.failure)
+                                   : "the temperature changed by " + sci(change) + " K > Maximum Temperature Change";
+      if (!adaptive_)
+        throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": " + why +
+                                            " (last good output kept; try a smaller Time Step or Time/Adaptive = true)");
+      const double hNew = !all ? 0.5 * hh : hh * std::max(0.2, 0.9 * maxChange_ / change);
+      ++thermalRejected_;
+      if (hNew < minDt_)
+        throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + " (t = " + sci(tc) + " s): " +
+                                            why + " with a sub-step of " + sci(hh) + " s, and a smaller one would be "
+                                            "below Minimum Time Step = " + sci(minDt_) + " s (last good output kept)");
+      log_.fileOnly("step " + std::to_string(step) + ": thermal sub-step of " + sci(hh) + " s rejected (" + why +
+                    "); retrying with " + sci(hNew) + " s");
+      h = hNew;
+      continue;
+    }
+    double heatIn = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, r.heatInput, Teuchos::outArg(heatIn));
+    heatInputIntegral_ += hh * heatIn;
+    lastHeatInput_ = heatIn;
+    thermal_->accept(Tn, hh);
+    Tn.assign(T);
+    tc = tEnd;
+    ++thermalSubsteps_;
+    if (adaptive_) {
+      const double grow = change > 0 ? std::min(growth_, 0.9 * maxChange_ / change) : growth_;
+      h = std::min(maxDt_, hh * std::max(grow, 0.2));
+      nextDt_ = h;
+    }
   }
-  thermalNewton_ += r.newtonIterations;
-  thermalKrylov_ += r.linearIterations;
   fields_->updateGhosts("temperature");
   updatePointTemperatures();
 }
@@ -632,9 +744,12 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   // Internal energy: the lumped nodal enthalpy sum_a sum_p N_a(x_p) m_p e_p(T_a) (J), the quantity the thermal
   // step conserves; and the heat brought in so far, sum over steps of dt Q(t_n+1) (backward Euler's quadrature).
   const double H = totalEnthalpy(pointMaterial_);
-  heatInputIntegral_ += dt * global[6];
+  // With the solver, the heat input is the solver's (volumetric sources and prescribed temperatures included),
+  // summed per sub-step in thermalStep; the integral's first row is 0.
+  const double heatW = thermal_ ? (step == 0 ? global[6] : lastHeatInput_) : global[6];
+  if (!thermal_) heatInputIntegral_ += dt * global[6];
   return {double(step), t,         dt,        global[0], global[1], global[2], global[3],          global[4],
-          global[5],    gmin,      global[6], global[7], global[8], global[9], H, heatInputIntegral_};
+          global[5],    gmin,      heatW,     global[7], global[8], global[9], H, heatInputIntegral_};
 }
 
 void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>& due) {
@@ -717,13 +832,23 @@ RunSummary Simulation::runLoop() {
   std::vector<long long> lastOutputStep(outputs_.size(), 0);
   {
     auto g = globalQuantities(0, 0, 0);
+    initialEnthalpy_ = g[14];
     runOnRoot(*comm_, [&] { history.row(g); });
   }
   const auto loopStart = std::chrono::steady_clock::now();
-  while (step < plannedSteps) {
-    // t_n = n dt, not a running sum (no drift); the last step ends exactly at Final Time.
-    const double tNext = (step + 1 == plannedSteps && plannedSteps < maxSteps_) ? finalTime_
-                         : std::min(finalTime_, double(step + 1) * timeStep_);
+  nextDt_ = timeStep_;
+  const auto finished = [&] { return adaptive_ ? (t >= finalTime_ || step >= maxSteps_) : step >= plannedSteps; };
+  while (!finished()) {
+    // Fixed steps: t_n = n dt, not a running sum (no drift); the last step ends exactly at Final Time. Adaptive:
+    // the controller's next step, stretched to Final Time when within 1% of it.
+    double tNext;
+    if (adaptive_) {
+      tNext = t + nextDt_;
+      if (tNext > finalTime_ - 1e-2 * nextDt_) tNext = finalTime_;
+    } else {
+      tNext = (step + 1 == plannedSteps && plannedSteps < maxSteps_) ? finalTime_
+              : std::min(finalTime_, double(step + 1) * timeStep_);
+    }
     const double dt = tNext - t;
     {
       PhaseTimer::Scope scope(timer_, "step");
@@ -745,7 +870,7 @@ RunSummary Simulation::runLoop() {
       const Output& o = *outputs_[k].second;
       const bool byStep = o.stepInterval() > 0 && step % o.stepInterval() == 0;
       const bool byTime = o.timeInterval() > 0 && t - lastOutputTime[k] >= o.timeInterval() * (1 - 1e-9);
-      const bool last = step == plannedSteps && lastOutputStep[k] != step;  // the final state is always written
+      const bool last = finished() && lastOutputStep[k] != step;  // the final state is always written
       if (byStep || byTime || last) {
         due[k] = anyDue = true;
         lastOutputTime[k] = t;
@@ -753,11 +878,12 @@ RunSummary Simulation::runLoop() {
       }
     }
     if (anyDue) writeSnapshot(step, t, due);
-    if (step % statusEvery == 0 || step == plannedSteps) {
+    if (step % statusEvery == 0 || finished()) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
-      const double eta = wall * double(plannedSteps - step) / double(step);
+      const double eta = adaptive_ ? (t > 0 ? wall * (finalTime_ - t) / t : 0.0)
+                                   : wall * double(plannedSteps - step) / double(step);
       const double pts = std::max<double>(1.0, double(lastDiag_.points));
-      log_.line("step " + std::to_string(step) + "/" + std::to_string(plannedSteps) + "  t = " + sci(t) +
+      log_.line("step " + std::to_string(step) + (adaptive_ ? std::string() : "/" + std::to_string(plannedSteps)) + "  t = " + sci(t) +
                 " s  dt = " + sci(dt, 2) + " s  wall " + fixed(wall) + " s  ETA " + fixed(eta) + " s  | LME " +
                 fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, Newton " +
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " mean " + std::to_string(lastDiag_.maxIterations) +
@@ -778,6 +904,16 @@ RunSummary Simulation::runLoop() {
             " kg; volume " + sci(g[4], 6) + " m^3; kinetic energy " + sci(g[5], 6) + " J; min V/V0 " + fixed(g[9], 6));
   log_.line("meshfree: " + std::to_string(ghostRebuilds_) + " ghost-layer rebuilds; " + std::to_string(totalEnlarged_) +
             " support enlargements; " + std::to_string(totalNotConverged_) + " LME evaluations not converged");
+  if (thermal_) {
+    log_.line("thermal: " + thermal_->integrator() + ", " + std::to_string(thermalSubsteps_) + " steps (" +
+              std::to_string(thermalRejected_) + " rejected), " + std::to_string(thermalNewton_) + " Newton and " +
+              std::to_string(thermalKrylov_) + " Krylov iterations; heat input " + sci(heatInputIntegral_, 6) +
+              " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J");
+    const double us = 1e6 * comm_->getSize() / std::max(1.0, double(disc_.numGlobalNodes)) / double(std::max<long long>(1, thermalSubsteps_));
+    log_.line("  thermal cost per node per step (core-us, rank 0 time x ranks): pattern " +
+              fixed(us * thermalTimes_[0], 3) + ", assembly " + fixed(us * thermalTimes_[1], 3) + ", solve " +
+              fixed(us * thermalTimes_[2], 3) + ", residual " + fixed(us * thermalTimes_[3], 3));
+  }
   log_.line("time per phase (rank 0):");
   for (const auto& n : timer_.names()) log_.line("  " + n + ": " + fixed(timer_.total(n), 3) + " s");
   if (step > 0 && disc_.numGlobalPoints > 0) {

@@ -60,7 +60,9 @@ class Simulation {
   void reconnect(long long step, bool forceGhostRebuild);
   void updatePointTemperatures();
   void gatherOverlapPositions();
+  // Advances the temperature from t to t + dt on the current geometry (in sub-steps when Adaptive rejects).
   void thermalStep(long long step, double t, double dt);
+  void thermalLoads(double t, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap);
   void surfaceHeat(double t, const double* ownedT, double* heat, double* dHeatdT);
   SurfaceState surfaceState(double t, std::vector<double>& positions);
   std::vector<double> globalQuantities(double t, double dt, long long step);
@@ -84,7 +86,10 @@ class Simulation {
   std::unique_ptr<Motion> motion_;
   std::unique_ptr<MeshfreeConnectivity> connectivity_;
   std::unique_ptr<ThermalSolver> thermal_;
-  long long thermalNewton_ = 0, thermalKrylov_ = 0;
+  long long thermalNewton_ = 0, thermalKrylov_ = 0, thermalSubsteps_ = 0, thermalRejected_ = 0;
+  double thermalTimes_[4] = {0, 0, 0, 0};  // pattern, assembly, solve, residual (s, rank 0)
+  bool adaptive_ = false, prescribedT_ = false, pointSources_ = false;
+  double lastHeatInput_ = 0, initialEnthalpy_ = 0, maxChange_ = 0, minDt_ = 0, maxDt_ = 0, growth_ = 1, nextDt_ = 0;
   double heatInputIntegral_ = 0;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
   std::vector<double> ghostReference_, overlapX_, mpNeighbors_;

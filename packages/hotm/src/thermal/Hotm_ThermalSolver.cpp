@@ -8,6 +8,7 @@
 #include <Tpetra_Assembly_Helpers.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
@@ -24,6 +25,11 @@ ParameterSchema ThermalSolver::schema() {
                                         "the first residual of the step) or the update is below it times the temperature scale.", "-")
       .positive().lessThan(1);
   s.addInt("Maximum Newton Iterations", 25, "Newton iterations per step before the step counts as failed.").positive();
+  s.addString("Time Integrator", "Backward Euler",
+              "'Backward Euler' (first order; conserves the lumped enthalpy exactly: each step's enthalpy change is "
+              "dt times the heat input at the end of the step) or 'BDF2' (second order, variable step; the first "
+              "step and the first after a rejected one are backward Euler; energy is conserved to second order).")
+      .oneOf({"Backward Euler", "BDF2"});
   auto ls = std::make_shared<ParameterSchema>("The linear solver of each Newton iteration.");
   ls->addString("Solver Type", "CG", "A Belos solver name: 'CG' (the system is symmetric positive definite), 'GMRES', "
                                      "'BICGSTAB', 'MINRES', ... (any name Belos' SolverFactory knows).").nonEmpty();
@@ -36,7 +42,9 @@ ParameterSchema ThermalSolver::schema() {
 }
 
 ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
-    : tolerance_(p.get<double>("Newton Tolerance")), maxIterations_(p.get<int>("Maximum Newton Iterations")) {
+    : tolerance_(p.get<double>("Newton Tolerance")),
+      maxIterations_(p.get<int>("Maximum Newton Iterations")),
+      integrator_(p.get<std::string>("Time Integrator")) {
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
   precType_ = ls.get<std::string>("Preconditioner Type");
@@ -55,6 +63,14 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
 }
 
 ThermalSolver::~ThermalSolver() = default;
+
+void ThermalSolver::accept(const mv_t& Tn, double dt) {
+  if (integrator_ != "BDF2") return;
+  if (previous_.is_null() || !previous_->getMap()->isSameAs(*Tn.getMap()))
+    previous_ = Teuchos::rcp(new mv_t(Tn.getMap(), 1));
+  previous_->assign(Tn);
+  previousDt_ = dt;
+}
 
 void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
   const LO nl = d.numOverlapNodes();
@@ -115,10 +131,16 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
 
 ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, const MeshfreeConnectivity& c,
                                       const std::vector<const Material*>& mat, const mv_t& Tn, mv_t& T,
-                                      const SurfaceHeat& surfaceHeat) {
+                                      const Loads& loads) {
+  using clock = std::chrono::steady_clock;
+  const auto since = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
   ThermalStepResult res;
-  if (overlapMap_.get() != d.overlapNodeMap.get() || lastOffsets_ != c.offsets() || lastNodes_ != c.nodes())
-    buildPattern(d, c);
+  {
+    const auto t0 = clock::now();
+    if (overlapMap_.get() != d.overlapNodeMap.get() || lastOffsets_ != c.offsets() || lastNodes_ != c.nodes())
+      buildPattern(d, c);
+    res.patternSeconds = since(t0);
+  }
   const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;
   const std::size_t np = c.numPoints();
   const auto& off = c.offsets();
@@ -126,18 +148,67 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   const auto& N = c.shape();
   const auto& G = c.gradient();
 
-  mv_t Tov(d.overlapNodeMap, 1), Tnov(d.overlapNodeMap, 1), rOv(d.overlapNodeMap, 1), rhs(d.ownedNodeMap, 1),
-      dT(d.ownedNodeMap, 1);
+  // Time-discrete capacity term (c0 H(T) + c1 H(T^n) + c2 H(T^n-1)) / dt; BDF2 with step ratio w = dt / dt_prev:
+  // c0 = (1 + 2w) / (1 + w), c1 = -(1 + w), c2 = w^2 / (1 + w) (backward Euler: 1, -1, 0).
+  double c0 = 1, c1 = -1, c2 = 0;
+  const bool bdf2 = integrator_ == "BDF2" && !previous_.is_null() && previousDt_ > 0;
+  if (bdf2) {
+    const double w = dt / previousDt_;
+    c0 = (1 + 2 * w) / (1 + w);
+    c1 = -(1 + w);
+    c2 = w * w / (1 + w);
+  }
+  mv_t Tov(d.overlapNodeMap, 1), Tnov(d.overlapNodeMap, 1), Tmov(d.overlapNodeMap, 1), rOv(d.overlapNodeMap, 1),
+      rhs(d.ownedNodeMap, 1), dT(d.ownedNodeMap, 1);
   Tnov.doImport(Tn, *d.nodeImporter, Tpetra::INSERT);
+  if (bdf2) Tmov.doImport(*previous_, *d.nodeImporter, Tpetra::INSERT);
+  const double* fixedT = loads.fixedTemperature;
+  const auto isFixed = [&](LO a) { return fixedT && !std::isnan(fixedT[a]); };
+  if (fixedT) {  // the prescribed values are the start of the iteration and stay
+    auto tv = T.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (LO i = 0; i < no; ++i)
+      if (isFixed(i)) tv(i, 0) = fixedT[i];
+  }
+  // Lumped mass per node and material, M_am = sum_p N_a(x_p) m_p over the points of material m: the capacity term
+  // sum_p N_a m_p e_p(T_a) is then sum_m M_am e_m(T_a), one enthalpy evaluation per node and material instead of
+  // one per support entry.
+  std::vector<const Material*> mats;
+  std::vector<int> pointMat(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    auto it = std::find(mats.begin(), mats.end(), mat[p]);
+    if (it == mats.end()) it = mats.insert(mats.end(), mat[p]);
+    pointMat[p] = static_cast<int>(it - mats.begin());
+  }
+  const std::size_t nm = mats.size();
+  std::vector<double> lumped(static_cast<std::size_t>(nl) * nm, 0.0);
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+      lumped[static_cast<std::size_t>(nodes[e]) * nm + pointMat[p]] += N[e] * d.mpMass[p];
+  // The old levels' enthalpy part, constant over the Newton iterations: c1 H(T^n) + c2 H(T^n-1) per overlap node.
+  std::vector<double> oldH(static_cast<std::size_t>(nl), 0.0);
+  {
+    auto tnv = Tnov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto tmv = Tmov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO a = 0; a < nl; ++a)
+      for (std::size_t m = 0; m < nm; ++m) {
+        const double M = lumped[static_cast<std::size_t>(a) * nm + m];
+        if (M == 0) continue;
+        oldH[a] += M * (c1 * mats[m]->enthalpy(tnv(a, 0)) + (bdf2 ? c2 * mats[m]->enthalpy(tmv(a, 0)) : 0.0));
+      }
+  }
   std::vector<double> Tp(np), kp(np), gradT(3 * np), heat(static_cast<std::size_t>(no)), dheat(static_cast<std::size_t>(no));
   std::vector<double> vals, rowVals;
   std::vector<int> pos(static_cast<std::size_t>(nl), -1);
+  double pointHeatSum = 0;
+  if (loads.pointHeat)
+    for (std::size_t p = 0; p < np; ++p) pointHeatSum += loads.pointHeat[p];
   // Residual b = -R(Tcur) into rhs (owned), with the point temperatures, conductivities and gradients and the
-  // surface heat (and its derivative) of Tcur left in Tp, kp, gradT, heat, dheat and Tov; returns |R|.
+  // surface heat (and its derivative) of Tcur left in Tp, kp, gradT, heat, dheat and Tov; returns |R| and leaves
+  // the heat into the body in res.heatInput.
   auto residual = [&](const mv_t& Tcur) {
+    const auto t0 = clock::now();
     Tov.doImport(Tcur, *d.nodeImporter, Tpetra::INSERT);
     auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto tnv = Tnov.getLocalViewHost(Tpetra::Access::ReadOnly);
     // Point temperatures, gradients and conductivities.
     for (std::size_t p = 0; p < np; ++p) {
       double t = 0, g[3] = {0, 0, 0};
@@ -153,14 +224,21 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     // Residual on the overlap copy (partial sums), then into the owners.
     {
       auto r = rOv.getLocalViewHost(Tpetra::Access::OverwriteAll);
-      for (LO i = 0; i < nl; ++i) r(i, 0) = 0.0;
+      for (LO a = 0; a < nl; ++a) {
+        double H = 0;
+        for (std::size_t m = 0; m < nm; ++m) {
+          const double M = lumped[static_cast<std::size_t>(a) * nm + m];
+          if (M != 0) H += M * mats[m]->enthalpy(tv(a, 0));
+        }
+        r(a, 0) = (c0 * H + oldH[a]) / dt;
+      }
       for (std::size_t p = 0; p < np; ++p) {
-        const double Vk = d.mpVolume[p] * kp[p], m = d.mpMass[p];
+        const double Vk = d.mpVolume[p] * kp[p];
+        const double qp = loads.pointHeat ? loads.pointHeat[p] : 0.0;
+        const double gx = Vk * gradT[3 * p], gy = Vk * gradT[3 * p + 1], gz = Vk * gradT[3 * p + 2];
         for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-          const LO a = nodes[e];
           const double* g = &G[3 * e];
-          r(a, 0) += N[e] * m * (mat[p]->enthalpy(tv(a, 0)) - mat[p]->enthalpy(tnv(a, 0))) / dt +
-                     Vk * (g[0] * gradT[3 * p] + g[1] * gradT[3 * p + 1] + g[2] * gradT[3 * p + 2]);
+          r(nodes[e], 0) += g[0] * gx + g[1] * gy + g[2] * gz - N[e] * qp;
         }
       }
     }
@@ -171,53 +249,83 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       std::fill(dheat.begin(), dheat.end(), 0.0);
       auto to = Tcur.getLocalViewHost(Tpetra::Access::ReadOnly);
       std::vector<double> Town(to.data(), to.data() + no);
-      surfaceHeat(Town.data(), heat.data(), dheat.data());
+      if (loads.surfaceHeat) loads.surfaceHeat(Town.data(), heat.data(), dheat.data());
       auto b = rhs.getLocalViewHost(Tpetra::Access::ReadWrite);
-      for (LO i = 0; i < no; ++i) b(i, 0) = -(b(i, 0) - heat[i]);  // b = -R
+      double in = pointHeatSum;
+      for (LO i = 0; i < no; ++i) {
+        const double R = b(i, 0) - heat[i];
+        if (isFixed(i)) {
+          in += R + heat[i];  // the eliminated equation's residual is the heat the constraint supplies
+          b(i, 0) = 0.0;
+        } else {
+          in += heat[i];
+          b(i, 0) = -R;  // b = -R
+        }
+      }
+      res.heatInput = in;
     }
     Teuchos::Array<double> nrm(1);
     rhs.norm2(nrm());
+    res.residualSeconds += since(t0);
     return nrm[0];
+  };
+  const auto finish = [&](bool ok) {
+    res.converged = ok;
+    auto tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto tn = Tn.getLocalViewHost(Tpetra::Access::ReadOnly);
+    res.maxChange = 0;
+    for (LO i = 0; i < no; ++i) res.maxChange = std::max(res.maxChange, std::abs(tv(i, 0) - tn(i, 0)));
+    return res;
   };
   double r0 = -1, rNorm = residual(T);
   for (int it = 0; it < maxIterations_; ++it) {
     if (r0 < 0) r0 = rNorm;
     res.residual = r0 > 0 ? rNorm / r0 : 0.0;
     res.newtonIterations = it;
-    if (rNorm == 0.0 || (it > 0 && res.residual <= tolerance_)) {
-      res.converged = true;
-      return res;
-    }
-    // Jacobian: lumped capacity + conduction, assembled row by row from the transpose lists.
+    if (rNorm == 0.0 || (it > 0 && res.residual <= tolerance_)) return finish(true);
+    // Jacobian: lumped capacity + conduction, assembled row by row from the transpose lists. Prescribed nodes:
+    // identity row (owner only) and no column entries (their update is zero).
+    auto ta = clock::now();
     Tpetra::beginAssembly(*matrix_);
     matrix_->setAllToScalar(0.0);
     {
     // Host views of the iterate: released before the line search imports into Tov again.
     auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto tnv = Tnov.getLocalViewHost(Tpetra::Access::ReadOnly);
     for (LO a = 0; a < nl; ++a) {
       // Row a's columns, overlap-local (the matrix is in overlap mode during the assembly).
       const LO* colView = colIndex_.data() + colStart_[a];
       const std::size_t nc = static_cast<std::size_t>(colStart_[a + 1] - colStart_[a]);
       rowVals.assign(nc, 0.0);
       for (std::size_t j = 0; j < nc; ++j) pos[colView[j]] = static_cast<int>(j);
-      for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
-        const LO p = rowPoint_[k];
-        const std::int64_t ea = rowEntry_[k];
-        const double* ga = &G[3 * ea];
-        const double Vk = d.mpVolume[p] * kp[p];
-        for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-          const double* gb = &G[3 * e];
-          rowVals[pos[nodes[e]]] += Vk * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
+      if (isFixed(a)) {
+        if (a < no) rowVals[pos[a]] = 1.0;
+      } else {
+        for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
+          const LO p = rowPoint_[k];
+          const std::int64_t ea = rowEntry_[k];
+          const double* ga = &G[3 * ea];
+          const double Vk = d.mpVolume[p] * kp[p];
+          for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+            const double* gb = &G[3 * e];
+            rowVals[pos[nodes[e]]] += Vk * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
+          }
         }
-        rowVals[pos[a]] += N[ea] * d.mpMass[p] * mat[p]->apparentHeatCapacity(tv(a, 0)) / dt;
+        for (std::size_t m = 0; m < nm; ++m) {
+          const double M = lumped[static_cast<std::size_t>(a) * nm + m];
+          if (M != 0) rowVals[pos[a]] += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
+        }
+        if (a < no) rowVals[pos[a]] -= dheat[a];  // surface heat that depends on T (convection, radiation)
+        if (fixedT)
+          for (std::size_t j = 0; j < nc; ++j)
+            if (isFixed(colView[j])) rowVals[j] = 0.0;
       }
-      if (a < no) rowVals[pos[a]] -= dheat[a];  // surface heat that depends on T (convection, radiation)
       matrix_->sumIntoLocalValues(a, static_cast<LO>(nc), rowVals.data(), colView);
       for (std::size_t j = 0; j < nc; ++j) pos[colView[j]] = -1;
     }
     }
     Tpetra::endAssembly(*matrix_);
+    res.assemblySeconds += since(ta);
+    const auto ts = clock::now();
     Teuchos::RCP<const crs_t> A = matrix_;
     if (prec_.is_null()) {
       prec_ = Ifpack2::Factory::create<crs_t>(precType_, A);
@@ -231,7 +339,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     problem->setLeftPrec(prec_);
     if (!problem->setProblem()) {
       res.failure = "Belos could not set up the linear problem";
-      return res;
+      return finish(false);
     }
     Belos::SolverFactory<SC, mv_t, op_t> factory;
     auto sp = Teuchos::rcp(new Teuchos::ParameterList(solverParams_));
@@ -239,10 +347,11 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     solver->setProblem(problem);
     const Belos::ReturnType rt = solver->solve();
     res.linearIterations += solver->getNumIters();
+    res.solveSeconds += since(ts);
     if (rt != Belos::Converged) {
       res.failure = "the linear solver (" + solverType_ + ") did not converge in " + std::to_string(solver->getNumIters()) +
                     " iterations (achieved tolerance " + std::to_string(solver->achievedTol()) + ")";
-      return res;
+      return finish(false);
     }
     // Backtracking line search on |R|: strong nonlinearity (k(T), the latent-heat peak, T^4) can make the full
     // step overshoot; halve it until the residual decreases (Armijo), at most 6 times, else take the last one.
@@ -265,13 +374,13 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     T.normInf(tn());
     if (dn[0] <= tolerance_ * std::max(1.0, tn[0])) {
       res.newtonIterations = it + 1;
-      res.converged = true;
-      return res;
+      res.residual = r0 > 0 ? rNorm / r0 : 0.0;
+      return finish(true);
     }
   }
   res.failure = "Newton did not converge in " + std::to_string(maxIterations_) + " iterations (relative residual " +
                 std::to_string(res.residual) + ")";
-  return res;
+  return finish(false);
 }
 
 }  // namespace hotm

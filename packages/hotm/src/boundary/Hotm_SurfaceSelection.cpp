@@ -1,0 +1,75 @@
+#include "boundary/Hotm_SurfaceSelection.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hotm {
+
+void SurfaceSelection::addSchema(ParameterSchema& s, bool withProjected) {
+  exactlyThreeEntries(s.addDoubleArray("Box Lower", "Lower corner {x, y, z} of the box of selected nodes "
+                                       "(inclusive). Absent: no lower bound.", "m"));
+  exactlyThreeEntries(s.addDoubleArray("Box Upper", "Upper corner {x, y, z} of the box of selected nodes "
+                                       "(inclusive), not below Box Lower. Absent: no upper bound.", "m"));
+  exactlyThreeEntries(s.addDoubleArray("Normal Direction", "Select nodes whose outward normal is within Normal Max "
+                                       "Angle of this direction {x, y, z} (normalised here). Absent: any normal.",
+                                       "-"));
+  s.addDouble("Normal Max Angle", "Largest angle between a selected node's normal and Normal Direction; required "
+              "with Normal Direction" + std::string(withProjected ? " unless Projected Area is true." : "."), "deg")
+      .atLeast(0)
+      .atMost(180);
+  if (withProjected)
+    s.addBool("Projected Area", false, "Apply the flux to each node's area projected on Normal Direction (the area "
+              "vector's component, positive part) instead of selecting nodes by their normal's angle: exact for the "
+              "faces of a polyhedron that face the direction, edges included. Needs Normal Direction; Normal Max "
+              "Angle is then not used.");
+  s.addDouble("Start Time", "Acts from this time on (inclusive). Absent: from the start.", "s");
+  s.addDouble("End Time", "Acts before this time (exclusive), after Start Time. Absent: to the end.", "s");
+}
+
+SurfaceSelection::SurfaceSelection(const Teuchos::ParameterList& p, bool withProjected) {
+  const double inf = std::numeric_limits<double>::infinity();
+  lower_ = p.isParameter("Box Lower") ? vec3Parameter(p, "Box Lower") : Vec3{-inf, -inf, -inf};
+  upper_ = p.isParameter("Box Upper") ? vec3Parameter(p, "Box Upper") : Vec3{inf, inf, inf};
+  for (int c = 0; c < 3; ++c)
+    if (upper_[c] < lower_[c])
+      throw std::invalid_argument("'Box Upper' entry " + std::to_string(c) + " is below the same entry of 'Box "
+                                  "Lower'");
+  projected_ = withProjected && p.get<bool>("Projected Area");
+  const bool hasDir = p.isParameter("Normal Direction"), hasAngle = p.isParameter("Normal Max Angle");
+  if (projected_ && !hasDir) throw std::invalid_argument("'Projected Area' needs 'Normal Direction'");
+  if (!projected_ && hasDir != hasAngle)
+    throw std::invalid_argument(hasDir ? "'Normal Max Angle' is required with 'Normal Direction'"
+                                       : "'Normal Direction' is required with 'Normal Max Angle'");
+  if (hasDir) {
+    direction_ = vec3Parameter(p, "Normal Direction");
+    const double len = std::sqrt(direction_[0] * direction_[0] + direction_[1] * direction_[1] +
+                                 direction_[2] * direction_[2]);
+    if (!(len > 0)) throw std::invalid_argument("'Normal Direction' is the zero vector");
+    for (double& c : direction_) c /= len;
+    // The slack keeps normals equal to the direction up to rounding selected at an angle of 0.
+    if (!projected_) minCosine_ = std::cos(p.get<double>("Normal Max Angle") * std::acos(-1.0) / 180.0) - 1e-12;
+  }
+  if (p.isParameter("Start Time")) start_ = p.get<double>("Start Time");
+  if (p.isParameter("End Time")) end_ = p.get<double>("End Time");
+  if (!(end_ > start_)) throw std::invalid_argument("'End Time' must be after 'Start Time'");
+}
+
+double SurfaceSelection::weight(const SurfaceState& s, std::size_t i) const {
+  const double* xi = s.position + 3 * i;
+  if (xi[0] < lower_[0] || xi[1] < lower_[1] || xi[2] < lower_[2] || xi[0] > upper_[0] || xi[1] > upper_[1] ||
+      xi[2] > upper_[2])
+    return 0.0;
+  const double* n = s.normal + 3 * i;
+  if (projected_) {
+    if (!s.areaVector) {
+      const double c = n[0] * direction_[0] + n[1] * direction_[1] + n[2] * direction_[2];
+      return c > 0 ? c : 0.0;
+    }
+    const double* av = s.areaVector + 3 * i;
+    const double a = av[0] * direction_[0] + av[1] * direction_[1] + av[2] * direction_[2];
+    return a > 0 && s.area[i] > 0 ? a / s.area[i] : 0.0;
+  }
+  return n[0] * direction_[0] + n[1] * direction_[1] + n[2] * direction_[2] < minCosine_ ? 0.0 : 1.0;
+}
+
+}  // namespace hotm

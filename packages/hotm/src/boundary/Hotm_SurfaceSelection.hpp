@@ -1,0 +1,35 @@
+#pragma once
+// Which surface nodes a boundary module acts on, and when: an axis-aligned box, a cone of outward normals (or the
+// projected area on a direction) and a time window, each optional. Shared by "Prescribed Flux" and "Prescribed
+// Temperature" so that both select nodes with the same parameters.
+#include <Teuchos_ParameterList.hpp>
+
+#include <limits>
+
+#include "boundary/Hotm_ScanPath.hpp"
+#include "boundary/Hotm_SurfaceState.hpp"
+#include "core/Hotm_ParameterSchema.hpp"
+
+namespace hotm {
+
+class SurfaceSelection {
+ public:
+  // Adds Box Lower/Upper, Normal Direction, Normal Max Angle, Start/End Time (and Projected Area if withProjected).
+  static void addSchema(ParameterSchema& s, bool withProjected);
+  SurfaceSelection(const Teuchos::ParameterList& p, bool withProjected);  // throws std::invalid_argument
+
+  bool active(double t) const { return t >= start_ && t < end_; }
+  // Weight of node i: 0 = not selected; 1 = selected; with Projected Area, the node's area projected on the
+  // direction over its area (so that weight * area is the projected area).
+  double weight(const SurfaceState& s, std::size_t i) const;
+  bool projected() const { return projected_; }
+
+ private:
+  bool projected_ = false;
+  Vec3 lower_, upper_;
+  Vec3 direction_{0, 0, 0};
+  double minCosine_ = -std::numeric_limits<double>::infinity();  // no normal criterion: every normal passes
+  double start_ = -std::numeric_limits<double>::infinity(), end_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace hotm

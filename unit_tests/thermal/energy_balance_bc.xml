@@ -1,0 +1,72 @@
+<!-- As energy_balance.xml, plus a prescribed temperature on the bottom face (the heat it takes out is part of
+     the heat input), a volumetric source in the upper half, and adaptive steps: a cap on the temperature change
+     that makes the controller reject and redo sub-steps. Energy must still balance exactly. -->
+<ParameterList name="HOTM">
+  <ParameterList name="Geometry">
+    <ParameterList name="Column">
+      <Parameter name="Type" type="string" value="Box"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, -2e-4}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{4e-5, 4e-5, 0}"/>
+      <Parameter name="Element Size" type="double" value="2e-5"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="Steel">
+      <Parameter name="Type" type="string" value="Temperature Dependent"/>
+      <Parameter name="Density" type="double" value="8000"/>
+      <Parameter name="Specific Heat Temperatures" type="Array(double)" value="{300, 1000, 1700}"/>
+      <Parameter name="Specific Heat Values" type="Array(double)" value="{500, 650, 750}"/>
+      <Parameter name="Thermal Conductivity Temperatures" type="Array(double)" value="{300, 1700}"/>
+      <Parameter name="Thermal Conductivity Values" type="Array(double)" value="{15, 30}"/>
+      <Parameter name="Latent Heat" type="double" value="2.7e5"/>
+      <Parameter name="Melting Temperature" type="double" value="1000"/>
+      <Parameter name="Melting Smoothing Width" type="double" value="20"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Regions">
+    <ParameterList name="Column"><Parameter name="Material" type="string" value="Steel"/>
+      <Parameter name="Initial Temperature" type="double" value="300"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Heat Fluxes">
+    <ParameterList name="Top">
+      <Parameter name="Type" type="string" value="Prescribed Flux"/>
+      <Parameter name="Flux" type="double" value="5e8"/>
+      <Parameter name="Normal Direction" type="Array(double)" value="{0, 0, 1}"/>
+      <Parameter name="Projected Area" type="bool" value="true"/>
+    </ParameterList>
+    <ParameterList name="Cooling">
+      <Parameter name="Type" type="string" value="Convection"/>
+      <Parameter name="Heat Transfer Coefficient" type="double" value="1e5"/>
+      <Parameter name="Ambient Temperature" type="double" value="300"/>
+    </ParameterList>
+    <ParameterList name="Bottom">
+      <Parameter name="Type" type="string" value="Prescribed Temperature"/>
+      <Parameter name="Temperature" type="double" value="300"/>
+      <Parameter name="Normal Direction" type="Array(double)" value="{0, 0, -1}"/>
+      <Parameter name="Normal Max Angle" type="double" value="1"/>
+    </ParameterList>
+    <ParameterList name="Inside">
+      <Parameter name="Type" type="string" value="Volumetric Source"/>
+      <Parameter name="Power Density" type="double" value="2e12"/>
+      <Parameter name="Box Lower" type="Array(double)" value="{-1, -1, -1e-4}"/>
+      <Parameter name="Box Upper" type="Array(double)" value="{1, 1, 1}"/>
+      <Parameter name="End Time" type="double" value="6e-4"/>
+    </ParameterList>
+    <ParameterList name="Glow">
+      <Parameter name="Type" type="string" value="Radiation"/>
+      <Parameter name="Emissivity" type="double" value="0.8"/>
+      <Parameter name="Ambient Temperature" type="double" value="300"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Thermal Solver"/>
+  <ParameterList name="Time">
+    <Parameter name="Final Time" type="double" value="1e-3"/>
+    <Parameter name="Time Step" type="double" value="4e-5"/>
+    <Parameter name="Adaptive" type="bool" value="true"/>
+    <Parameter name="Maximum Temperature Change" type="double" value="100"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Run Directory" type="string" value="energy_bc_run"/>
+    
+  </ParameterList>
+</ParameterList>
