@@ -25,8 +25,8 @@ TEST(Registry, AllBuiltInTypesRegistered) {
             sorted({"Constant Properties", "Temperature Dependent"}));
   EXPECT_EQ(Registry<hotm::Traction>::instance().typeNames(), std::vector<std::string>({"Uniform Pressure"}));
   EXPECT_EQ(sorted(Registry<hotm::HeatFlux>::instance().typeNames()),
-            sorted({"Convection", "Gaussian Laser", "Prescribed Flux", "Radiation", "Super-Gaussian Laser",
-                    "Uniform Flux"}));
+            sorted({"Convection", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
+                    "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
   EXPECT_EQ(Registry<hotm::Output>::instance().typeNames(), std::vector<std::string>({"XDMF"}));
   EXPECT_EQ(hotm::RegistryBase::all().size(), 5u);
   EXPECT_TRUE(hotm::RegistryBase::registrationErrors().empty());

@@ -82,7 +82,7 @@ def ierfc(z):
     return _scalar_or_array(out)
 
 
-def semi_infinite_flux(x, t, q, k, alpha, depth=None):
+def semi_infinite_flux(x, t, q, k, alpha, depth=None, method="auto"):
     """Temperature rise under a constant surface flux q switched on at t = 0.
 
     Semi-infinite solid x >= 0 (C&J sec. 2.9, eq. (7)):
@@ -96,6 +96,7 @@ def semi_infinite_flux(x, t, q, k, alpha, depth=None):
         dT = q t/(rho c D) + (q D/k)[(3X^2 - D^2)/(6 D^2)
              - (2/pi^2) sum_n (-1)^n/n^2 exp(-n^2 pi^2 Fo) cos(n pi X/D)],  X = D - x.
     x may be an array; t, q, k, alpha scalars.  Returns 0 for t <= 0.
+    method ('auto' | 'images' | 'fourier') forces one finite-depth form (for cross-checks).
     """
     x = np.asarray(x, dtype=float)
     if t <= 0.0:
@@ -106,10 +107,11 @@ def semi_infinite_flux(x, t, q, k, alpha, depth=None):
         return _scalar_or_array(pref * ierfc(x / (2.0 * s)))
     D = float(depth)
     Fo = alpha * t / D ** 2
-    if Fo > 1.0:
+    use_fourier = (Fo > 1.0) if method == "auto" else (method == "fourier")
+    if use_fourier:
         X = D - x
         acc = (3.0 * X * X - D * D) / (6.0 * D * D)
-        nmax = int(math.ceil(math.sqrt(40.0 / (math.pi ** 2 * Fo)))) + 2
+        nmax = int(math.ceil(math.sqrt(42.0 / (math.pi ** 2 * Fo)))) + 2
         ser = np.zeros_like(x)
         for n in range(1, nmax + 1):
             ser += (-1.0) ** n / n ** 2 * math.exp(-(n * math.pi) ** 2 * Fo) * np.cos(n * math.pi * X / D)
@@ -710,6 +712,13 @@ def eagar_tsai(xi, y, z, P_abs, sigma, v, k, rho, c, rtol=1e-10):
     return _scalar_or_array(np.asarray(res).reshape(xi.shape))
 
 
+def gaussian_truncated_fraction(Rt, w):
+    """Power fraction of q = 2P/(pi w^2) exp(-2 r^2/w^2) (w = 1/e^2 radius) inside r <= Rt:
+    1 - exp(-2 Rt^2/w^2) (ref. sec. 3.3)."""
+    Rt = np.asarray(Rt, dtype=float)
+    return _scalar_or_array(-np.expm1(-2.0 * Rt * Rt / (w * w)))
+
+
 def rosenthal(xi, y, z, Q, v, k, alpha):
     """Rosenthal (1946) quasi-steady moving point source on a thick plate:
     dT = Q/(2 pi k R) exp(-v (xi + R)/(2 alpha)), R = sqrt(xi^2 + y^2 + z^2), xi = x - v t."""
@@ -961,6 +970,20 @@ def neumann_two_phase_lambda(Tw, Tm, Ti, L, k_s, k_l, c_s, alpha_s, alpha_l):
     return _brentq(g, lo, hi, rtol=1e-16)
 
 
+def apparent_heat_capacity(T, c, L, Tm, sigma_T):
+    """Apparent heat capacity of an erf-smoothed melting range (ref. sec. 3.5):
+    f_l = (1/2)[1 + erf((T - Tm)/(sqrt(2) sigma_T))],
+    c_app = c + L/(sigma_T sqrt(2 pi)) exp(-(T - Tm)^2/(2 sigma_T^2))."""
+    T = np.asarray(T, dtype=float)
+    return _scalar_or_array(c + L / (sigma_T * math.sqrt(2.0 * math.pi))
+                            * np.exp(-(T - Tm) ** 2 / (2.0 * sigma_T ** 2)))
+
+
+def latent_fraction_within(nsigma):
+    """Fraction of L released by c_app within Tm +- nsigma sigma_T: erf(nsigma/sqrt(2))."""
+    return _scalar_or_array(_erf(np.asarray(nsigma, dtype=float) / math.sqrt(2.0)))
+
+
 # ---------------------------------------------------------------------------
 # 6. Lumped sphere, convection + radiation
 # ---------------------------------------------------------------------------
@@ -1133,6 +1156,7 @@ __all__ = [
     "moving_gaussian_box", "eagar_tsai", "rosenthal", "rosenthal_tail_length",
     "rosenthal_front_length", "rosenthal_width", "rosenthal_width_asymptotic",
     "isotherm_width", "isotherm_depth", "isotherm_extent_x",
+    "gaussian_truncated_fraction", "apparent_heat_capacity", "latent_fraction_within",
     "neumann_lambda", "stefan_front", "stefan_liquid_temperature", "neumann_two_phase_lambda",
     "sphere_convection_theta", "sphere_radiation_time", "sphere_radiation_temperature",
     "sphere_mixed_temperature", "observed_order", "convergence_fit", "ObservedOrder",
