@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -24,6 +25,7 @@
 #include "parallel/Hotm_Collective.hpp"
 #include "parallel/Hotm_GhostLayer.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
+#include "analysis/Hotm_Probes.hpp"
 #include "parallel/Hotm_NodalFields.hpp"
 #include "parallel/Hotm_Partitioner.hpp"
 
@@ -442,6 +444,7 @@ void Simulation::reconnect(long long step, bool force) {
     if (rebuilt || overlapX_.size() != 3 * static_cast<std::size_t>(nl)) gatherOverlapPositions();
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
                                   overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl));
+    connectedX_ = overlapX_;
   }
   agreeOnError(*comm_, diag.failedPoint >= 0 ? ExitCode::Unstable : ExitCode::Success,
                diag.failedPoint >= 0 ? "run stopped at step " + std::to_string(step) + ": material point " +
@@ -661,6 +664,11 @@ void Simulation::updateMaterialPoints(long long step) {
   {
     PhaseTimer::Scope scope(timer_, "kinematic update");
     gatherOverlapPositions();
+    // Nothing moved on any rank since the last reconnection (e.g. a pure conduction run): dF = I, the shape
+    // functions are those already built; skip both.
+    int same = overlapX_ == connectedX_ ? 1 : 0, allSame = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, same, Teuchos::outArg(allSame));
+    if (allSame) return;
     kr = ::hotm::updateMaterialPoints(disc_.mpGid.size(), connectivity_->offsets().data(), connectivity_->nodes().data(),
                               connectivity_->shape().data(), connectivity_->gradient().data(), overlapX_.data(),
                               disc_.mpMass.data(), disc_.mpX.data(), disc_.mpF.data(), disc_.mpVolume.data(),
@@ -782,8 +790,35 @@ void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>
                    {"spacing", 1, disc_.mpSpacing.data()}, {"support_nodes", 1, mpNeighbors_.data()},
                    {"deformation_gradient", 9, disc_.mpF.data()}};
   s.sets = {nodes, points};
-  for (std::size_t k = 0; k < outputs_.size(); ++k)
-    if (due[k]) outputs_[k].second->write(s);
+  for (std::size_t k = 0; k < outputs_.size(); ++k) {
+    if (!due[k]) continue;
+    const std::vector<double> probes = outputs_[k].second->probePoints();
+    if (probes.empty()) {
+      outputs_[k].second->write(s);
+      continue;
+    }
+    // The writer's probes: the temperature interpolated at each (rank 0 holds them all).
+    gatherOverlapPositions();
+    auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+    const ProbeValues pv = evaluateProbes(*comm_, disc_, connectivity_->parameters().lme, probes, overlapX_, {T.data()});
+    if (pv.failed > 0 && !probeWarned_) {
+      probeWarned_ = true;
+      log_.line("warning: " + std::to_string(pv.failed) + " probe(s) of output '" + outputs_[k].first +
+                "' are not inside a body (no LME weights): written as NaN");
+    }
+    const bool root = comm_->getRank() == 0;
+    std::vector<long long> ids(root ? probes.size() / 3 : 0);
+    std::iota(ids.begin(), ids.end(), 0LL);
+    PointSetView ps;
+    ps.name = "probes";
+    ps.count = ids.size();
+    ps.globalIds = ids.data();
+    ps.position = probes.data();
+    ps.fields = {{"temperature", 1, root ? pv.values.data() : nullptr}};
+    Snapshot withProbes = s;
+    withProbes.sets.push_back(ps);
+    outputs_[k].second->write(withProbes);
+  }
 }
 
 RunSummary Simulation::run() {

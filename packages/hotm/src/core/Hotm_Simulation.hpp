@@ -88,11 +88,11 @@ class Simulation {
   std::unique_ptr<ThermalSolver> thermal_;
   long long thermalNewton_ = 0, thermalKrylov_ = 0, thermalSubsteps_ = 0, thermalRejected_ = 0;
   double thermalTimes_[4] = {0, 0, 0, 0};  // pattern, assembly, solve, residual (s, rank 0)
-  bool adaptive_ = false, prescribedT_ = false, pointSources_ = false;
+  bool probeWarned_ = false, adaptive_ = false, prescribedT_ = false, pointSources_ = false;
   double lastHeatInput_ = 0, initialEnthalpy_ = 0, maxChange_ = 0, minDt_ = 0, maxDt_ = 0, growth_ = 1, nextDt_ = 0;
   double heatInputIntegral_ = 0;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
-  std::vector<double> ghostReference_, overlapX_, mpNeighbors_;
+  std::vector<double> ghostReference_, overlapX_, connectedX_, mpNeighbors_;
   double ghostRadius_ = 0;
   long long ghostRebuilds_ = 0, totalEnlarged_ = 0, totalNotConverged_ = 0;
   ConnectivityDiagnostics lastDiag_;  // global sums of the last reconnection

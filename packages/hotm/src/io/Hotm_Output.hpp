@@ -42,6 +42,9 @@ class Output {
   virtual void close() = 0;
   // Files written so far, relative to the run directory (for the summary).
   virtual std::vector<std::string> files() const = 0;
+  // Points (3 per point, m, fixed in space) at which the writer wants the fields sampled: the run loop then adds
+  // a set "probes" (all entries on rank 0) with the LME-interpolated fields to the writer's snapshots.
+  virtual std::vector<double> probePoints() const { return {}; }
 };
 
 template <>

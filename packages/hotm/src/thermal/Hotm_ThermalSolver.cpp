@@ -137,8 +137,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   ThermalStepResult res;
   {
     const auto t0 = clock::now();
-    if (overlapMap_.get() != d.overlapNodeMap.get() || lastOffsets_ != c.offsets() || lastNodes_ != c.nodes())
+    // Collective (isSameAs reduces over the ranks); a new but identical overlap map keeps the pattern.
+    const bool sameMap = !overlapMap_.is_null() && (overlapMap_.get() == d.overlapNodeMap.get() ||
+                                                     overlapMap_->isSameAs(*d.overlapNodeMap));
+    int changed = !sameMap || lastOffsets_ != c.offsets() || lastNodes_ != c.nodes() ? 1 : 0, any = 0;
+    Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, changed, Teuchos::outArg(any));
+    if (any) {
       buildPattern(d, c);
+      res.patternBuilt = true;
+    }
     res.patternSeconds = since(t0);
   }
   const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;

@@ -45,6 +45,7 @@ struct ThermalStepResult {
   // This rank's share at the converged state: heat into the body (W: surface heat + volumetric sources + the
   // heat the prescribed temperatures supply) and the largest |T - T^n| of its owned nodes (K).
   double heatInput = 0, maxChange = 0;
+  bool patternBuilt = false;  // the matrix pattern was (re)built in this call
   // Wall time of this call by phase (s): pattern build, matrix assembly, preconditioner + Krylov, residuals.
   double patternSeconds = 0, assemblySeconds = 0, solveSeconds = 0, residualSeconds = 0;
 };
