@@ -27,7 +27,7 @@ TEST(Registry, AllBuiltInTypesRegistered) {
   EXPECT_EQ(sorted(Registry<hotm::HeatFlux>::instance().typeNames()),
             sorted({"Convection", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
                     "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
-  EXPECT_EQ(Registry<hotm::Output>::instance().typeNames(), std::vector<std::string>({"XDMF"}));
+  EXPECT_EQ(sorted(Registry<hotm::Output>::instance().typeNames()), sorted({"Probes", "XDMF"}));
   EXPECT_EQ(hotm::RegistryBase::all().size(), 5u);
   EXPECT_TRUE(hotm::RegistryBase::registrationErrors().empty());
 }

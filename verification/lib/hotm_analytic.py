@@ -579,6 +579,8 @@ def _gauss_history(x, y, z, T, P, sigma, v, xc_now, alpha, rho_c, x0, x1, Ly, Lz
     Py = 2.0 * Ly
     Pz = 2.0 * Lz
     UT = math.sqrt(T)
+    if v > 0.0:  # keep (points x nodes) work arrays below ~5e6 entries
+        chunk = max(8, min(chunk, int(5e6 / (24.0 * (min(T * v / sigma, 4000.0) + 60.0)))))
     for i0 in range(0, xf.size, chunk):
         xc_, yc_, zc_ = xf[i0:i0 + chunk, None], yf[i0:i0 + chunk, None], zf[i0:i0 + chunk, None]
         d0 = xc_ - xc_now          # x - xc(tau) = d0 + v tau
@@ -832,6 +834,15 @@ def _extent_along(f, dT, xs, direction, other, smax, rtol):
 def _maximise_extent(f, dT, x_range, direction, other, smax, n_scan, rtol, xtol):
     xa, xb = float(x_range[0]), float(x_range[1])
     xs = np.linspace(xa, xb, n_scan)
+    if smax is None:  # grow the search limit until the isotherm is enclosed
+        smax = 0.25 * (xb - xa)
+        for _ in range(40):
+            probe = (f(xs, np.full_like(xs, smax), np.full_like(xs, other)) if direction == "y"
+                     else f(xs, np.full_like(xs, other), np.full_like(xs, -smax)))
+            if not np.any(np.asarray(probe, dtype=float) >= dT):
+                break
+            smax *= 2.0
+    smax = float(smax)
     ext = _extent_along(f, dT, xs, direction, other, smax, rtol)
     if not np.any(ext > 0):
         return 0.0, float("nan")
@@ -856,23 +867,24 @@ def _maximise_extent(f, dT, x_range, direction, other, smax, n_scan, rtol, xtol)
     return float(best), float(best_x)
 
 
-def isotherm_width(f, dT, x_range, y_max, z=0.0, n_scan=41, rtol=1e-12, xtol=0.0, full_output=False):
+def isotherm_width(f, dT, x_range, y_max=None, z=0.0, n_scan=41, rtol=1e-12, xtol=0.0, full_output=False):
     """Full isotherm width 2 max_x y*(x) on the surface z (default 0), y*(x) = sup{y in [0, y_max]:
     f(x, y, z) >= dT}, for a callable f(x, y, z) -> dT accepting numpy arrays (same shape).
 
     y*(x) is found by a vectorised bracketing root finder (assumes f decreases through dT once in
     y), and maximised over x by a scan of n_scan points in x_range followed by zooming and a
     parabolic step.  full_output=True returns (width, x_at_max).  A width equal to 2*y_max means
-    the isotherm reaches y_max.
+    the isotherm reaches y_max (e.g. a box wall).  y_max=None: start at span(x_range)/4 and double
+    until f < dT there.  Root tolerance rtol*y_max.
     """
-    w, xm = _maximise_extent(f, dT, x_range, "y", z, float(y_max), n_scan, rtol, xtol)
+    w, xm = _maximise_extent(f, dT, x_range, "y", z, y_max, n_scan, rtol, xtol)
     return (2.0 * w, xm) if full_output else 2.0 * w
 
 
-def isotherm_depth(f, dT, x_range, z_max, y=0.0, n_scan=41, rtol=1e-12, xtol=0.0, full_output=False):
+def isotherm_depth(f, dT, x_range, z_max=None, y=0.0, n_scan=41, rtol=1e-12, xtol=0.0, full_output=False):
     """Maximum isotherm depth max_x d*(x) in the plane y (default 0), d*(x) = sup{d in [0, z_max]:
     f(x, y, -d) >= dT} (z <= 0 is inside the body).  Same method as isotherm_width."""
-    d, xm = _maximise_extent(f, dT, x_range, "z", y, float(z_max), n_scan, rtol, xtol)
+    d, xm = _maximise_extent(f, dT, x_range, "z", y, z_max, n_scan, rtol, xtol)
     return (d, xm) if full_output else d
 
 
