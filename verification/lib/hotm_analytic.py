@@ -9,7 +9,26 @@ Dependencies: numpy (required), scipy (OPTIONAL).
 
 All quantities are SI.  The formulas follow
 /work/shared/reference/verification_formulas.md section 3; textbook sources:
-C&J = Carslaw & Jaeger, "Conduction of Heat in Solids", 2nd ed. (1959).
+C&J = Carslaw & Jaeger, "Conduction of Heat in Solids", 2nd ed. (1959).  Section numbers are
+quoted as in the reference file / from memory; equation numbers were not re-checked.
+
+Functions
+  ierfc, semi_infinite_flux(x,t,q,k,alpha,depth=None), semi_infinite_step(x,t,alpha)
+  slab_dirichlet(x,t,L,alpha), slab_convection(x,t,L,alpha,Bi), slab_convection_roots(Bi,n),
+  slab_convection_coefficients(Bi,n)
+  gaussian_centre_semi_infinite(t,P,a,k,alpha), gaussian_stationary(r,z,t,P,a,k,rho,c),
+  gaussian_stationary_box(x,y,z,t,P,a,k,rho,c,box), gaussian_truncated_fraction(Rt,w)
+  moving_gaussian_box(x,y,z,t,P_abs,sigma,v,x_start,k,rho,c,box,t_on=0),
+  eagar_tsai(xi,y,z,P_abs,sigma,v,k,rho,c), rosenthal(xi,y,z,Q,v,k,alpha),
+  rosenthal_tail_length(Q,k,dT), rosenthal_front_length(Q,v,k,alpha,dT),
+  rosenthal_width(Q,v,k,alpha,dT), rosenthal_width_asymptotic(Q,v,rho,c,dT)
+  isotherm_width(f,dT,x_range,y_max=None), isotherm_depth(f,dT,x_range,z_max=None),
+  isotherm_extent_x(f,dT,x_range)
+  neumann_lambda(St), stefan_front(t,St,alpha_l), stefan_liquid_temperature(x,t,Tw,Tm,alpha_l,St),
+  neumann_two_phase_lambda(...), apparent_heat_capacity(...), latent_fraction_within(n)
+  sphere_convection_theta(t,h,rho,c,R), sphere_radiation_time(T,T0,Tinf,eps,rho,c,R),
+  sphere_radiation_temperature(t,T0,Tinf,eps,rho,c,R), sphere_mixed_temperature(t,T0,Tinf,h,eps,rho,c,R)
+  observed_order(h,err) -> (fit, pairwise), convergence_fit(h,err) -> (p, C)
 """
 
 import math
@@ -85,14 +104,14 @@ def ierfc(z):
 def semi_infinite_flux(x, t, q, k, alpha, depth=None, method="auto"):
     """Temperature rise under a constant surface flux q switched on at t = 0.
 
-    Semi-infinite solid x >= 0 (C&J sec. 2.9, eq. (7)):
+    Semi-infinite solid x >= 0 (C&J sec. 2.9):
         dT = (2 q / k) sqrt(alpha t) ierfc(x / (2 sqrt(alpha t)))
     Finite slab 0 <= x <= D = depth with the face x = D adiabatic: method of
     images (C&J sec. 3.3 / 2.9)
         dT = (2q/k) sqrt(alpha t) sum_{n>=0} [ierfc((2nD+x)/(2 sqrt(alpha t)))
                                               + ierfc((2(n+1)D-x)/(2 sqrt(alpha t)))]
     summed until the added terms are < 1e-16 of the sum.  For Fo = alpha t/D^2 > 1
-    the equivalent, faster-converging cosine series (C&J sec. 3.3 eq. (9)) is used:
+    the equivalent, faster-converging cosine series (C&J sec. 3.3) is used:
         dT = q t/(rho c D) + (q D/k)[(3X^2 - D^2)/(6 D^2)
              - (2/pi^2) sum_n (-1)^n/n^2 exp(-n^2 pi^2 Fo) cos(n pi X/D)],  X = D - x.
     x may be an array; t, q, k, alpha scalars.  Returns 0 for t <= 0.
@@ -144,9 +163,9 @@ def semi_infinite_step(x, t, alpha):
 def slab_dirichlet(x, t, L, alpha):
     """theta/theta0 = (T - Ts)/(Ti - Ts) in the slab -L < x < L, surfaces held at Ts.
 
-    Fourier series (C&J sec. 3.3 eq. (8)), Fo = alpha t / L^2:
+    Fourier series (C&J sec. 3.3), Fo = alpha t / L^2:
         theta/theta0 = sum_n 4(-1)^n/((2n+1)pi) cos((2n+1) pi x/(2L)) exp(-(2n+1)^2 pi^2 Fo/4)
-    For Fo < 0.25 the equivalent image (erfc) form (C&J sec. 3.4 eq. (3)) is used:
+    For Fo < 0.25 the equivalent image (erfc) form (C&J sec. 3.4) is used:
         theta/theta0 = 1 - sum_n (-1)^n [erfc(((2n+1)L - x)/(2 sqrt(alpha t)))
                                          + erfc(((2n+1)L + x)/(2 sqrt(alpha t)))]
     Both are summed to < 1e-17.  x array or scalar, t scalar; t <= 0 gives 1.
@@ -190,7 +209,7 @@ def slab_convection_roots(Bi, n):
 
     Root j (0-based) lies in [j pi, (j + 1/2) pi]; it is bracketed there and found by
     vectorised bisection of f = zeta sin(zeta) - Bi cos(zeta) (no poles), polished by
-    Newton.  Bi = inf gives (j+1/2) pi.  (C&J sec. 3.10; Incropera Table 5.1.)
+    Newton.  Bi = inf gives (j+1/2) pi.  (C&J ch. 3, slab with surface heat transfer; Incropera Table 5.1.)
     """
     j = np.arange(n, dtype=float)
     if Bi == 0.0:
@@ -222,7 +241,7 @@ def slab_convection_roots(Bi, n):
 
 
 def slab_convection_coefficients(Bi, n):
-    """(zeta_n, C_n) with C_n = 4 sin(zeta_n)/(2 zeta_n + sin(2 zeta_n)) (Incropera eq. 5.39)."""
+    """(zeta_n, C_n) with C_n = 4 sin(zeta_n)/(2 zeta_n + sin(2 zeta_n)) (Incropera sec. 5.5)."""
     z = slab_convection_roots(Bi, n)
     return z, 4.0 * np.sin(z) / (2.0 * z + np.sin(2.0 * z))
 
@@ -232,7 +251,7 @@ def slab_convection(x, t, L, alpha, Bi, nterms=None):
 
     theta/theta0 = sum_n C_n exp(-zeta_n^2 Fo) cos(zeta_n x / L),  zeta_n tan zeta_n = Bi,
     C_n = 4 sin zeta_n/(2 zeta_n + sin 2 zeta_n), Fo = alpha t/L^2, Bi = h L/k
-    (C&J sec. 3.10 eq. (4); Incropera eq. 5.39).  Number of terms: max(50, enough for
+    (C&J ch. 3; Incropera sec. 5.5).  Number of terms: max(50, enough for
     exp(-zeta_N^2 Fo) < 1e-17).  Accurate for all Fo > 0 (at very small Fo the series
     needs ~sqrt(40/Fo)/pi terms; capped at 200000).  t <= 0 returns 1.
     """
@@ -635,7 +654,7 @@ def gaussian_stationary_box(x, y, z, t, P, a, k, rho, c, box, rtol=1e-10):
 
     box = (Lx, Ly, Lz) or {'Lx':..,'Ly':..,'Lz':..}; None/inf = unbounded in that direction.
     P is the power of the FULL beam (the quarter domain x,y >= 0 receives P/4); the planes
-    x = 0 and y = 0 are symmetry planes.  Method of images (C&J sec. 2.5/10.3): image centres
+    x = 0 and y = 0 are symmetry planes.  Method of images (C&J sec. 10.10 ff.; here by factorised 1-D image sums): image centres
     x = 2 m Lx, y = 2 n Ly, depths 2 p Lz.  The image sum factorises:
         dT = (P/(rho c)) int_0^t Sx Sy Sz dtau,
         Sx = sum_m N(x - 2 m Lx; a^2/2 + 2 alpha tau), Sy likewise,
@@ -662,7 +681,7 @@ def moving_gaussian_box(x, y, z, t, P_abs, sigma, v, x_start, k, rho, c, box, t_
     box = (x0, x1, Ly, Lz) or {'x0':..,'x1':..,'Ly':..,'Lz':..}: domain x0<=x<=x1, 0<=y<=Ly,
     -Lz<=z<=0, all faces adiabatic, y = 0 a symmetry plane (P_abs is the FULL beam power; the
     half domain y >= 0 receives P_abs/2).  None/inf (x0 = -inf) = unbounded.
-    Method of images, factorised per direction (Green's function product, C&J sec. 14.x/10.3):
+    Method of images, factorised per direction (product of 1-D Green's functions; C&J ch. 10/14):
         dT = (P_abs/(rho c)) int_0^{t - t_on} Sx Sy Sz dtau,   tau = time since emission,
         Sx = sum_m [N(x - xs(t-tau) - m Px; s^2) + N(x - (2 x0 - xs(t-tau)) - m Px; s^2)],
              Px = 2 (x1 - x0), s^2 = sigma^2 + 2 alpha tau,
@@ -1002,7 +1021,7 @@ def latent_fraction_within(nsigma):
 
 def sphere_convection_theta(t, h, rho, c, R):
     """Lumped sphere, convection only: (T - Tinf)/(T0 - Tinf) = exp(-3 h t/(rho c R))
-    (rho c V dT/dt = -h A (T - Tinf), V/A = R/3; Incropera eq. 5.6)."""
+    (rho c V dT/dt = -h A (T - Tinf), V/A = R/3; Incropera sec. 5.1-5.3)."""
     return _scalar_or_array(np.exp(-3.0 * h * np.asarray(t, dtype=float) / (rho * c * R)))
 
 

@@ -1,6 +1,7 @@
 // Heat Flux Type "Convection": Newton cooling (the paper's eq. 61, written as heat into the body),
 // Q_i = h (T_amb - T_i) A_i, dQ_i/dT_i = -h A_i.
 #include "boundary/Hotm_HeatFlux.hpp"
+#include "boundary/Hotm_SurfaceSelection.hpp"
 
 namespace hotm {
 namespace {
@@ -8,21 +9,24 @@ namespace {
 class ConvectionFlux : public HeatFlux {
  public:
   static ParameterSchema schema() {
-    ParameterSchema s("Convective exchange with the surrounding gas on every surface node (eq. 61): heat flux into "
+    ParameterSchema s("Convective exchange with the surrounding gas on the selected surface nodes (default: all) (eq. 61): heat flux into "
                       "the body h (T_ambient - T).");
     s.addDouble("Heat Transfer Coefficient", "Convective heat transfer coefficient h.", "W/(m^2 K)")
         .isRequired()
         .nonNegative();
     s.addDouble("Ambient Temperature", "Temperature of the surrounding gas.", "K").isRequired().nonNegative();
+    SurfaceSelection::addSchema(s, false);
     return s;
   }
   explicit ConvectionFlux(const Teuchos::ParameterList& p)
-      : h_(p.get<double>("Heat Transfer Coefficient")), ambient_(p.get<double>("Ambient Temperature")) {}
+      : h_(p.get<double>("Heat Transfer Coefficient")), ambient_(p.get<double>("Ambient Temperature")), select_(p, false) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
       throw Error(ExitCode::Internal, "the Convection heat flux was called without surface temperatures");
+    if (!select_.active(s.time)) return;
     for (std::size_t i = 0; i < s.count; ++i) {
+      if (select_.weight(s, i) == 0) continue;
       const double hA = h_ * s.area[i];
       heat[i] += hA * (ambient_ - s.temperature[i]);
       dHeatdT[i] -= hA;
@@ -31,6 +35,7 @@ class ConvectionFlux : public HeatFlux {
 
  private:
   double h_, ambient_;
+  SurfaceSelection select_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 // the body), Q_i = eps sigma (T_amb^4 - T_i^4) A_i, dQ_i/dT_i = -4 eps sigma T_i^3 A_i. sigma is the CODATA 2018
 // (exact since the 2019 SI) Stefan-Boltzmann constant; the paper prints 5.669e-8, 0.02% lower.
 #include "boundary/Hotm_HeatFlux.hpp"
+#include "boundary/Hotm_SurfaceSelection.hpp"
 
 namespace hotm {
 namespace {
@@ -11,23 +12,28 @@ constexpr double kStefanBoltzmann = 5.670374419e-8;  // W/(m^2 K^4)
 class RadiationFlux : public HeatFlux {
  public:
   static ParameterSchema schema() {
-    ParameterSchema s("Thermal radiation exchange with surroundings at the ambient temperature on every surface node "
+    ParameterSchema s("Thermal radiation exchange with surroundings at the ambient temperature on the selected surface nodes (default: all) "
                       "(eq. 62): heat flux into the body eps sigma (T_ambient^4 - T^4), sigma = 5.670374419e-8 "
                       "W/(m^2 K^4) (CODATA 2018).");
     s.addDouble("Emissivity", "Hemispherical total emissivity eps of the surface.", "-").isRequired().atLeast(0).atMost(1);
     s.addDouble("Ambient Temperature", "Temperature of the surroundings the surface radiates to.", "K")
         .isRequired()
         .nonNegative();
+    SurfaceSelection::addSchema(s, false);
     return s;
   }
   explicit RadiationFlux(const Teuchos::ParameterList& p)
-      : epsSigma_(p.get<double>("Emissivity") * kStefanBoltzmann), ambient_(p.get<double>("Ambient Temperature")) {}
+      : epsSigma_(p.get<double>("Emissivity") * kStefanBoltzmann),
+        ambient_(p.get<double>("Ambient Temperature")),
+        select_(p, false) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
       throw Error(ExitCode::Internal, "the Radiation heat flux was called without surface temperatures");
+    if (!select_.active(s.time)) return;
     const double ambient4 = ambient_ * ambient_ * ambient_ * ambient_;
     for (std::size_t i = 0; i < s.count; ++i) {
+      if (select_.weight(s, i) == 0) continue;
       const double T = s.temperature[i], T3 = T * T * T, esA = epsSigma_ * s.area[i];
       heat[i] += esA * (ambient4 - T3 * T);
       dHeatdT[i] -= 4.0 * esA * T3;
@@ -36,6 +42,7 @@ class RadiationFlux : public HeatFlux {
 
  private:
   double epsSigma_, ambient_;
+  SurfaceSelection select_;
 };
 
 }  // namespace

@@ -235,6 +235,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   for (auto it = hfs.begin(); it != hfs.end(); ++it)
     heatFluxes_.push_back(Registry<HeatFlux>::instance().create(hfs.sublist(hfs.name(it)), ctx("Heat Fluxes").child(hfs.name(it))));
   for (const auto& f : heatFluxes_) prescribedT_ = prescribedT_ || f->prescribesTemperature();
+  moduleHeatIntegral_.assign(heatFluxes_.size(), 0.0);
   pointSources_ = !heatFluxes_.empty();
   if (!heatFluxes_.empty() && !thermalOn) {
     std::string first = hfs.name(hfs.begin());
@@ -551,6 +552,17 @@ double Simulation::totalEnthalpy(const std::vector<const Material*>& pm) {
   return g;
 }
 
+std::vector<std::string> Simulation::historyExtraColumns() const {
+  // With the thermal solver: the heat each "Heat Fluxes" module brought in so far (J; the sum of its power at
+  // the end of each accepted step times the step), and the heat the prescribed temperatures supplied.
+  std::vector<std::string> c;
+  if (!thermal_) return c;
+  const Teuchos::ParameterList& hfs = input_->sublist("Heat Fluxes");
+  for (auto it = hfs.begin(); it != hfs.end(); ++it) c.push_back("heat_integral_J:" + hfs.name(it));
+  if (prescribedT_) c.push_back("prescribed_temperature_heat_integral_J");
+  return c;
+}
+
 void Simulation::thermalLoads(double t, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap) {
   pointHeat.clear();
   fixedOverlap.clear();
@@ -634,6 +646,36 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     double heatIn = 0;
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, r.heatInput, Teuchos::outArg(heatIn));
     heatInputIntegral_ += hh * heatIn;
+    {
+      // Each module's share at the accepted state (for energy budgets); the prescribed temperatures get the rest.
+      const std::size_t nm = heatFluxes_.size(), ns = disc_.surfaceNode.size();
+      std::vector<double> local(nm, 0.0), global(nm, 0.0), xs, Ts(ns), q(ns), dq(ns), qp;
+      auto Tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
+      SurfaceState ss = surfaceState(tEnd, xs);
+      ss.temperature = Ts.data();
+      PointState ps;
+      ps.count = static_cast<std::size_t>(disc_.numPoints());
+      ps.position = disc_.mpX.data();
+      ps.volume = disc_.mpVolume.data();
+      ps.temperature = mpTemperature_.data();
+      ps.time = tEnd;
+      for (std::size_t m = 0; m < nm; ++m) {
+        std::fill(q.begin(), q.end(), 0.0);
+        qp.assign(ps.count, 0.0);
+        heatFluxes_[m]->addNodalHeat(ss, q.data(), dq.data());
+        heatFluxes_[m]->addPointHeat(ps, qp.data());
+        for (double v : q) local[m] += v;
+        for (double v : qp) local[m] += v;
+      }
+      if (nm > 0) Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, static_cast<int>(nm), local.data(), global.data());
+      double rest = heatIn;
+      for (std::size_t m = 0; m < nm; ++m) {
+        moduleHeatIntegral_[m] += hh * global[m];
+        rest -= global[m];
+      }
+      constraintHeatIntegral_ += hh * rest;
+    }
     lastHeatInput_ = heatIn;
     thermal_->accept(Tn, hh);
     Tn.assign(T);
@@ -756,8 +798,14 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   // summed per sub-step in thermalStep; the integral's first row is 0.
   const double heatW = thermal_ ? (step == 0 ? global[6] : lastHeatInput_) : global[6];
   if (!thermal_) heatInputIntegral_ += dt * global[6];
-  return {double(step), t,         dt,        global[0], global[1], global[2], global[3],          global[4],
-          global[5],    gmin,      heatW,     global[7], global[8], global[9], H, heatInputIntegral_};
+  std::vector<double> row = {double(step), t,         dt,        global[0], global[1], global[2], global[3],
+                             global[4],    global[5], gmin,      heatW,     global[7], global[8], global[9],
+                             H,            heatInputIntegral_};
+  if (thermal_) {
+    row.insert(row.end(), moduleHeatIntegral_.begin(), moduleHeatIntegral_.end());
+    if (prescribedT_) row.push_back(constraintHeatIntegral_);
+  }
+  return row;
 }
 
 void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>& due) {
@@ -842,11 +890,13 @@ RunSummary Simulation::runLoop() {
       std::ofstream copy(runDir_ + "/input.xml");
       copy << inputText_;
       if (!copy.flush()) throw Error(ExitCode::Output, "output error: cannot write " + runDir_ + "/input.xml");
-      history.open(runDir_ + "/time_history.csv", {"step", "time_s", "dt_s", "mass_kg", "volume_m3", "kinetic_energy_J",
+      std::vector<std::string> columns = {"step", "time_s", "dt_s", "mass_kg", "volume_m3", "kinetic_energy_J",
                                                    "momentum_x_kg_m_per_s", "momentum_y_kg_m_per_s",
                                                    "momentum_z_kg_m_per_s", "min_volume_ratio", "heat_input_W",
                                                    "traction_force_x_N", "traction_force_y_N", "traction_force_z_N",
-                                                   "enthalpy_J", "heat_input_integral_J"});
+                                                   "enthalpy_J", "heat_input_integral_J"};
+      for (const auto& c : historyExtraColumns()) columns.push_back(c);
+      history.open(runDir_ + "/time_history.csv", columns);
     });
     for (auto& o : outputs_) o.second->open(runDir_, o.first, *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm());
   }

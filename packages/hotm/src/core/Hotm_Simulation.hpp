@@ -90,7 +90,9 @@ class Simulation {
   double thermalTimes_[4] = {0, 0, 0, 0};  // pattern, assembly, solve, residual (s, rank 0)
   bool probeWarned_ = false, adaptive_ = false, prescribedT_ = false, pointSources_ = false;
   double lastHeatInput_ = 0, initialEnthalpy_ = 0, maxChange_ = 0, minDt_ = 0, maxDt_ = 0, growth_ = 1, nextDt_ = 0;
-  double heatInputIntegral_ = 0;
+  double heatInputIntegral_ = 0, constraintHeatIntegral_ = 0;
+  std::vector<double> moduleHeatIntegral_;
+  std::vector<std::string> historyExtraColumns() const;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
   std::vector<double> ghostReference_, overlapX_, connectedX_, mpNeighbors_;
   double ghostRadius_ = 0;
