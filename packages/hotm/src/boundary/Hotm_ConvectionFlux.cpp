@@ -15,19 +15,20 @@ class ConvectionFlux : public HeatFlux {
         .isRequired()
         .nonNegative();
     s.addDouble("Ambient Temperature", "Temperature of the surrounding gas.", "K").isRequired().nonNegative();
-    SurfaceSelection::addSchema(s, false);
+    SurfaceSelection::addSchema(s, true);
     return s;
   }
   explicit ConvectionFlux(const Teuchos::ParameterList& p)
-      : h_(p.get<double>("Heat Transfer Coefficient")), ambient_(p.get<double>("Ambient Temperature")), select_(p, false) {}
+      : h_(p.get<double>("Heat Transfer Coefficient")), ambient_(p.get<double>("Ambient Temperature")), select_(p, true) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
       throw Error(ExitCode::Internal, "the Convection heat flux was called without surface temperatures");
     if (!select_.active(s.time)) return;
     for (std::size_t i = 0; i < s.count; ++i) {
-      if (select_.weight(s, i) == 0) continue;
-      const double hA = h_ * s.area[i];
+      const double w = select_.weight(s, i);  // 1, or the projected fraction of the area (Projected Area)
+      if (w == 0) continue;
+      const double hA = h_ * w * s.area[i];
       heat[i] += hA * (ambient_ - s.temperature[i]);
       dHeatdT[i] -= hA;
     }

@@ -19,13 +19,13 @@ class RadiationFlux : public HeatFlux {
     s.addDouble("Ambient Temperature", "Temperature of the surroundings the surface radiates to.", "K")
         .isRequired()
         .nonNegative();
-    SurfaceSelection::addSchema(s, false);
+    SurfaceSelection::addSchema(s, true);
     return s;
   }
   explicit RadiationFlux(const Teuchos::ParameterList& p)
       : epsSigma_(p.get<double>("Emissivity") * kStefanBoltzmann),
         ambient_(p.get<double>("Ambient Temperature")),
-        select_(p, false) {}
+        select_(p, true) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
@@ -33,8 +33,9 @@ class RadiationFlux : public HeatFlux {
     if (!select_.active(s.time)) return;
     const double ambient4 = ambient_ * ambient_ * ambient_ * ambient_;
     for (std::size_t i = 0; i < s.count; ++i) {
-      if (select_.weight(s, i) == 0) continue;
-      const double T = s.temperature[i], T3 = T * T * T, esA = epsSigma_ * s.area[i];
+      const double w = select_.weight(s, i);  // 1, or the projected fraction of the area (Projected Area)
+      if (w == 0) continue;
+      const double T = s.temperature[i], T3 = T * T * T, esA = epsSigma_ * w * s.area[i];
       heat[i] += esA * (ambient4 - T3 * T);
       dHeatdT[i] -= 4.0 * esA * T3;
     }

@@ -11,17 +11,20 @@ void SurfaceSelection::addSchema(ParameterSchema& s, bool withProjected) {
   exactlyThreeEntries(s.addDoubleArray("Box Upper", "Upper corner {x, y, z} of the box of selected nodes "
                                        "(inclusive), not below Box Lower. Absent: no upper bound.", "m"));
   exactlyThreeEntries(s.addDoubleArray("Normal Direction", "Select nodes whose outward normal is within Normal Max "
-                                       "Angle of this direction {x, y, z} (normalised here). Absent: any normal.",
+                                       "Angle of this direction {x, y, z} (normalised here). Absent: any normal. "
+                                       "A node on an edge or corner has the average normal of its faces, so a "
+                                       "small angle leaves a face's edge nodes out: select a whole flat face with "
+                                       "a Box" + std::string(withProjected ? " or Projected Area." : "."),
                                        "-"));
   s.addDouble("Normal Max Angle", "Largest angle between a selected node's normal and Normal Direction; required "
               "with Normal Direction" + std::string(withProjected ? " unless Projected Area is true." : "."), "deg")
       .atLeast(0)
       .atMost(180);
   if (withProjected)
-    s.addBool("Projected Area", false, "Apply the flux to each node's area projected on Normal Direction (the area "
-              "vector's component, positive part) instead of selecting nodes by their normal's angle: exact for the "
-              "faces of a polyhedron that face the direction, edges included. Needs Normal Direction; Normal Max "
-              "Angle is then not used.");
+    s.addBool("Projected Area", false, "Act on each node's area projected on Normal Direction (the area vector's "
+              "component, positive part) instead of selecting nodes by their normal's angle: exact for the faces of "
+              "a polyhedron that face the direction, edges included. Needs Normal Direction; Normal Max Angle is "
+              "then not used.");
   s.addDouble("Start Time", "Acts from this time on (inclusive). Absent: from the start.", "s");
   s.addDouble("End Time", "Acts before this time (exclusive), after Start Time. Absent: to the end.", "s");
 }

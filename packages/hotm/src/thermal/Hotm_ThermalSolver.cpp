@@ -5,11 +5,13 @@
 #include <BelosSolverFactory.hpp>
 #include <Ifpack2_Factory.hpp>
 #include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Assembly_Helpers.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iterator>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "materials/Hotm_Material.hpp"
@@ -18,6 +20,12 @@
 namespace hotm {
 
 using op_t = Tpetra::Operator<SC, LO, GO, NT>;
+
+namespace {
+// Message tags of the ghost-row exchange.
+constexpr int kTagSizes = 7401, kTagPattern = 7402, kTagValues = 7403;
+constexpr int kPrefetch = 2;  // (row, point) pairs ahead
+}  // namespace
 
 ParameterSchema ThermalSolver::schema() {
   ParameterSchema s("The implicit thermal step (backward Euler, Newton, Belos + Ifpack2). Present = heat conduction on.");
@@ -45,6 +53,9 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
     : tolerance_(p.get<double>("Newton Tolerance")),
       maxIterations_(p.get<int>("Maximum Newton Iterations")),
       integrator_(p.get<std::string>("Time Integrator")) {
+  // A benchmark hook (bench/run_thermal_bench.sh): one line per step on stderr with the matrix size and times.
+  const char* rep = std::getenv("HOTM_THERMAL_REPORT");
+  report_ = rep && *rep && std::string(rep) != "0";
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
   precType_ = ls.get<std::string>("Preconditioner Type");
@@ -72,61 +83,349 @@ void ThermalSolver::accept(const mv_t& Tn, double dt) {
   previousDt_ = dt;
 }
 
+// The pattern: row a couples to every node of every support that holds a. Cost and memory matter here: at
+// gamma = 1.8 a node lies in ~450 supports of ~87 nodes, so a row is the union of ~40,000 support entries into
+// ~500 columns. Every coupling (a, b) appears in both rows, so only the upper part (gid b >= gid a: the tail of
+// each sorted support from a on) is formed by the union, and the lower part is its transpose. The union uses
+// a bitset over the overlap nodes and the list of words it touched: the row comes out sorted without sorting
+// its entries. Tpetra's own insertion (insertLocalIndices, and FECrsGraph's export of the ghost rows) searches
+// every row for duplicates (linearly up to 400 entries, through a hash map beyond), which cost more than
+// everything else together; here the CSR arrays are built directly and handed to a fill-complete CrsGraph,
+// and the ghost rows travel to their owners by point-to-point messages whose layout is fixed per pattern.
 void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
-  const LO nl = d.numOverlapNodes();
+  const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;
   const std::size_t np = c.numPoints();
   const auto& off = c.offsets();
   const auto& nodes = c.nodes();
-  // Node -> (point, entry) transpose.
+  const std::vector<GO>& gid = d.nodeGid;
+  const auto comm = d.ownedNodeMap->getComm();
+  // Node -> (point, slot) transpose, points in increasing order (the order of every sum over a row).
   rowStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
   for (LO n : nodes) ++rowStart_[static_cast<std::size_t>(n) + 1];
   for (LO i = 0; i < nl; ++i) rowStart_[i + 1] += rowStart_[i];
-  rowEntry_.resize(nodes.size());
   rowPoint_.resize(nodes.size());
-  std::vector<std::int64_t> fill(rowStart_.begin(), rowStart_.end() - 1);
-  for (std::size_t p = 0; p < np; ++p)
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-      const std::int64_t k = fill[static_cast<std::size_t>(nodes[e])]++;
-      rowEntry_[k] = e;
-      rowPoint_[k] = static_cast<LO>(p);
-    }
-  // Columns of each row: the union of the supports of the points whose support holds the row's node.
-  std::vector<std::vector<LO>> cols(static_cast<std::size_t>(nl));
-  std::vector<char> mark(static_cast<std::size_t>(nl), 0);
-  std::size_t maxRow = 1;
-  for (LO a = 0; a < nl; ++a) {
-    auto& row = cols[a];
-    for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
-      const LO p = rowPoint_[k];
-      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
-        if (!mark[nodes[e]]) {
-          mark[nodes[e]] = 1;
-          row.push_back(nodes[e]);
+  rowSlot_.resize(nodes.size());
+  {
+    std::vector<std::int64_t> fill(rowStart_.begin(), rowStart_.end() - 1);
+    for (std::size_t p = 0; p < np; ++p)
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+        const std::int64_t k = fill[static_cast<std::size_t>(nodes[e])]++;
+        rowPoint_[k] = static_cast<LO>(p);
+        rowSlot_[k] = static_cast<int>(e - off[p]);
+      }
+  }
+  // Upper part of each row, sorted by local index. A row without points keeps its diagonal (no empty rows).
+  // Each node is met ~70 times per row: a stamp per node finds the ~270 distinct ones (a read and a
+  // well-predicted branch per entry), and a bitset over them sorts them.
+  upStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
+  upCol_.clear();
+  {
+    std::vector<LO> stamp(static_cast<std::size_t>(nl), -1), distinct, words;
+    std::vector<std::uint64_t> bits((static_cast<std::size_t>(nl) + 63) / 64, 0);
+    for (LO a = 0; a < nl; ++a) {
+      distinct.clear();
+      for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
+        const LO p = rowPoint_[k];
+        for (std::int64_t e = off[p] + rowSlot_[k]; e < off[p + 1]; ++e) {
+          const LO n = nodes[e];
+          if (stamp[n] != a) {
+            stamp[n] = a;
+            distinct.push_back(n);
+          }
         }
+      }
+      if (distinct.empty()) distinct.push_back(a);
+      words.clear();
+      for (LO n : distinct) {
+        std::uint64_t& w = bits[static_cast<std::size_t>(n) >> 6];
+        if (!w) words.push_back(n >> 6);
+        w |= std::uint64_t(1) << (n & 63);
+      }
+      std::sort(words.begin(), words.end());
+      for (LO wi : words) {
+        std::uint64_t x = bits[wi];
+        bits[wi] = 0;
+        for (; x; x &= x - 1) upCol_.push_back(wi * 64 + __builtin_ctzll(x));
+      }
+      upStart_[a + 1] = static_cast<std::int64_t>(upCol_.size());
     }
-    for (LO b : row) mark[b] = 0;
-    if (row.empty()) row.push_back(a);  // keep every owned row non-empty (a zero row would break the solve)
-    std::sort(row.begin(), row.end());
-    maxRow = std::max(maxRow, row.size());
   }
-  graph_ = Teuchos::rcp(new Tpetra::FECrsGraph<LO, GO, NT>(d.ownedNodeMap, d.overlapNodeMap, d.overlapNodeMap, maxRow,
-                                                             d.nodeImporter, d.ownedNodeMap, d.ownedNodeMap));
-  // Keep the rows' columns (overlap-local): after endAssembly the graph's own views are in the owned column map.
-  colStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
-  colIndex_.clear();
+  // Full local rows: the lower part (the transpose of the upper, increasing local index by construction) is
+  // put at the front of each row, then merged from the back with the upper part.
+  fullStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
+  for (LO b = 0; b < nl; ++b)
+    for (std::int64_t j = upStart_[b]; j < upStart_[b + 1]; ++j)
+      if (upCol_[j] != b) ++fullStart_[static_cast<std::size_t>(upCol_[j]) + 1];
+  for (LO a = 0; a < nl; ++a) fullStart_[a + 1] += fullStart_[a] + (upStart_[a + 1] - upStart_[a]);
+  fullCol_.resize(static_cast<std::size_t>(fullStart_[nl]));
+  {
+    std::vector<std::int64_t> cursor(fullStart_.begin(), fullStart_.end() - 1);
+    for (LO b = 0; b < nl; ++b)
+      for (std::int64_t j = upStart_[b]; j < upStart_[b + 1]; ++j)
+        if (upCol_[j] != b) fullCol_[cursor[upCol_[j]]++] = b;
+    for (LO a = 0; a < nl; ++a) {
+      std::int64_t i = cursor[a] - 1, u = upStart_[a + 1] - 1, w = fullStart_[a + 1] - 1;
+      while (u >= upStart_[a]) fullCol_[w--] = (i >= fullStart_[a] && fullCol_[i] > upCol_[u]) ? fullCol_[i--] : upCol_[u--];
+    }
+  }
+
+  // Ghost rows -> owners: their columns (global ids) tell each owner which couplings other ranks add to its
+  // rows, some of them to nodes outside its overlap map ("extra" columns, numbered nl, nl + 1, ... in the
+  // column map).
+  sendRanks_.clear();
+  recvRanks_.clear();
+  sendRows_.clear();
+  recvPos_.clear();
+  std::vector<std::vector<LO>> addCols(static_cast<std::size_t>(no));  // per owned row: remote columns
+  std::vector<GO> extras;
+  std::vector<std::vector<GO>> received;  // per receive rank: (row gid, count, column gids...)*
+  std::vector<std::vector<LO>> receivedCols;  // the same columns in the column map
+  comm_ = comm;
+  if (comm->getSize() > 1) {
+    Teuchos::Array<int> owner(nl - no);
+    d.ownedNodeMap->getRemoteIndexList(Teuchos::ArrayView<const GO>(gid.data() + no, nl - no), owner());
+    for (LO g = no; g < nl; ++g) {
+      const int r = owner[g - no];
+      auto it = std::find(sendRanks_.begin(), sendRanks_.end(), r);
+      if (it == sendRanks_.end()) {
+        sendRanks_.push_back(r);
+        sendRows_.emplace_back();
+        it = sendRanks_.end() - 1;
+      }
+      sendRows_[it - sendRanks_.begin()].push_back(g);
+    }
+    for (int r : d.nodeImporter->getExportPIDs())
+      if (std::find(recvRanks_.begin(), recvRanks_.end(), r) == recvRanks_.end()) recvRanks_.push_back(r);
+    std::vector<Teuchos::ArrayRCP<GO>> sendBuf(sendRanks_.size());
+    for (std::size_t i = 0; i < sendRanks_.size(); ++i) {
+      std::vector<GO> msg;
+      for (LO g : sendRows_[i]) {
+        msg.push_back(gid[g]);
+        msg.push_back(fullStart_[g + 1] - fullStart_[g]);
+        for (std::int64_t j = fullStart_[g]; j < fullStart_[g + 1]; ++j) msg.push_back(gid[fullCol_[j]]);
+      }
+      sendBuf[i] = Teuchos::arcp<GO>(static_cast<Teuchos::ArrayRCP<GO>::size_type>(msg.size()));
+      std::copy(msg.begin(), msg.end(), sendBuf[i].begin());
+    }
+    // Sizes first, then the rows.
+    std::vector<Teuchos::ArrayRCP<GO>> sizeIn(recvRanks_.size()), sizeOut(sendRanks_.size());
+    std::vector<Teuchos::RCP<Teuchos::CommRequest<int>>> req;
+    for (std::size_t i = 0; i < recvRanks_.size(); ++i) {
+      sizeIn[i] = Teuchos::arcp<GO>(1);
+      req.push_back(Teuchos::ireceive<int, GO>(sizeIn[i], recvRanks_[i], kTagSizes, *comm));
+    }
+    for (std::size_t i = 0; i < sendRanks_.size(); ++i) {
+      sizeOut[i] = Teuchos::arcp<GO>(1);
+      sizeOut[i][0] = sendBuf[i].size();
+      req.push_back(Teuchos::isend<int, GO>(sizeOut[i].getConst(), sendRanks_[i], kTagSizes, *comm));
+    }
+    Teuchos::waitAll(*comm, Teuchos::arrayViewFromVector(req));
+    req.clear();
+    std::vector<Teuchos::ArrayRCP<GO>> recvBuf(recvRanks_.size());
+    for (std::size_t i = 0; i < recvRanks_.size(); ++i) {
+      recvBuf[i] = Teuchos::arcp<GO>(sizeIn[i][0]);
+      req.push_back(Teuchos::ireceive<int, GO>(recvBuf[i], recvRanks_[i], kTagPattern, *comm));
+    }
+    for (std::size_t i = 0; i < sendRanks_.size(); ++i)
+      req.push_back(Teuchos::isend<int, GO>(sendBuf[i].getConst(), sendRanks_[i], kTagPattern, *comm));
+    Teuchos::waitAll(*comm, Teuchos::arrayViewFromVector(req));
+    for (const auto& buf : recvBuf) received.emplace_back(buf.begin(), buf.end());
+    // Columns in the column map: overlap-local, or an extra column.
+    const auto invalid = Teuchos::OrdinalTraits<LO>::invalid();
+    for (const auto& msg : received)
+      for (std::size_t i = 0; i < msg.size(); i += 2 + msg[i + 1])
+        for (GO j = 0; j < msg[i + 1]; ++j)
+          if (d.overlapNodeMap->getLocalElement(msg[i + 2 + j]) == invalid) extras.push_back(msg[i + 2 + j]);
+    std::sort(extras.begin(), extras.end());
+    extras.erase(std::unique(extras.begin(), extras.end()), extras.end());
+    for (const auto& msg : received) {
+      receivedCols.emplace_back();
+      for (std::size_t i = 0; i < msg.size(); i += 2 + msg[i + 1]) {
+        const LO a = d.ownedNodeMap->getLocalElement(msg[i]);
+        if (a == invalid) throw std::logic_error("ThermalSolver: a ghost row arrived at a rank that does not own it");
+        for (GO j = 0; j < msg[i + 1]; ++j) {
+          const GO cg = msg[i + 2 + j];
+          LO lc = d.overlapNodeMap->getLocalElement(cg);
+          if (lc == invalid) lc = nl + static_cast<LO>(std::lower_bound(extras.begin(), extras.end(), cg) - extras.begin());
+          receivedCols.back().push_back(lc);
+          addCols[a].push_back(lc);
+        }
+      }
+    }
+  }
+  // The final rows: owned rows = local row + remote columns (the entries only other ranks couple are flagged
+  // -2 in mirror_), ghost rows = local row.
+  rowPtr_.assign(static_cast<std::size_t>(nl) + 1, 0);
+  for (LO a = 0; a < no; ++a) {
+    auto& add = addCols[a];
+    if (!add.empty()) {
+      std::sort(add.begin(), add.end());
+      add.erase(std::unique(add.begin(), add.end()), add.end());
+      std::vector<LO> only;  // remote columns absent from the local row
+      std::set_difference(add.begin(), add.end(), fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1],
+                          std::back_inserter(only));
+      add.swap(only);
+    }
+    rowPtr_[a + 1] = rowPtr_[a] + (fullStart_[a + 1] - fullStart_[a]) + static_cast<std::int64_t>(add.size());
+  }
+  ownedEntries_ = rowPtr_[no];
+  for (LO a = no; a < nl; ++a) rowPtr_[a + 1] = rowPtr_[a] + (fullStart_[a + 1] - fullStart_[a]);
+  mirror_.assign(static_cast<std::size_t>(rowPtr_[nl]), -1);
+  using graph_t = Tpetra::CrsGraph<LO, GO, NT>;
+  using local_graph_t = typename graph_t::local_graph_device_type;
+  typename local_graph_t::row_map_type::non_const_type ptr("thermal row pointers", static_cast<std::size_t>(no) + 1);
+  typename local_graph_t::entries_type::non_const_type ind(Kokkos::view_alloc(Kokkos::WithoutInitializing, "thermal columns"),
+                                                           static_cast<std::size_t>(ownedEntries_));
+  for (LO a = 0; a < no; ++a) {
+    ptr(a + 1) = static_cast<std::size_t>(rowPtr_[a + 1]);
+    const auto& add = addCols[a];
+    std::merge(fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1], add.begin(), add.end(),
+               ind.data() + rowPtr_[a]);
+    if (!add.empty())
+      for (std::int64_t j = rowPtr_[a]; j < rowPtr_[a + 1]; ++j)
+        if (std::binary_search(add.begin(), add.end(), ind(j))) mirror_[j] = -2;
+  }
+  ghostCols_.assign(fullCol_.begin() + fullStart_[no], fullCol_.end());
+  std::vector<std::vector<LO>>().swap(addCols);
+  const LO* ownedCols = ind.data();
+  const auto col = [&](std::int64_t j) { return j < ownedEntries_ ? ownedCols[j] : ghostCols_[j - ownedEntries_]; };
+  // Where each received entry is added: its position in the owned row.
+  for (std::size_t i = 0; i < received.size(); ++i) {
+    recvPos_.emplace_back();
+    const auto& msg = received[i];
+    std::size_t k = 0;
+    for (std::size_t m = 0; m < msg.size(); m += 2 + msg[m + 1]) {
+      const LO a = d.ownedNodeMap->getLocalElement(msg[m]);
+      const LO* b = ownedCols + rowPtr_[a];
+      const LO* e = ownedCols + rowPtr_[a + 1];
+      for (GO j = 0; j < msg[m + 1]; ++j, ++k)
+        recvPos_.back().push_back(rowPtr_[a] + (std::lower_bound(b, e, receivedCols[i][k]) - b));
+    }
+  }
+  // mirror_: visiting the rows b in increasing local index, each upper entry (b, a) is the next lower entry of
+  // row a (whose lower entries are sorted by local index too).
+  {
+    std::vector<std::int64_t> cursor(rowPtr_.begin(), rowPtr_.end() - 1);
+    const auto localLower = [&](std::int64_t k, LO a) {
+      const LO cb = col(k);
+      return cb < nl && mirror_[k] != -2 && gid[cb] < gid[a];
+    };
+    for (LO b = 0; b < nl; ++b)
+      for (std::int64_t j = rowPtr_[b]; j < rowPtr_[b + 1]; ++j) {
+        const LO a = col(j);
+        if (a >= nl || a == b || mirror_[j] == -2 || gid[a] < gid[b]) continue;
+        std::int64_t k = cursor[a];
+        while (k < rowPtr_[a + 1] && !localLower(k, a)) ++k;
+        if (k == rowPtr_[a + 1] || col(k) != b) throw std::logic_error("ThermalSolver: the local pattern is not symmetric");
+        mirror_[k] = static_cast<int>(j - rowPtr_[b]);
+        cursor[a] = k + 1;
+      }
+  }
+  diagonal_.resize(static_cast<std::size_t>(nl));
   for (LO a = 0; a < nl; ++a) {
-    colIndex_.insert(colIndex_.end(), cols[a].begin(), cols[a].end());
-    colStart_[a + 1] = static_cast<std::int64_t>(colIndex_.size());
+    std::int64_t j = rowPtr_[a];
+    while (col(j) != a) ++j;  // every row holds its diagonal
+    diagonal_[a] = static_cast<int>(j - rowPtr_[a]);
   }
-  Tpetra::beginAssembly(*graph_);
-  for (LO a = 0; a < nl; ++a)
-    graph_->insertLocalIndices(a, Teuchos::ArrayView<const LO>(cols[a].data(), cols[a].size()));
-  Tpetra::endAssembly(*graph_);
-  matrix_ = Teuchos::rcp(new Tpetra::FECrsMatrix<SC, LO, GO, NT>(graph_));
+  ghostValues_.assign(static_cast<std::size_t>(rowPtr_[nl] - ownedEntries_), 0.0);
+  // Column map: the overlap nodes, then the extra columns.
+  std::vector<GO> colGids(gid.begin(), gid.end());
+  colGids.insert(colGids.end(), extras.begin(), extras.end());
+  const auto colMap = Teuchos::rcp(new map_t(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                                             Teuchos::ArrayView<const GO>(colGids), 0, comm));
+  auto graph = Teuchos::rcp(new graph_t(local_graph_t(ind, ptr), d.ownedNodeMap, colMap, d.ownedNodeMap, d.ownedNodeMap));
+  matrix_ = Teuchos::rcp(new crs_t(graph));
+  matrix_->fillComplete();
   prec_ = Teuchos::null;
   overlapMap_ = d.overlapNodeMap;
   lastOffsets_ = off;
   lastNodes_ = nodes;
+  GO local[3] = {static_cast<GO>(nodes.size()), 0, 0}, global[3] = {0, 0, 0};
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 1, local, global);
+  globalSupport_ = global[0];
+  globalRows_ = static_cast<GO>(matrix_->getGlobalNumRows());
+  globalEntries_ = static_cast<GO>(matrix_->getGlobalNumEntries());
+}
+
+// The Jacobian's values: conduction K_ab = sum_p w_p grad N_a(x_p) . grad N_b(x_p) (w_p = V_p k_p), each
+// coupling computed once in the row of the smaller global id and copied into the other (every term and the
+// order of the sum over p are those of a row-by-row assembly, so the matrix is the same to the bit); then the
+// diagonal terms and the prescribed temperatures; then the ghost rows are added into their owners.
+void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, const double* fixedT, LO no,
+                             const std::function<void(LO, double&)>& addToDiagonal) {
+  const LO nl = static_cast<LO>(diagonal_.size());
+  const auto& off = c.offsets();
+  const auto& nodes = c.nodes();
+  const double* G = c.gradient().data();
+  auto lcl = matrix_->getLocalMatrixHost();
+  double* ownedVals = lcl.values.data();
+  const LO* ownedCols = lcl.graph.entries.data();
+  const auto rowVals = [&](LO a) { return a < no ? ownedVals + rowPtr_[a] : ghostValues_.data() + (rowPtr_[a] - ownedEntries_); };
+  const auto rowCols = [&](LO a) { return a < no ? ownedCols + rowPtr_[a] : ghostCols_.data() + (rowPtr_[a] - ownedEntries_); };
+  const auto isFixed = [&](LO a) { return fixedT && a < nl && !std::isnan(fixedT[a]); };
+  pos_.resize(static_cast<std::size_t>(nl));
+  int* pos = pos_.data();
+  // Upper part. pos maps a column to its offset in the current row; only the row's own columns are read.
+  for (LO a = 0; a < nl; ++a) {
+    double* v = rowVals(a);
+    const LO* cols = rowCols(a);
+    const int nc = static_cast<int>(rowPtr_[a + 1] - rowPtr_[a]);
+    std::fill(v, v + nc, 0.0);
+    if (isFixed(a)) continue;
+    for (int j = 0; j < nc; ++j)
+      if (cols[j] < nl) pos[cols[j]] = j;
+    const std::int64_t kEnd = rowStart_[a + 1];
+    for (std::int64_t k = rowStart_[a]; k < kEnd; ++k) {
+      if (k + kPrefetch < kEnd) {  // the next tails start in cold cache lines
+        const std::int64_t en = off[rowPoint_[k + kPrefetch]] + rowSlot_[k + kPrefetch];
+        __builtin_prefetch(G + 3 * en);
+        __builtin_prefetch(nodes.data() + en);
+      }
+      const LO p = rowPoint_[k];
+      const std::int64_t ea = off[p] + rowSlot_[k], end = off[p + 1];
+      const double ga0 = G[3 * ea], ga1 = G[3 * ea + 1], ga2 = G[3 * ea + 2], wp = w[p];
+      for (std::int64_t e = ea; e < end; ++e) {
+        const double* gb = G + 3 * e;
+        v[pos[nodes[e]]] += wp * (ga0 * gb[0] + ga1 * gb[1] + ga2 * gb[2]);
+      }
+    }
+  }
+  // Lower part, diagonal terms, prescribed temperatures (identity row on the owner, no column entries).
+  for (LO a = 0; a < nl; ++a) {
+    double* v = rowVals(a);
+    const LO* cols = rowCols(a);
+    const int* mir = mirror_.data() + rowPtr_[a];
+    const int nc = static_cast<int>(rowPtr_[a + 1] - rowPtr_[a]);
+    if (isFixed(a)) {
+      if (a < no) v[diagonal_[a]] = 1.0;
+      continue;
+    }
+    for (int j = 0; j < nc; ++j)
+      if (mir[j] >= 0) v[j] = rowVals(cols[j])[mir[j]];
+    addToDiagonal(a, v[diagonal_[a]]);
+    if (fixedT)
+      for (int j = 0; j < nc; ++j)
+        if (isFixed(cols[j])) v[j] = 0.0;
+  }
+  // Ghost rows into their owners.
+  if (sendRanks_.empty() && recvRanks_.empty()) return;
+  std::vector<Teuchos::ArrayRCP<double>> in(recvRanks_.size()), out(sendRanks_.size());
+  std::vector<Teuchos::RCP<Teuchos::CommRequest<int>>> req;
+  for (std::size_t i = 0; i < recvRanks_.size(); ++i) {
+    in[i] = Teuchos::arcp<double>(static_cast<Teuchos::ArrayRCP<double>::size_type>(recvPos_[i].size()));
+    req.push_back(Teuchos::ireceive<int, double>(in[i], recvRanks_[i], kTagValues, *comm_));
+  }
+  for (std::size_t i = 0; i < sendRanks_.size(); ++i) {
+    std::size_t n = 0;
+    for (LO g : sendRows_[i]) n += static_cast<std::size_t>(rowPtr_[g + 1] - rowPtr_[g]);
+    out[i] = Teuchos::arcp<double>(static_cast<Teuchos::ArrayRCP<double>::size_type>(n));
+    double* o = out[i].getRawPtr();
+    for (LO g : sendRows_[i]) o = std::copy(rowVals(g), rowVals(g) + (rowPtr_[g + 1] - rowPtr_[g]), o);
+    req.push_back(Teuchos::isend<int, double>(out[i].getConst(), sendRanks_[i], kTagValues, *comm_));
+  }
+  Teuchos::waitAll(*comm_, Teuchos::arrayViewFromVector(req));
+  for (std::size_t i = 0; i < recvRanks_.size(); ++i)
+    for (std::size_t k = 0; k < recvPos_[i].size(); ++k) ownedVals[recvPos_[i][k]] += in[i][k];
 }
 
 ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, const MeshfreeConnectivity& c,
@@ -204,8 +503,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       }
   }
   std::vector<double> Tp(np), kp(np), gradT(3 * np), heat(static_cast<std::size_t>(no)), dheat(static_cast<std::size_t>(no));
-  std::vector<double> vals, rowVals;
-  std::vector<int> pos(static_cast<std::size_t>(nl), -1);
+  std::vector<double> wp(np);
   double pointHeatSum = 0;
   if (loads.pointHeat)
     for (std::size_t p = 0; p < np; ++p) pointHeatSum += loads.pointHeat[p];
@@ -278,10 +576,23 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   };
   const auto finish = [&](bool ok) {
     res.converged = ok;
-    auto tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto tn = Tn.getLocalViewHost(Tpetra::Access::ReadOnly);
-    res.maxChange = 0;
-    for (LO i = 0; i < no; ++i) res.maxChange = std::max(res.maxChange, std::abs(tv(i, 0) - tn(i, 0)));
+    {
+      auto tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto tn = Tn.getLocalViewHost(Tpetra::Access::ReadOnly);
+      res.maxChange = 0;
+      for (LO i = 0; i < no; ++i) res.maxChange = std::max(res.maxChange, std::abs(tv(i, 0) - tn(i, 0)));
+    }
+    res.matrixRows = globalRows_;
+    res.matrixEntries = globalEntries_;
+    res.supportEntries = globalSupport_;
+    if (report_ && d.ownedNodeMap->getComm()->getRank() == 0)
+      std::fprintf(stderr,
+                   "hotm thermal report: rows %lld entries %lld support_entries %lld pattern_built %d newton %d "
+                   "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f\n",
+                   static_cast<long long>(res.matrixRows), static_cast<long long>(res.matrixEntries),
+                   static_cast<long long>(res.supportEntries), res.patternBuilt ? 1 : 0, res.newtonIterations,
+                   res.linearIterations, ok ? 1 : 0, res.patternSeconds, res.assemblySeconds, res.solveSeconds,
+                   res.residualSeconds);
     return res;
   };
   double r0 = -1, rNorm = residual(T);
@@ -290,47 +601,21 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     res.residual = r0 > 0 ? rNorm / r0 : 0.0;
     res.newtonIterations = it;
     if (rNorm == 0.0 || (it > 0 && res.residual <= tolerance_)) return finish(true);
-    // Jacobian: lumped capacity + conduction, assembled row by row from the transpose lists. Prescribed nodes:
-    // identity row (owner only) and no column entries (their update is zero).
+    // Jacobian: lumped capacity + conduction (the k'(T) term left out), minus the derivative of the surface heat
+    // that depends on T (convection, radiation).
     auto ta = clock::now();
-    Tpetra::beginAssembly(*matrix_);
-    matrix_->setAllToScalar(0.0);
     {
-    // Host views of the iterate: released before the line search imports into Tov again.
-    auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (LO a = 0; a < nl; ++a) {
-      // Row a's columns, overlap-local (the matrix is in overlap mode during the assembly).
-      const LO* colView = colIndex_.data() + colStart_[a];
-      const std::size_t nc = static_cast<std::size_t>(colStart_[a + 1] - colStart_[a]);
-      rowVals.assign(nc, 0.0);
-      for (std::size_t j = 0; j < nc; ++j) pos[colView[j]] = static_cast<int>(j);
-      if (isFixed(a)) {
-        if (a < no) rowVals[pos[a]] = 1.0;
-      } else {
-        for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
-          const LO p = rowPoint_[k];
-          const std::int64_t ea = rowEntry_[k];
-          const double* ga = &G[3 * ea];
-          const double Vk = d.mpVolume[p] * kp[p];
-          for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-            const double* gb = &G[3 * e];
-            rowVals[pos[nodes[e]]] += Vk * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
-          }
-        }
+      // Host view of the iterate: released before the line search imports into Tov again.
+      auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t p = 0; p < np; ++p) wp[p] = d.mpVolume[p] * kp[p];
+      assemble(c, wp.data(), fixedT, no, [&](LO a, double& diag) {
         for (std::size_t m = 0; m < nm; ++m) {
           const double M = lumped[static_cast<std::size_t>(a) * nm + m];
-          if (M != 0) rowVals[pos[a]] += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
+          if (M != 0) diag += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
         }
-        if (a < no) rowVals[pos[a]] -= dheat[a];  // surface heat that depends on T (convection, radiation)
-        if (fixedT)
-          for (std::size_t j = 0; j < nc; ++j)
-            if (isFixed(colView[j])) rowVals[j] = 0.0;
-      }
-      matrix_->sumIntoLocalValues(a, static_cast<LO>(nc), rowVals.data(), colView);
-      for (std::size_t j = 0; j < nc; ++j) pos[colView[j]] = -1;
+        if (a < no) diag -= dheat[a];
+      });
     }
-    }
-    Tpetra::endAssembly(*matrix_);
     res.assemblySeconds += since(ta);
     const auto ts = clock::now();
     Teuchos::RCP<const crs_t> A = matrix_;

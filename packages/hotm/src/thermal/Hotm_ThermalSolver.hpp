@@ -14,9 +14,9 @@
 // (row and column eliminated, so the matrix stays symmetric); the heat they supply is the residual of the
 // eliminated equation, reported with the other heat inputs.
 #include <Teuchos_ParameterList.hpp>
-#include <Tpetra_FECrsGraph.hpp>
-#include <Tpetra_FECrsMatrix.hpp>
+#include <Tpetra_CrsMatrix.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -46,6 +46,9 @@ struct ThermalStepResult {
   // heat the prescribed temperatures supply) and the largest |T - T^n| of its owned nodes (K).
   double heatInput = 0, maxChange = 0;
   bool patternBuilt = false;  // the matrix pattern was (re)built in this call
+  // Size of the Jacobian (global): rows (nodes), stored entries, and support entries (sum over the material
+  // points of their support sizes); the same on every rank.
+  GO matrixRows = 0, matrixEntries = 0, supportEntries = 0;
   // Wall time of this call by phase (s): pattern build, matrix assembly, preconditioner + Krylov, residuals.
   double patternSeconds = 0, assemblySeconds = 0, solveSeconds = 0, residualSeconds = 0;
 };
@@ -80,7 +83,14 @@ class ThermalSolver {
 
 
  private:
+  // The Jacobian's pattern, rebuilt when the connectivity changes (see buildPattern in the .cpp). The local
+  // pattern has one row per overlap node: the owned rows are those of matrix_ (whose columns may include nodes
+  // only other ranks' points couple them to), the ghost rows live in ghostValues_ and are added into their
+  // owners after each assembly.
   void buildPattern(const LocalDiscretization& d, const MeshfreeConnectivity& c);
+  // w: V_p k_p per point; addToDiagonal adds the capacity and surface-heat terms of row a to its diagonal.
+  void assemble(const MeshfreeConnectivity& c, const double* w, const double* fixedT, LO numOwned,
+                const std::function<void(LO, double&)>& addToDiagonal);
   double tolerance_;
   int maxIterations_;
   std::string integrator_;
@@ -88,16 +98,38 @@ class ThermalSolver {
   double previousDt_ = 0;
   std::string solverType_, precType_;
   Teuchos::ParameterList solverParams_, precParams_;
-  // Pattern state.
+  bool report_ = false;  // HOTM_THERMAL_REPORT set: rank 0 prints the size and phase times of every step
+  // Connectivity the pattern was built for.
   std::vector<std::int64_t> lastOffsets_;
   std::vector<LO> lastNodes_;
-  std::vector<std::int64_t> rowStart_;  // per overlap row: start of its point list
-  std::vector<std::int64_t> rowEntry_;  // the connectivity entry (p, a) of each (row a, point p) pair
+  // Node -> point transpose: for overlap row a, the points p whose support holds a (increasing p) and a's slot
+  // in that support.
+  std::vector<std::int64_t> rowStart_;
   std::vector<LO> rowPoint_;
-  std::vector<std::int64_t> colStart_;  // per overlap row: its columns (overlap-local) in colIndex_
-  std::vector<LO> colIndex_;
-  Teuchos::RCP<Tpetra::FECrsGraph<LO, GO, NT>> graph_;
-  Teuchos::RCP<Tpetra::FECrsMatrix<SC, LO, GO, NT>> matrix_;
+  std::vector<int> rowSlot_;
+  // Local pattern, nl rows: entries [rowPtr_[a], rowPtr_[a+1]) of the concatenation (matrix_ values of the owned
+  // rows | ghostValues_), columns sorted by local index (overlap-local; columns >= nl are nodes outside the
+  // overlap map, in owned rows only). mirror_[j] of the entry (a, b), gid b < gid a, coupled by a local point:
+  // the offset of (b, a) in row b (the value is copied from there); -1 otherwise.
+  std::vector<std::int64_t> rowPtr_;
+  std::vector<LO> ghostCols_;
+  std::vector<double> ghostValues_;
+  std::vector<int> mirror_;
+  std::vector<int> diagonal_;  // offset of (a, a) in row a
+  std::vector<int> pos_;       // assembly scratch
+  // Pattern-build scratch (upper rows, full local rows), kept so that a rebuild reuses the pages: first-touching
+  // memory is expensive (measured 25 us per 4 KiB page on the benchmark machine).
+  std::vector<std::int64_t> upStart_, fullStart_;
+  std::vector<LO> upCol_, fullCol_;
+  std::int64_t ownedEntries_ = 0;
+  // Ghost rows to their owners: per neighbour rank, the ghost rows sent (in order) and the positions in the
+  // owned values where the received entries are added.
+  std::vector<int> sendRanks_, recvRanks_;
+  std::vector<std::vector<LO>> sendRows_;
+  std::vector<std::vector<std::int64_t>> recvPos_;
+  Teuchos::RCP<const Teuchos::Comm<int>> comm_;
+  GO globalRows_ = 0, globalEntries_ = 0, globalSupport_ = 0;
+  Teuchos::RCP<crs_t> matrix_;
   Teuchos::RCP<Ifpack2::Preconditioner<SC, LO, GO, NT>> prec_;
   Teuchos::RCP<const map_t> overlapMap_;
 };

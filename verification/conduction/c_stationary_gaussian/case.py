@@ -1,0 +1,100 @@
+"""Case c: a stationary Gaussian surface flux; the centre temperature in time."""
+
+import csv
+import math
+import os
+
+import numpy as np
+
+import hotm_analytic as A
+from hotm_inputs import render_template
+
+NAME = "c_stationary_gaussian"
+
+K, RHO, C = 20.0, 8000.0, 500.0          # W/(m K), kg/m^3, J/(kg K)
+ALPHA = K / (RHO * C)                    # 5e-6 m^2/s
+P = 4.0                                  # W, the whole beam (the quarter domain takes P/4)
+A_1E = 50.0e-6                           # m, 1/e radius a of q = q0 exp(-r^2/a^2)
+W = math.sqrt(2.0) * A_1E                # m, the 1/e^2 radius HOTM's "Beam Radius" takes
+BOX = (120.0e-6, 120.0e-6, 100.0e-6)     # m, quarter box [0, Lx] x [0, Ly] x [-Lz, 0]
+T0 = 300.0
+T_END = 1.0e-3
+TIMES = (1.0e-4, 3.0e-4, 1.0e-3)         # s, where the centre temperature is compared
+GAMMA = 4.0
+H_COARSE = 20.0e-6
+STEPS_COARSE = 100                       # BDF2 steps at H_COARSE; dt is proportional to h
+
+DESCRIPTION = f"""\
+A Gaussian beam of power P = {P:g} W, absorptivity 1 and 1/e radius a = {A_1E * 1e6:g} um (HOTM's "Beam Radius"
+w = sqrt(2) a, the 1/e^2 radius; "Path Type" Stationary) heats the top face z = 0 of the quarter box
+[0, {BOX[0] * 1e6:g}] x [0, {BOX[1] * 1e6:g}] x [-{BOX[2] * 1e6:g}, 0] um whose corner x = y = z = 0 is on the beam axis,
+so the symmetry planes x = 0 and y = 0 are adiabatic faces and the box receives P / 4. All faces are adiabatic;
+constant properties, T0 = {T0:g} K. The exact solution for this box (the point-source Green's function integrated
+over the Gaussian and over time, with image sources for the faces x = Lx, y = Ly, z = -Lz) is
+`hotm_analytic.gaussian_stationary_box`. Compared: the temperature rise at the beam centre (a probe 0.02 h
+inside the corner: the LME field there, from HOTM's "Probes" output) at t = {", ".join(f"{t * 1e3:g}" for t in TIMES)} ms.
+For scale, the centre rise of the unbounded half-space is P / (pi^1.5 k a) arctan(2 sqrt(alpha t) / a)
+(C&J sec. 10.5). LME locality gamma = {GAMMA:g} (see the justification)."""
+
+PARAMETERS = {
+    "k, rho, c": f"{K:g} W/(m K), {RHO:g} kg/m^3, {C:g} J/(kg K) (alpha = {ALPHA:g} m^2/s)",
+    "beam": f"P = {P:g} W, A = 1, a = {A_1E * 1e6:g} um (w = {W * 1e6:.2f} um), truncation 3 w",
+    "box": f"{BOX[0] * 1e6:g} x {BOX[1] * 1e6:g} x {BOX[2] * 1e6:g} um (quarter)",
+    "time integrator": f"BDF2, steps = 10 round({STEPS_COARSE // 10} * 20 um / h) to {T_END * 1e3:g} ms",
+    "Meshfree Gamma": f"{GAMMA:g}",
+}
+
+JUSTIFICATION = """\
+Tolerance 1% at the finest CI resolution h = 10 um (a / h = 5): the centre value is a point value at a corner of
+an unstructured mesh, where the surface load is lumped to the nodes by their tributary areas; its error does not
+decrease monotonically (it changes sign between resolutions), so no order is asserted and the measured pairwise
+orders are only reported. gamma = 4: at the default gamma = 1.8 the wider LME supports (cut-off 2.8 h) smear the
+peak of a source only 5 h wide: the measured centre errors at h = 10 um are -3.9%, -1.3%, -0.4% at 0.1, 0.3,
+1 ms with gamma = 1.8 against -0.6%, +0.6%, +0.8% with gamma = 4 (which also costs a fifth: fewer support
+nodes per point)."""
+
+
+def resolutions(level):
+    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
+    if level == "long":
+        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
+    return hs
+
+
+def _eps(h):
+    return 0.02 * h
+
+
+def write_input(h, run_dir, path):
+    steps = 10 * int(round(STEPS_COARSE * H_COARSE / h / 10))  # a multiple of 10: the compared times are steps
+    e = _eps(h)
+    render_template(os.path.join(os.path.dirname(__file__), "input.xml.in"), path,
+                    LOWER=[0.0, 0.0, -BOX[2]], UPPER=[BOX[0], BOX[1], 0.0], H=h, RHO=RHO, C=C, K=K, T0=T0,
+                    POWER=P, W=W, FINAL_TIME=T_END, DT=T_END / steps, RUN_DIR=run_dir, PROBES=[e, e, -e],
+                    GAMMA=GAMMA)
+
+
+def evaluate(run_dir, h):
+    rows = list(csv.DictReader(open(os.path.join(run_dir, "centre.csv"))))
+    ts = np.array([float(r["time_s"]) for r in rows])
+    rise = np.array([float(r["temperature_K"]) for r in rows]) - T0
+    if not np.all(np.isfinite(rise)):
+        raise RuntimeError("the centre probe has no value (NaN): is it inside the box?")
+    e = _eps(h)
+    tt = np.linspace(ts[1], ts[-1], 60)
+    profile = dict(x=ts * 1e3, y=rise, x_ref=tt * 1e3,
+                   y_ref=np.array([float(A.gaussian_stationary_box(e, e, -e, t, P, A_1E, K, RHO, C, BOX)) for t in tt]),
+                   xlabel="time (ms)", ylabel="centre T - T0 (K)", title="beam-centre temperature rise",
+                   label="HOTM probe (LME field)", label_ref="exact (quarter box, images)")
+    out = []
+    for k, tq in enumerate(TIMES):
+        i = int(np.argmin(np.abs(ts - tq)))
+        if abs(ts[i] - tq) > 1e-6 * tq:
+            raise RuntimeError(f"no probe output at t = {tq} s (nearest {ts[i]} s)")
+        ref = float(A.gaussian_stationary_box(e, e, -e, ts[i], P, A_1E, K, RHO, C, BOX))
+        q = dict(quantity=f"centre_rise_{tq * 1e3:g}ms", value=float(rise[i]), reference=ref, tolerance=0.01,
+                 min_order=None)
+        if k == len(TIMES) - 1:
+            q["profile"] = profile
+        out.append(q)
+    return out

@@ -1,0 +1,136 @@
+"""Case e (one-phase Stefan melting through the apparent heat capacity), shared by the St = 0.1 and St = 1 cases."""
+
+import math
+
+import numpy as np
+
+import hotm_analytic as A
+from hotm_column import column_input, material_xml, read_probes, top_dirichlet_xml
+
+K, RHO, C = 20.0, 8000.0, 500.0          # W/(m K), kg/m^3, J/(kg K): alpha = 5e-6 m^2/s, same in both phases
+ALPHA = K / (RHO * C)
+LATENT = 2.5e5                           # J/kg (L / c = 500 K)
+TM = 1000.0                              # K
+H_COARSE = 10.0e-6
+SIGMA_COARSE = 0.02                      # smoothing width sigma_T / (Tw - Tm) at H_COARSE, proportional to h
+STEPS_COARSE = 100
+SUBCOOLING = 3.0                         # initial temperature Tm - 3 sigma_T: f_l = 0.13%, shrinks with sigma_T
+SETUPS = {0.1: dict(t_end=10.0e-3, depth=200.0e-6), 1.0: dict(t_end=2.0e-3, depth=250.0e-6)}
+INTEGRATOR = "Backward Euler"           # exact energy bookkeeping: BDF2 is not better on the non-smooth enthalpy
+FIT_FROM = 0.2                           # the front is fitted over t in [0.2, 1] t_end
+
+
+def lambda_subcooled(st, subcooling):
+    """Two-phase Neumann melting with equal properties in both phases: liquid 0 < x < s next to the wall at
+    Tw = Tm + dTw, solid initially at Tm - subcooling; s = 2 lambda sqrt(alpha t) with (Carslaw & Jaeger 11.2,
+    the melting form of verification_formulas.md sec. 3.5 with nu = 1)
+      e^(-l^2) / erf(l) - (subcooling / dTw) e^(-l^2) / erfc(l) = l sqrt(pi) L / (c dTw).
+    subcooling = 0 gives the one-phase lambda."""
+    dtw = wall_rise(st)
+
+    def f(l):
+        return (math.exp(-l * l) / math.erf(l) - subcooling / dtw * math.exp(-l * l) / math.erfc(l)
+                - l * math.sqrt(math.pi) * LATENT / (C * dtw))
+    lo, hi = 1e-6, 3.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if f(mid) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def wall_rise(st):
+    return st * LATENT / C
+
+
+def sigma(st, h):
+    return SIGMA_COARSE * wall_rise(st) * h / H_COARSE
+
+
+def texts(st):
+    s = SETUPS[st]
+    lam = A.neumann_lambda(st)
+    d = f"""\
+A column [0, 4h]^2 x [-{s['depth'] * 1e6:g} um, 0] of a material with latent heat L = {LATENT:g} J/kg at Tm = {TM:g} K
+(c = {C:g} J/(kg K) and k = {K:g} W/(m K) in both phases) starts at Tm - {SUBCOOLING:g} sigma_T; from t = 0 its top face is held at
+Tw = Tm + St L / c = {TM + wall_rise(st):g} K (St = {st:g}; "Prescribed Temperature"), the other faces are adiabatic.
+The latent heat enters through the apparent heat capacity with an erf-smoothed liquid fraction of width sigma_T
+(eqs. 42-44), sigma_T = {SIGMA_COARSE:g} (Tw - Tm) at h = {H_COARSE * 1e6:g} um and proportional to h, so that the model converges to
+the sharp one-phase Neumann problem as h -> 0: s(t) = 2 lambda sqrt(alpha t), lambda e^(lambda^2) erf(lambda) = St / sqrt(pi),
+lambda = {lam:.6f}. The melt front (where the LME field along the axis, from HOTM's probes, crosses Tm) is tracked at
+every step and lambda is fitted by least squares to s = 2 lambda sqrt(alpha t) over t in [{FIT_FROM:g}, 1] x {s['t_end'] * 1e3:g} ms
+(the lumped nodal enthalpy melts node by node, so s(t) has an O(h) staircase that the fit averages)."""
+    p = {"k, rho, c, L, Tm": f"{K:g} W/(m K), {RHO:g} kg/m^3, {C:g} J/(kg K), {LATENT:g} J/kg, {TM:g} K",
+         "Stefan number": f"{st:g} (Tw - Tm = {wall_rise(st):g} K)",
+         "smoothing width": f"sigma_T = {SIGMA_COARSE:g} (Tw - Tm) h / {H_COARSE * 1e6:g} um",
+         "initial temperature": f"Tm - {SUBCOOLING:g} sigma_T",
+         "time": f"{s['t_end'] * 1e3:g} ms, BDF2, steps = round({STEPS_COARSE} {H_COARSE * 1e6:g} um / h)"}
+    return d, p
+
+
+def resolutions(level):
+    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
+    if level == "long":
+        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
+    return hs
+
+
+def write_input(st, h, run_dir, path):
+    s = SETUPS[st]
+    sg = sigma(st, h)
+    depths = np.linspace(0.0, s["depth"], 201)[1:-1]
+    column_input(path, h=h, width=4.0 * h, depth=s["depth"], integrator=INTEGRATOR, fields_interval_steps=1,
+                 material=material_xml(RHO, C, K, latent=LATENT, tm=TM, sigma=sg),
+                 loads=top_dirichlet_xml(TM + wall_rise(st), h), T0=TM - SUBCOOLING * sg, final_time=s["t_end"],
+                 steps=int(round(STEPS_COARSE * H_COARSE / h)), run_dir=run_dir, probe_depths=depths,
+                 newton_iterations=50)
+
+
+def front_positions(times, depth, vals):
+    """Depth of the first crossing of Tm below the heated face at each time (nan before the front exists)."""
+    out = np.full(len(times), np.nan)
+    for i in range(len(times)):
+        T = vals[i]
+        below = np.nonzero(T < TM)[0]
+        if len(below) == 0 or below[0] == 0:
+            continue
+        j = below[0]
+        out[i] = depth[j - 1] + (T[j - 1] - TM) / (T[j - 1] - T[j]) * (depth[j] - depth[j - 1])
+    return out
+
+
+def melted_depth(run_dir, h, st):
+    """(times, s) with s = the melted volume over the cross-section: sum_a m_a f_l(T_a) / (rho W^2), the lumped
+    nodal masses and the nodal liquid fractions of the enthalpy the solver conserves."""
+    from hotm_results import read_nodes, snapshots
+    sg = sigma(st, h)
+    w = 4.0 * h
+    times, front = [], []
+    for idx, _, t in snapshots(run_dir):
+        n = read_nodes(run_dir, idx, fields=["temperature", "mass"])
+        fl = 0.5 * (1.0 + np.vectorize(math.erf)((n["temperature"] - TM) / (math.sqrt(2.0) * sg)))
+        times.append(t)
+        front.append(float(np.sum(n["mass"] * fl)) / (RHO * w * w))
+    front = np.array(front)
+    return np.array(times), front - front[0]  # the liquid fraction of the initial state (f_l(Tm - 3 sigma)) is not melt
+
+
+def evaluate(st, run_dir, h):
+    s = SETUPS[st]
+    times, front = melted_depth(run_dir, h, st)
+    use = (times >= FIT_FROM * s["t_end"] * (1 - 1e-9)) & np.isfinite(front)
+    if use.sum() < 10:
+        raise RuntimeError(f"only {int(use.sum())} front positions in the fit window")
+    rt = np.sqrt(times[use])
+    lam_fit = float(np.sum(front[use] * rt) / (2.0 * math.sqrt(ALPHA) * np.sum(rt * rt)))
+    lam = lambda_subcooled(st, SUBCOOLING * sigma(st, h))
+    tt = np.linspace(0.0, s["t_end"], 200)
+    profile = dict(x=times * 1e3, y=front * 1e6, x_ref=tt * 1e3, y_ref=2 * lam * np.sqrt(ALPHA * tt) * 1e6,
+                   xlabel="time (ms)", ylabel="melt front depth (um)", title=f"melt front, St = {st:g}",
+                   label="HOTM (melted volume / cross-section)", label_ref="Neumann, sharp interface (same initial temperature)")
+    return [dict(quantity="lambda", value=lam_fit, reference=lam, tolerance=0.01, min_order=0.8, profile=profile)]
+
+JUSTIFICATION = """\
+(to be filled from the measured errors)"""
