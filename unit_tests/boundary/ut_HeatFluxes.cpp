@@ -570,4 +570,39 @@ TEST(HeatFluxes, StationaryPathStaysAndSwitchesOff) {
   EXPECT_NE(rejection(bad).find("Dwell Time"), std::string::npos);
 }
 
+TEST(HeatFluxes, StepAveragedLoadsDepositTheStepsEnergy) {
+  // A beam on from t = 0 to 1 ms moving 100 um along x on a plane: a step [0.8, 1.2] ms is half on, so it gets
+  // half the absorbed power (a right-end sample would give none); a step inside moves the beam by 40 um and
+  // still deposits A P.
+  Teuchos::ParameterList p = laser();
+  p.set("Path Points", arr({-50e-6, 0, 0, 50e-6, 0, 0}));
+  p.set("Path Speeds", arr({0.1}));
+  const auto f = make(p);
+  Surface g = flatGrid(400e-6);
+  hotm::SurfaceState s = g.state(1.2e-3);
+  s.stepStart = 0.8e-3;
+  f->addNodalHeat(s, g.heat.data(), g.dheat.data());
+  const double half = std::accumulate(g.heat.begin(), g.heat.end(), 0.0);
+  EXPECT_NEAR(half, 0.5 * 40.0, 40.0 * 1e-6);
+  s = g.state(0.6e-3);
+  s.stepStart = 0.2e-3;
+  f->addNodalHeat(s, g.heat.data(), g.dheat.data());
+  EXPECT_NEAR(std::accumulate(g.heat.begin(), g.heat.end(), 0.0), 40.0, 40.0 * 1e-6);
+  EXPECT_EQ(g.apply(*f, 1.2e-3), 0.0);  // instantaneous (no step start): off at 1.2 ms
+
+  Teuchos::ParameterList q;  // a flux window [1, 2) s and a step [1.5, 2.5] s: half of it
+  q.set("Type", std::string("Prescribed Flux"));
+  q.set("Flux", 2.0);
+  q.set("Start Time", 1.0);
+  q.set("End Time", 2.0);
+  Surface one;
+  one.x = {0, 0, 0};
+  one.n = {0, 0, 1};
+  one.area = {1.0};
+  hotm::SurfaceState t = one.state(2.5);
+  t.stepStart = 1.5;
+  make(q)->addNodalHeat(t, one.heat.data(), one.dheat.data());
+  EXPECT_DOUBLE_EQ(one.heat[0], 1.0);
+}
+
 }  // namespace

@@ -24,11 +24,12 @@ class ConvectionFlux : public HeatFlux {
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
       throw Error(ExitCode::Internal, "the Convection heat flux was called without surface temperatures");
-    if (!select_.active(s.time)) return;
+    const double on = select_.activeFraction(s.stepStart, s.time);
+    if (on == 0) return;
     for (std::size_t i = 0; i < s.count; ++i) {
       const double w = select_.weight(s, i);  // 1, or the projected fraction of the area (Projected Area)
       if (w == 0) continue;
-      const double hA = h_ * w * s.area[i];
+      const double hA = on * h_ * w * s.area[i];
       heat[i] += hA * (ambient_ - s.temperature[i]);
       dHeatdT[i] -= hA;
     }

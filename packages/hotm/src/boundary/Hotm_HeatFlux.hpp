@@ -7,6 +7,7 @@
 //  - prescribe the temperature of surface nodes (a Dirichlet condition: exact on the faces of the convex hull,
 //    where the LME field is the interpolation of the face nodes alone).
 #include <cstddef>
+#include <limits>
 
 #include "boundary/Hotm_SurfaceState.hpp"
 #include "core/Hotm_Registry.hpp"
@@ -19,7 +20,8 @@ struct PointState {
   const double* position = nullptr;     // 3 per point, current configuration (m)
   const double* volume = nullptr;       // current volume (m^3)
   const double* temperature = nullptr;  // (K) at the start of the step
-  double time = 0;                      // simulated time (s)
+  double time = 0;                      // simulated time (s): the end of the step
+  double stepStart = std::numeric_limits<double>::quiet_NaN();  // start of the step (s); see SurfaceState
 };
 
 class HeatFlux {

@@ -28,13 +28,36 @@ class LaserBeam {
   const ScanPath& path() const { return path_; }
 
   // heat[i] += peak * shape(r_i^2 / w^2) * A_i (n_i . -d) for the nodes facing the beam within the truncation
-  // radius, while the laser is on at s.time. peak in W/m^2; shape(0) = 1.
+  // radius, averaged over the step [s.stepStart, s.time]: the step is cut into pieces along which the beam moves
+  // at most a fifth of w, and each piece's profile is taken at the mean time of its laser-on part, weighted by
+  // that part's share of the step. So the energy a step deposits is the beam's, also when the laser switches
+  // within the step (a right-end sample would drop or add a whole step of power). peak in W/m^2; shape(0) = 1.
   template <class Shape>
   void addHeat(const SurfaceState& s, double peak, Shape shape, double* heat) const {
-    const ScanPath::Beam b = path_.beamAt(s.time);
-    if (!b.on || peak == 0) return;
+    if (peak == 0) return;
+    const double t0 = s.stepStart, t1 = s.time;
+    if (!(t1 > t0)) {
+      const ScanPath::Beam b = path_.beamAt(t1);
+      if (b.on) addProfile(s, peak, shape, b.centre, heat);
+      return;
+    }
+    const ScanPath::Beam b0 = path_.beamAt(t0), b1 = path_.beamAt(t1);
+    double travel = 0;
+    for (int c = 0; c < 3; ++c) travel += (b1.centre[c] - b0.centre[c]) * (b1.centre[c] - b0.centre[c]);
+    const int pieces = std::min(64, std::max(1, static_cast<int>(std::ceil(std::sqrt(travel) / (0.2 * radius_)))));
+    for (int k = 0; k < pieces; ++k) {
+      const double a = t0 + (t1 - t0) * k / pieces, b = t0 + (t1 - t0) * (k + 1) / pieces;
+      const double on = path_.onTime(a, b);
+      if (on <= 0) continue;
+      addProfile(s, peak * on / (t1 - t0), shape, path_.beamAt(path_.onCentroid(a, b)).centre, heat);
+    }
+  }
+
+ private:
+  template <class Shape>
+  void addProfile(const SurfaceState& s, double peak, Shape shape, const Vec3& centre, double* heat) const {
     const double d0 = direction_[0], d1 = direction_[1], d2 = direction_[2];
-    const double c0 = b.centre[0], c1 = b.centre[1], c2 = b.centre[2];
+    const double c0 = centre[0], c1 = centre[1], c2 = centre[2];
     const double rt2 = truncation_ * truncation_ * radius_ * radius_, invW2 = 1.0 / (radius_ * radius_);
     const double* x = s.position;
     const double* n = s.normal;
@@ -53,7 +76,6 @@ class LaserBeam {
     }
   }
 
- private:
   double power_, absorptivity_, radius_, truncation_;
   Vec3 direction_;
   ScanPath path_;

@@ -19,10 +19,11 @@ class PrescribedFlux : public HeatFlux {
   explicit PrescribedFlux(const Teuchos::ParameterList& p) : flux_(p.get<double>("Flux")), select_(p, true) {}
 
   void addNodalHeat(const SurfaceState& s, double* heat, double* /*dHeatdT: independent of T*/) const override {
-    if (!select_.active(s.time)) return;
+    const double on = select_.activeFraction(s.stepStart, s.time);  // the step's share inside the time window
+    if (on == 0) return;
     for (std::size_t i = 0; i < s.count; ++i) {
       const double w = select_.weight(s, i);
-      if (w > 0) heat[i] += flux_ * w * s.area[i];
+      if (w > 0) heat[i] += on * flux_ * w * s.area[i];
     }
   }
 

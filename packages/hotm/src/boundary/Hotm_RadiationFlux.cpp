@@ -30,12 +30,13 @@ class RadiationFlux : public HeatFlux {
   void addNodalHeat(const SurfaceState& s, double* heat, double* dHeatdT) const override {
     if (s.count > 0 && !s.temperature)
       throw Error(ExitCode::Internal, "the Radiation heat flux was called without surface temperatures");
-    if (!select_.active(s.time)) return;
+    const double on = select_.activeFraction(s.stepStart, s.time);
+    if (on == 0) return;
     const double ambient4 = ambient_ * ambient_ * ambient_ * ambient_;
     for (std::size_t i = 0; i < s.count; ++i) {
       const double w = select_.weight(s, i);  // 1, or the projected fraction of the area (Projected Area)
       if (w == 0) continue;
-      const double T = s.temperature[i], T3 = T * T * T, esA = epsSigma_ * w * s.area[i];
+      const double T = s.temperature[i], T3 = T * T * T, esA = on * epsSigma_ * w * s.area[i];
       heat[i] += esA * (ambient4 - T3 * T);
       dHeatdT[i] -= 4.0 * esA * T3;
     }

@@ -293,4 +293,23 @@ ScanPath::Beam ScanPath::beamAt(double t) const {
   return b;
 }
 
+double ScanPath::onTime(double a, double b) const {
+  double on = 0;
+  for (const Segment& g : segments_)
+    if (g.laserOn) on += std::max(0.0, std::min(b, g.endTime) - std::max(a, g.startTime));
+  return on;
+}
+
+double ScanPath::onCentroid(double a, double b) const {
+  double on = 0, moment = 0;
+  for (const Segment& g : segments_) {
+    if (!g.laserOn) continue;
+    const double lo = std::max(a, g.startTime), hi = std::min(b, g.endTime);
+    if (hi <= lo) continue;
+    on += hi - lo;
+    moment += (hi - lo) * 0.5 * (lo + hi);
+  }
+  return on > 0 ? moment / on : b;
+}
+
 }  // namespace hotm

@@ -57,6 +57,9 @@ class ScanPath {
   static ScanPath readCsv(const std::string& fileName, double startTime = 0);
 
   Beam beamAt(double t) const;
+  // Laser-on time within [a, b] (s), and the mean time of those on-pieces (b when there are none).
+  double onTime(double a, double b) const;
+  double onCentroid(double a, double b) const;
   double startTime() const { return segments_.front().startTime; }
   double endTime() const { return segments_.back().endTime; }
   const std::vector<Segment>& segments() const { return segments_; }

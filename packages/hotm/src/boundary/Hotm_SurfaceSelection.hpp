@@ -4,6 +4,7 @@
 // Temperature" so that both select nodes with the same parameters.
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <limits>
 
 #include "boundary/Hotm_ScanPath.hpp"
@@ -19,6 +20,12 @@ class SurfaceSelection {
   SurfaceSelection(const Teuchos::ParameterList& p, bool withProjected);  // throws std::invalid_argument
 
   bool active(double t) const { return t >= start_ && t < end_; }
+  // The share of [t0, t1] inside the time window (the instantaneous active() when t1 <= t0).
+  double activeFraction(double t0, double t1) const {
+    if (!(t1 > t0)) return active(t1) ? 1.0 : 0.0;
+    const double on = std::min(t1, end_) - std::max(t0, start_);
+    return on > 0 ? on / (t1 - t0) : 0.0;
+  }
   // Weight of node i: 0 = not selected; 1 = selected; with Projected Area, the node's area projected on the
   // direction over its area (so that weight * area is the projected area).
   double weight(const SurfaceState& s, std::size_t i) const;

@@ -1,6 +1,7 @@
 #pragma once
 // What surface modules (tractions, heat fluxes) see: flat arrays over the surface nodes a rank holds.
 #include <cstddef>
+#include <limits>
 
 namespace hotm {
 
@@ -14,7 +15,11 @@ struct SurfaceState {
   // at edges (where the unit normal is an average). May be null (then area * normal is used).
   const double* areaVector = nullptr;
   const double* temperature = nullptr;  // (K), may be null before the thermal solver exists
-  double time = 0;                   // simulated time (s)
+  double time = 0;                   // simulated time (s): the end of the step being solved
+  // Start of that step (s). Loads that switch on or off or move within a step deposit their average over
+  // [stepStart, time], so that a step's heat is the integral of the load over the step; = time: the
+  // instantaneous value.
+  double stepStart = std::numeric_limits<double>::quiet_NaN();  // NaN: instantaneous
 };
 
 }  // namespace hotm

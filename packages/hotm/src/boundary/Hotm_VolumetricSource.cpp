@@ -1,5 +1,6 @@
 // Heat Flux Type "Volumetric Source": a power density q''' (W/m^3) deposited in the material points inside a box
 // during a time window; each point receives q''' V_p, spread to its nodes with the shape functions.
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -37,12 +38,20 @@ class VolumetricSource : public HeatFlux {
 
   void addNodalHeat(const SurfaceState&, double*, double*) const override {}
   void addPointHeat(const PointState& s, double* heat) const override {
-    if (s.time < start_ || s.time >= end_) return;
+    // The step's share inside the time window (instantaneous when the step has no length).
+    double on;
+    if (s.time > s.stepStart) {
+      const double o = std::min(s.time, end_) - std::max(s.stepStart, start_);
+      on = o > 0 ? o / (s.time - s.stepStart) : 0.0;
+    } else {
+      on = s.time >= start_ && s.time < end_ ? 1.0 : 0.0;
+    }
+    if (on == 0) return;
     for (std::size_t i = 0; i < s.count; ++i) {
       const double* x = s.position + 3 * i;
       bool in = true;
       for (int c = 0; c < 3; ++c) in = in && x[c] >= lower_[c] && x[c] <= upper_[c];
-      if (in) heat[i] += q_ * s.volume[i];
+      if (in) heat[i] += on * q_ * s.volume[i];
     }
   }
 

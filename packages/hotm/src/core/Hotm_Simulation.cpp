@@ -510,7 +510,7 @@ void Simulation::updatePointTemperatures() {
   }
 }
 
-SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions) {
+SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions, double tStart) {
   // The owned surface nodes' current positions (gathered into `positions`), reference normals and areas.
   const std::size_t ns = disc_.surfaceNode.size();
   positions.resize(3 * ns);
@@ -524,14 +524,15 @@ SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions) 
   ss.area = disc_.surfaceArea.data();
   ss.areaVector = disc_.surfaceAreaVector.data();
   ss.time = t;
+  ss.stepStart = tStart;
   return ss;
 }
 
-void Simulation::surfaceHeat(double t, const double* ownedT, double* heat, double* dHeatdT) {
+void Simulation::surfaceHeat(double t, double tStart, const double* ownedT, double* heat, double* dHeatdT) {
   const std::size_t ns = disc_.surfaceNode.size();
   std::vector<double> xs, Ts(ns), h(ns, 0.0), dh(ns, 0.0);
   for (std::size_t k = 0; k < ns; ++k) Ts[k] = ownedT[disc_.surfaceNode[k]];
-  SurfaceState ss = surfaceState(t, xs);
+  SurfaceState ss = surfaceState(t, xs, tStart);
   ss.temperature = Ts.data();
   for (const auto& f : heatFluxes_) f->addNodalHeat(ss, h.data(), dh.data());
   for (std::size_t k = 0; k < ns; ++k) {
@@ -563,7 +564,7 @@ std::vector<std::string> Simulation::historyExtraColumns() const {
   return c;
 }
 
-void Simulation::thermalLoads(double t, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap) {
+void Simulation::thermalLoads(double t, double tStart, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap) {
   pointHeat.clear();
   fixedOverlap.clear();
   if (pointSources_) {
@@ -574,12 +575,13 @@ void Simulation::thermalLoads(double t, std::vector<double>& pointHeat, std::vec
     ps.volume = disc_.mpVolume.data();
     ps.temperature = mpTemperature_.data();
     ps.time = t;
+    ps.stepStart = tStart;
     for (const auto& f : heatFluxes_) f->addPointHeat(ps, pointHeat.data());
   }
   if (prescribedT_) {
     const std::size_t ns = disc_.surfaceNode.size();
     std::vector<double> xs, fixedSurface(ns, std::numeric_limits<double>::quiet_NaN());
-    const SurfaceState ss = surfaceState(t, xs);
+    const SurfaceState ss = surfaceState(t, xs, t);  // a constraint: the value at the end of the step
     for (const auto& f : heatFluxes_)
       if (f->prescribesTemperature()) f->prescribeTemperature(ss, fixedSurface.data());
     mv_t owned(disc_.ownedNodeMap, 1), overlap(disc_.overlapNodeMap, 1);
@@ -607,9 +609,9 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     double hh = std::min(h, t - tc);
     if (t - (tc + hh) < 1e-3 * hh) hh = t - tc;  // no sliver at the end
     const double tEnd = (hh == t - tc) ? t : tc + hh;
-    thermalLoads(tEnd, pointHeat, fixedT);
+    thermalLoads(tEnd, tc, pointHeat, fixedT);
     ThermalSolver::Loads loads;
-    loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(tEnd, To, q, dq); };
+    loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(tEnd, tc, To, q, dq); };
     loads.pointHeat = pointHeat.empty() ? nullptr : pointHeat.data();
     loads.fixedTemperature = fixedT.empty() ? nullptr : fixedT.data();
     const ThermalStepResult r = thermal_->step(hh, disc_, *connectivity_, pointMaterial_, Tn, T, loads);
@@ -652,7 +654,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       std::vector<double> local(nm, 0.0), global(nm, 0.0), xs, Ts(ns), q(ns), dq(ns), qp;
       auto Tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
-      SurfaceState ss = surfaceState(tEnd, xs);
+      SurfaceState ss = surfaceState(tEnd, xs, tc);
       ss.temperature = Ts.data();
       PointState ps;
       ps.count = static_cast<std::size_t>(disc_.numPoints());
@@ -660,6 +662,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       ps.volume = disc_.mpVolume.data();
       ps.temperature = mpTemperature_.data();
       ps.time = tEnd;
+      ps.stepStart = tc;
       for (std::size_t m = 0; m < nm; ++m) {
         std::fill(q.begin(), q.end(), 0.0);
         qp.assign(ps.count, 0.0);
@@ -775,13 +778,13 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   if (!heatFluxes_.empty()) {
     auto T = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
     std::vector<double> q(static_cast<std::size_t>(disc_.numOwnedNodes), 0.0), dq(q.size(), 0.0);
-    surfaceHeat(t, T.data(), q.data(), dq.data());
+    surfaceHeat(t, t, T.data(), q.data(), dq.data());
     for (double v : q) local[6] += v;
   }
   if (!tractions_.empty()) {
     const std::size_t ns = disc_.surfaceNode.size();
     std::vector<double> xs, force(3 * ns, 0.0);
-    const SurfaceState ss = surfaceState(t, xs);
+    const SurfaceState ss = surfaceState(t, xs, t);
     for (const auto& tr : tractions_) tr->addNodalForces(ss, force.data());
     for (std::size_t k = 0; k < ns; ++k)
       for (int c = 0; c < 3; ++c) local[7 + c] += force[3 * k + c];

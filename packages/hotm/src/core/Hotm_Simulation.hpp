@@ -62,9 +62,10 @@ class Simulation {
   void gatherOverlapPositions();
   // Advances the temperature from t to t + dt on the current geometry (in sub-steps when Adaptive rejects).
   void thermalStep(long long step, double t, double dt);
-  void thermalLoads(double t, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap);
-  void surfaceHeat(double t, const double* ownedT, double* heat, double* dHeatdT);
-  SurfaceState surfaceState(double t, std::vector<double>& positions);
+  void thermalLoads(double t, double tStart, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap);
+  // Loads of the step [tStart, t] (tStart = t: instantaneous values).
+  void surfaceHeat(double t, double tStart, const double* ownedT, double* heat, double* dHeatdT);
+  SurfaceState surfaceState(double t, std::vector<double>& positions, double tStart);
   std::vector<double> globalQuantities(double t, double dt, long long step);
   void writeSnapshot(long long step, double t, const std::vector<bool>& due);
   RunSummary runLoop();
