@@ -1,0 +1,149 @@
+"""Case d: a Gaussian source moving over a thick plate: melt-isotherm width and tail length."""
+
+import csv
+import math
+import os
+
+import numpy as np
+
+import hotm_analytic as A
+from hotm_inputs import render_template
+
+NAME = "d_moving_gaussian"
+
+K, RHO, C = 20.0, 8000.0, 500.0           # W/(m K), kg/m^3, J/(kg K)
+ALPHA = K / (RHO * C)
+P = 5.0                                   # W absorbed, the whole beam (the half box takes P / 2)
+SIGMA = 20.0e-6                           # m: q = P / (2 pi sigma^2) exp(-r^2 / (2 sigma^2)); w = 2 sigma
+W = 2.0 * SIGMA
+V, X_START = 0.4, 40.0e-6                 # m/s, m
+BOX = (0.0, 300.0e-6, 100.0e-6, 100.0e-6)  # x0, x1, Ly, Lz: [x0, x1] x [0, Ly] x [-Lz, 0]
+T0, DT_ISO = 300.0, 500.0                 # K: initial temperature, isotherm T0 + DT_ISO compared
+T_END = 0.5e-3                            # s: the beam is at X_START + V T_END = 240 um
+GAMMA = 4.0
+H_COARSE = 10.0e-6
+STEPS_COARSE = 200
+DX_LINE, DX_GRID, DY_GRID = 1.0e-6, 2.5e-6, 2.0e-6    # probe spacings (m)
+X_LINE = (100.0e-6, 290.0e-6)
+X_GRID, Y_GRID = (150.0e-6, 280.0e-6), 80.0e-6
+
+DESCRIPTION = f"""\
+A Gaussian beam (absorbed power P = {P:g} W, sigma = {SIGMA * 1e6:g} um, i.e. w = {W * 1e6:g} um) starts at x = {X_START * 1e6:g} um
+and moves at {V:g} m/s along the symmetry plane y = 0 of the half box [{BOX[0] * 1e6:g}, {BOX[1] * 1e6:g}] x [0, {BOX[2] * 1e6:g}] x
+[-{BOX[3] * 1e6:g}, 0] um (all faces adiabatic; constant properties; T0 = {T0:g} K). At t = {T_END * 1e3:g} ms the isotherm
+T0 + {DT_ISO:g} K is measured on the top surface: its width (twice the largest y it reaches) and its tail length
+(from the beam centre back to where it crosses the centreline). The reference is the exact transient solution
+for this box (the moving Gaussian's Green's function with image sources for the faces; Eagar & Tsai 1983 in the
+limit of an unbounded body: `hotm_analytic.moving_gaussian_box`), sampled at the same probe points and the
+isotherm extracted by the same interpolation as HOTM's probes (the LME field), so that the sampling error cancels.
+For context the report also gives the quasi-steady values of the unbounded body (Eagar-Tsai) and of the
+Rosenthal point source with the same power. LME locality gamma = {GAMMA:g}."""
+
+PARAMETERS = {
+    "k, rho, c": f"{K:g} W/(m K), {RHO:g} kg/m^3, {C:g} J/(kg K)",
+    "beam": f"P = {P:g} W absorbed, sigma = {SIGMA * 1e6:g} um, {V:g} m/s from x = {X_START * 1e6:g} um",
+    "isotherm": f"T0 + {DT_ISO:g} K at t = {T_END * 1e3:g} ms",
+    "time": f"BDF2, steps = round({STEPS_COARSE} * {H_COARSE * 1e6:g} um / h)",
+    "probes": f"centreline every {DX_LINE * 1e6:g} um; surface grid {DX_GRID * 1e6:g} x {DY_GRID * 1e6:g} um",
+    "Meshfree Gamma": f"{GAMMA:g}",
+}
+
+JUSTIFICATION = """\
+Tolerance 1% for both at the finest CI resolution h = 5 um (sigma / h = 4). Measured over 20, 14.1, 10, 7.1, 5 um:
+width 2.9%, 0.83%, 0.015%, 0.17%, 0.007%; tail length 4.9%, 4.5%, 3.0%, 1.3%, 0.56%. The tail converges at about
+second order once resolved (pairwise orders 2.5 and 2.4 below 10 um) but is the slow quantity: along the rear
+centreline the isotherm is crossed at a shallow angle (dT/dx = 7 K/um), so a field error of 1% there moves the
+crossing by 0.7 um; the centreline is also an edge of the half body (the symmetry plane meets the top face),
+where the LME is one-dimensional; meshing the full width (the centreline inside the face) reduced the tail error
+at 10 um only from 3.0% to 2.2%. That is why the CI level goes down to 5 um. The width converges fast but not
+monotonically (unstructured meshes), so no order is asserted for either; gamma = 4 as in case c."""
+
+
+def resolutions(level):
+    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
+    if level == "long":
+        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
+    return hs
+
+
+def _probes(h):
+    e = 0.02 * h
+    line = [(x, e, -e) for x in np.arange(X_LINE[0], X_LINE[1] + 1e-12, DX_LINE)]
+    grid = [(x, y, -e) for x in np.arange(X_GRID[0], X_GRID[1] + 1e-12, DX_GRID)
+            for y in np.arange(e, Y_GRID + 1e-12, DY_GRID)]
+    return line, grid
+
+
+def write_input(h, run_dir, path):
+    line, grid = _probes(h)
+    pts = [float(c) for p in line + grid for c in p]
+    render_template(os.path.join(os.path.dirname(__file__), "input.xml.in"), path,
+                    LOWER=[BOX[0], 0.0, -BOX[3]], UPPER=[BOX[1], BOX[2], 0.0], H=h, RHO=RHO, C=C, K=K, T0=T0,
+                    POWER=P, W=W, PATH=[X_START, 0.0, 0.0, X_START + V * 1.0, 0.0, 0.0], SPEED=[V],
+                    FINAL_TIME=T_END, DT=T_END / int(round(STEPS_COARSE * H_COARSE / h)), RUN_DIR=run_dir,
+                    PROBES=pts, GAMMA=GAMMA)
+
+
+def _crossing(x, f, level, rear=True):
+    """Where f (sampled at increasing x) crosses level: the rear-most (first) or front-most (last) crossing."""
+    above = np.nonzero(f >= level)[0]
+    if len(above) == 0:
+        return math.nan
+    i = above[0] if rear else above[-1]
+    j = i - 1 if rear else i + 1
+    if j < 0 or j >= len(x):
+        return math.nan
+    return float(x[j] + (level - f[j]) * (x[i] - x[j]) / (f[i] - f[j]))
+
+
+def _metrics(line_x, line_t, grid_x, grid_y, grid_t):
+    beam = X_START + V * T_END
+    tail = beam - _crossing(line_x, line_t, DT_ISO, rear=True)
+    half = []
+    for xv in np.unique(grid_x):
+        m = grid_x == xv
+        ys, ts = grid_y[m], grid_t[m]
+        if ts[0] < DT_ISO:
+            continue
+        below = np.nonzero(ts < DT_ISO)[0]
+        if len(below) == 0:
+            return tail, math.nan
+        j = below[0]
+        half.append(ys[j - 1] + (ts[j - 1] - DT_ISO) * (ys[j] - ys[j - 1]) / (ts[j - 1] - ts[j]))
+    if len(half) < 3:
+        return tail, math.nan
+    half = np.array(half)
+    k = int(np.argmax(half))
+    if 0 < k < len(half) - 1:  # parabola through the three samples around the largest
+        a, b, c = half[k - 1], half[k], half[k + 1]
+        den = a - 2 * b + c
+        top = b - 0.125 * (a - c) ** 2 / den if den < 0 else b
+    else:
+        top = half[k]
+    return tail, 2.0 * float(top)
+
+
+def evaluate(run_dir, h):
+    rows = list(csv.DictReader(open(os.path.join(run_dir, "surface.csv"))))
+    tmax = max(float(r["time_s"]) for r in rows)
+    if abs(tmax - T_END) > 1e-9 * T_END:
+        raise RuntimeError(f"last probe output at {tmax} s, expected {T_END} s")
+    rows = [r for r in rows if float(r["time_s"]) == tmax]
+    line, grid = _probes(h)
+    nl = len(line)
+    sim = np.array([float(r["temperature_K"]) for r in sorted(rows, key=lambda r: int(r["probe"]))]) - T0
+    if not np.all(np.isfinite(sim)):
+        raise RuntimeError("a probe has no value (NaN)")
+    pts = np.array(line + grid)
+    ref = A.moving_gaussian_box(pts[:, 0], pts[:, 1], pts[:, 2], T_END, P, SIGMA, V, X_START, K, RHO, C,
+                                (BOX[0], BOX[1], BOX[2], BOX[3]))
+    lx = pts[:nl, 0]
+    gx, gy = pts[nl:, 0], pts[nl:, 1]
+    tail_s, width_s = _metrics(lx, sim[:nl], gx, gy, sim[nl:])
+    tail_r, width_r = _metrics(lx, ref[:nl], gx, gy, ref[nl:])
+    profile = dict(x=lx * 1e6, y=sim[:nl], x_ref=lx * 1e6, y_ref=ref[:nl], xlabel="x on the centreline (um)",
+                   ylabel="T - T0 (K)", title=f"surface centreline at t = {T_END * 1e3:g} ms",
+                   label="HOTM probes (LME field)", label_ref="exact (half box, images)")
+    return [dict(quantity="isotherm_width", value=width_s, reference=width_r, tolerance=0.01, min_order=None,
+                 profile=profile),
+            dict(quantity="tail_length", value=tail_s, reference=tail_r, tolerance=0.01, min_order=None)]
