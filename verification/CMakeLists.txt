@@ -1,1 +1,45 @@
-# Analytic verification suites (conduction, droplet, ...) are added here as they are built; see docs/verification.md.
+# Analytic verification suites, run by verification/hotm-verify (see verification/README.md).
+#
+#   verify_conduction       the conduction suite at the CI level on 1 and 2 ranks with this build's hotm
+#   verify_conduction_long  the same at the long level (finer resolutions; excluded by `ctest -LE long`)
+#   analytic_selftest       the self-test of the analytic reference solutions (lib/test_hotm_analytic.py)
+#
+# The driver needs numpy, h5py and matplotlib: Debian's /usr/bin/python3 has them (python3-numpy, python3-h5py,
+# python3-matplotlib); another interpreter can be chosen with -DHOTM_VERIFY_PYTHON=...
+if(EXISTS /usr/bin/python3)
+  set(_hotm_verify_python_default /usr/bin/python3)
+else()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(_hotm_verify_python_default ${Python3_EXECUTABLE})
+endif()
+set(HOTM_VERIFY_PYTHON ${_hotm_verify_python_default} CACHE FILEPATH
+    "Python interpreter (with numpy, h5py, matplotlib) for the verification driver")
+
+# One launcher string for --mpiexec: "mpiexec --allow-run-as-root --oversubscribe" (HotmTesting.cmake).
+string(JOIN " " HOTM_VERIFY_MPIEXEC ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+
+set(_hotm_verify ${HOTM_VERIFY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hotm-verify)
+foreach(level ci long)
+  if(level STREQUAL "ci")
+    set(name verify_conduction)
+    set(labels "verification")
+    set(timeout 1200)
+  else()
+    set(name verify_conduction_long)
+    set(labels "long;verification")
+    set(timeout 14400)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${_hotm_verify} --suite conduction --level ${level} --ranks 1,2
+            --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
+            --output ${CMAKE_CURRENT_BINARY_DIR}/results/conduction_${level})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
+    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# The analytic module's own tests (lib/test_hotm_analytic.py, unittest).
+add_test(NAME analytic_selftest
+  COMMAND ${HOTM_VERIFY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lib/test_hotm_analytic.py
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(analytic_selftest PROPERTIES LABELS "verification;analytic" TIMEOUT 600
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -54,6 +54,10 @@ MARKER = ".hotm_verify"
 OUR_ENTRIES = ("runs", "plots", "summary.csv", "report.md", MARKER)
 
 
+class UsageError(Exception):
+    """A mistake on the command line or in the output directory: reported, exit status 2."""
+
+
 def log(msg):
     print(msg, flush=True)
 
@@ -102,7 +106,7 @@ def select_cases(paths, wanted):
                 or os.path.basename(p).split("_", 1)[-1] == w]
         if not hits:
             names = ", ".join(os.path.basename(p) for p in paths)
-            raise SystemExit(f"hotm-verify: no case '{w}' in the suite (cases: {names})")
+            raise UsageError(f"hotm-verify: no case '{w}' in the suite (cases: {names})")
         chosen.extend(h for h in hits if h not in chosen)
     return [p for p in paths if p in chosen]
 
@@ -119,7 +123,7 @@ def find_hotm(arg):
             return os.path.abspath(c)
         if c and arg and shutil.which(c):
             return shutil.which(c)
-    raise SystemExit(f"hotm-verify: no hotm executable found ({'--hotm ' + arg if arg else 'give --hotm PATH'})")
+    raise UsageError(f"hotm-verify: no hotm executable found ({'--hotm ' + arg if arg else 'give --hotm PATH'})")
 
 
 def mpi_launcher(arg):
@@ -137,8 +141,22 @@ def mpi_launcher(arg):
     return cmd
 
 
+_CHILD = None  # the hotm (or launcher) process running now, killed with its process group if we are stopped
+
+
+def _stop(signum, frame):
+    if _CHILD is not None and _CHILD.poll() is None:
+        try:
+            os.killpg(_CHILD.pid, signal.SIGKILL)  # our own child's group (it runs in its own session)
+        except OSError:
+            pass
+    print(f"hotm-verify: stopped by signal {signum}", file=sys.stderr, flush=True)
+    os._exit(128 + signum)
+
+
 def run_hotm(hotm, launcher, ranks, work, timeout):
     """Runs hotm on input.xml in work; returns (exit code, wall seconds); output goes to hotm.out/hotm.err."""
+    global _CHILD
     cmd = [hotm, "--quiet", "input.xml"]
     if ranks > 1:
         cmd = launcher + ["-np", str(ranks)] + cmd
@@ -147,7 +165,7 @@ def run_hotm(hotm, launcher, ranks, work, timeout):
         f.write(" ".join(shlex.quote(c) for c in cmd) + "\n")
     t0 = time.monotonic()
     with open(os.path.join(work, "hotm.out"), "w") as out, open(os.path.join(work, "hotm.err"), "w") as err:
-        proc = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=err, env=env, start_new_session=True)
+        proc = _CHILD = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=err, env=env, start_new_session=True)
         try:
             rc = proc.wait(timeout=timeout if timeout > 0 else None)
         except subprocess.TimeoutExpired:
@@ -155,7 +173,25 @@ def run_hotm(hotm, launcher, ranks, work, timeout):
             proc.wait()
             err.write(f"\nhotm-verify: run stopped after the timeout of {timeout} s\n")
             rc = -9
+        finally:
+            _CHILD = None
     return rc, time.monotonic() - t0
+
+
+def _drop_run_dir(run):
+    """Removes hotm's run directory but keeps its small files (run.log, time_history.csv) in the work dir."""
+    for name in ("run.log", "time_history.csv"):
+        src = os.path.join(run.run_dir, name)
+        if os.path.isfile(src):
+            shutil.copy2(src, os.path.join(run.work, name))
+    shutil.rmtree(run.run_dir, ignore_errors=True)
+
+
+def error_excerpt(path, lines=8):
+    """hotm's own message (from its first 'hotm:' line) if there is one, else the last lines."""
+    text = tail(path, 200).splitlines()
+    start = next((i for i, line in enumerate(text) if line.startswith("hotm:")), None)
+    return "\n".join(text[start:start + lines]) if start is not None else "\n".join(text[-lines:])
 
 
 def tail(path, lines=25):
@@ -214,7 +250,7 @@ def run_case_ranks(case, ranks, level, hotm, launcher, out_dir, keep_runs, timeo
         work = os.path.join(out_dir, "runs", case.name, f"np{ranks}", f"h{i}_{h:.4g}")
         if os.path.exists(work):
             if not clean:
-                raise SystemExit(f"hotm-verify: {work} exists (use --force)")
+                raise UsageError(f"hotm-verify: {work} exists (use --force)")
             shutil.rmtree(work)
         os.makedirs(work)
         run = Run(case, ranks, i, h, work)
@@ -233,7 +269,7 @@ def run_case_ranks(case, ranks, level, hotm, launcher, out_dir, keep_runs, timeo
         if run.rc != 0:
             run.error = f"hotm exited with code {run.rc}; end of its stderr:\n" + tail(os.path.join(work, "hotm.err"))
             log(f"{tag} FAILED: hotm exit code {run.rc} after {run.wall:.1f} s")
-            log("    " + tail(os.path.join(work, "hotm.err"), 6).replace("\n", "\n    "))
+            log("    " + error_excerpt(os.path.join(work, "hotm.err")).replace("\n", "\n    "))
             break
         try:
             run.quantities = [_normalise_quantity(q, case, h) for q in case.module.evaluate(run.run_dir, h)]
@@ -250,7 +286,7 @@ def run_case_ranks(case, ranks, level, hotm, launcher, out_dir, keep_runs, timeo
         log(f"{tag} done in {run.wall:.1f} s ({pts} material points, {run.facts.get('steps', '?')} steps): "
             f"rel. errors {errs}")
         if not keep_runs:
-            shutil.rmtree(run.run_dir, ignore_errors=True)
+            _drop_run_dir(run)
     return hs, runs
 
 
@@ -345,7 +381,8 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
             rows.append(_row(label, qb["quantity"], "rank_agreement", reference=qb["value"],
                              tolerance=RANK_AGREEMENT_TOLERANCE, passed=False))
             continue
-        d = abs(qo["value"] - qb["value"]) / max(abs(qb["value"]), 1e-300)
+        diff = abs(qo["value"] - qb["value"])
+        d = diff / abs(qb["value"]) if qb["value"] != 0 else diff
         rows.append(_row(label, qb["quantity"], "rank_agreement", qo["value"], qb["value"], d,
                          tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
         detail.append((qb["quantity"], qo["value"], qb["value"], d))
@@ -357,7 +394,7 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
             d = float(np.max(np.abs(do - db))) / scale
             rows.append(_row(label, "temperature_change_field", "rank_agreement", float(np.max(np.abs(do - db))),
                              scale, d, tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
-            detail.append(("temperature_change_field (max |dT_np - dT_ref| / max |dT_ref|)",
+            detail.append(("temperature_change_field (max abs difference of T - T(0) at the material points, K)",
                            float(np.max(np.abs(do - db))), scale, d))
         else:
             rows.append(_row(label, "temperature_change_field", "rank_agreement", tolerance=RANK_AGREEMENT_TOLERANCE,
@@ -377,6 +414,8 @@ def _plt():
 
 
 def _plot_profiles(case, run, path):
+    """One column per distinct profile dict: x, y (simulated points), x_ref, y_ref (analytic curve), and
+    optionally y_exact (the analytic value at each simulated point: a lower panel shows y - y_exact)."""
     profiles = []
     for q in run.quantities:
         p = q.get("profile")
@@ -385,17 +424,31 @@ def _plot_profiles(case, run, path):
     if not profiles:
         return None
     plt = _plt()
-    fig, axes = plt.subplots(1, len(profiles), figsize=(6.0 * len(profiles), 4.3), squeeze=False)
-    for ax, p in zip(axes[0], profiles):
+    with_err = any(p.get("y_exact") is not None for p in profiles)
+    fig, axes = plt.subplots(2 if with_err else 1, len(profiles), figsize=(6.4 * len(profiles), 7.0 if with_err
+                             else 4.4), squeeze=False, sharex="col",
+                             gridspec_kw={"height_ratios": [2, 1]} if with_err else None)
+    for col, p in enumerate(profiles):
+        ax = axes[0][col]
         if p.get("x_ref") is not None:
             ax.plot(p["x_ref"], p["y_ref"], "-", color="k", lw=1.5, label=p.get("label_ref", "analytic"), zorder=3)
         ax.plot(p["x"], p["y"], "o", ms=3, mfc="none", color="tab:red", alpha=0.7,
                 label=p.get("label", "HOTM (material points)"), zorder=2)
-        ax.set_xlabel(p.get("xlabel", "x"))
         ax.set_ylabel(p.get("ylabel", "value"))
         ax.set_title(p.get("title", ""), fontsize=10)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
+        if with_err:
+            ax2 = axes[1][col]
+            if p.get("y_exact") is not None:
+                ax2.plot(p["x"], np.asarray(p["y"]) - np.asarray(p["y_exact"]), "o", ms=2.5, mfc="none",
+                         color="tab:blue", alpha=0.7)
+                ax2.axhline(0.0, color="k", lw=0.8)
+            ax2.set_ylabel(p.get("error_label", "HOTM - exact"))
+            ax2.grid(True, alpha=0.3)
+            ax2.set_xlabel(p.get("xlabel", "x"))
+        else:
+            ax.set_xlabel(p.get("xlabel", "x"))
     fig.suptitle(f"{case.name}: h = {run.h:.4g} m, {run.ranks} rank(s)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -405,8 +458,10 @@ def _plot_profiles(case, run, path):
 
 def _plot_convergence(case, by_ranks, path):
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    fig, ax = plt.subplots(figsize=(7.0, 5.0))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    all_h = [r.h for _, (hs, runs) in by_ranks.items() for r in runs]
+    scale, unit = (1e6, "um") if all_h and max(all_h) < 1e-3 else (1.0, "m")
     names = []
     for ranks, (hs, runs) in by_ranks.items():
         for r in runs:
@@ -416,7 +471,8 @@ def _plot_convergence(case, by_ranks, path):
     anchor = None
     for k, (ranks, (hs, runs)) in enumerate(by_ranks.items()):
         for j, name in enumerate(names):
-            pts = [(r.h, q["rel_error"]) for r in runs if r.ok for q in r.quantities if q["quantity"] == name]
+            pts = [(r.h * scale, q["rel_error"]) for r in runs if r.ok for q in r.quantities
+                   if q["quantity"] == name]
             pts = [(h, e) for h, e in pts if e > 0]
             if not pts:
                 continue
@@ -432,16 +488,19 @@ def _plot_convergence(case, by_ranks, path):
     tols = sorted({q["tolerance"] for _, (hs, runs) in by_ranks.items() for r in runs if r.ok
                    for q in r.quantities if q["tolerance"] is not None})
     for t in tols:
-        ax.axhline(t, color="grey", lw=0.8, ls="-.")
-    if tols:
-        ax.text(ax.get_xlim()[0], tols[-1], " tolerance at the finest h", va="bottom", fontsize=7, color="grey")
-    ax.set_xlabel("element size h (m)")
+        ax.axhline(t, color="grey", lw=0.8, ls="-.", label=f"tolerance {t:g} (finest h)")
+    from matplotlib.ticker import FuncFormatter
+    plain = FuncFormatter(lambda v, _: f"{v:g}")
+    ax.xaxis.set_major_formatter(plain)
+    ax.xaxis.set_minor_formatter(plain)
+    ax.tick_params(axis="x", which="minor", labelsize=7)
+    ax.set_xlabel(f"element size h ({unit})")
     ax.set_ylabel("relative error")
     ax.set_title(case.name, fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return path
 
@@ -449,6 +508,9 @@ def _plot_convergence(case, by_ranks, path):
 # ----------------------------------------------------------------------------------------------------------
 # report
 # ----------------------------------------------------------------------------------------------------------
+
+_PASSED = {"true": "yes", "false": "**NO**", "": "-"}
+
 
 def _fmt(x, spec=".4g"):
     if x is None or x == "":
@@ -472,20 +534,23 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
             out.append(f"| {k} | {v} |")
         out.append("")
     out.append(f"### Results ({level} level)\n")
-    out.append("| ranks | quantity | h (m) | value | reference | rel. error | order (prev, this) | tolerance | passed |")
+    out.append("| ranks | quantity | h (m) | value | reference | rel. error | order (prev, this) | tolerance "
+               "| passed |")
     out.append("|---|---|---|---|---|---|---|---|---|")
     for ranks, (hs, runs) in results.items():
+        names = []
         for r in runs:
-            if not r.ok:
-                continue
-            for q in r.quantities:
-                row = next(x for x in case_rows if x["case"] == f"{case.name}/np{ranks}"
-                           and x["quantity"] == q["quantity"] and x["resolution"] == f"{r.h:.6g}")
-                order = float(row["observed_order"]) if row["observed_order"] else None
-                tol = q["tolerance"] if row["tolerance"] else None
-                out.append(f"| {ranks} | {q['quantity']} | {r.h:.4g} | {q['value']:.8g} | {q['reference']:.8g} | "
-                           f"{q['rel_error']:.3e} | {_fmt(order, '.2f')} | {_fmt(tol, '.3g')} | "
-                           f"{ {'true': 'yes', 'false': '**NO**', '': '-'}[row['passed']] } |")
+            for q in r.quantities if r.ok else []:
+                if q["quantity"] not in names:
+                    names.append(q["quantity"])
+        for r, q in [(r, q) for name in names for r in runs if r.ok for q in r.quantities if q["quantity"] == name]:
+            row = next(x for x in case_rows if x["case"] == f"{case.name}/np{ranks}"
+                       and x["quantity"] == q["quantity"] and x["resolution"] == f"{r.h:.6g}")
+            order = float(row["observed_order"]) if row["observed_order"] else None
+            tol = q["tolerance"] if row["tolerance"] else None
+            out.append(f"| {ranks} | {q['quantity']} | {r.h:.4g} | {q['value']:.8g} | {q['reference']:.8g} | "
+                       f"{q['rel_error']:.3e} | {_fmt(order, '.2f')} | {_fmt(tol, '.3g')} | "
+                       f"{_PASSED[row['passed']]} |")
     out.append("")
     out.append("Least-squares order of the relative error over all resolutions:\n")
     out.append("| ranks | quantity | pairwise orders | least-squares order | asserted minimum | passed |")
@@ -496,7 +561,7 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
                        and x["resolution"] == "all")
             pws = ", ".join(_fmt(p, ".2f") for p in pw)
             out.append(f"| {ranks} | {name} | {pws} | {_fmt(fit, '.2f')} | {_fmt(min_order, '.2f') or '-'} | "
-                       f"{ {'true': 'yes', 'false': '**NO**', '': '-'}[row['passed']] } |")
+                       f"{_PASSED[row['passed']]} |")
     out.append("")
     if agreement:
         out.append(f"Rank agreement at the finest resolution (tolerance {RANK_AGREEMENT_TOLERANCE:g} relative):\n")
@@ -529,13 +594,16 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
 
 
 def write_report(path, suite, level, hotm, launcher, ranks_list, cases, all_results, all_rows, all_orders,
-                 agreements, plots, total_wall, overall_ok):
+                 agreements, plots, total_wall, overall_ok, pending=()):
     try:
         version = subprocess.run([hotm, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         version = "?"
+    result = "PASS" if overall_ok else "FAIL"
+    if pending:
+        result = f"INCOMPLETE ({result} so far; still to run: {', '.join(c.name for c in pending)})"
     lines = [f"# HOTM verification: {suite} suite, level {level}\n",
-             f"- result: **{'PASS' if overall_ok else 'FAIL'}**",
+             f"- result: **{result}**",
              f"- date: {datetime.datetime.now().isoformat(timespec='seconds')}",
              f"- hotm: `{hotm}` ({version})",
              f"- MPI launcher: `{' '.join(launcher)}`; rank counts: {', '.join(map(str, ranks_list))}",
@@ -546,7 +614,7 @@ def write_report(path, suite, level, hotm, launcher, ranks_list, cases, all_resu
              "| case | result | finest-h rel. errors (first rank count) | least-squares orders |",
              "|---|---|---|---|"]
     bodies = []
-    for case in cases:
+    for case in [c for c in cases if c.name in all_results]:
         body, ok = _case_report(case, all_results[case.name], all_rows, all_orders[case.name],
                                 agreements[case.name], plots[case.name], level)
         bodies.append(body)
@@ -570,11 +638,11 @@ def write_report(path, suite, level, hotm, launcher, ranks_list, cases, all_resu
 def prepare_output(out_dir, force):
     """Refuses a non-empty directory that hotm-verify did not write (unless force); clears our own entries."""
     if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise SystemExit(f"hotm-verify: {out_dir} exists and is not a directory")
+        raise UsageError(f"hotm-verify: {out_dir} exists and is not a directory")
     if os.path.isdir(out_dir) and os.listdir(out_dir):
         ours = os.path.isfile(os.path.join(out_dir, MARKER))
         if not ours and not force:
-            raise SystemExit(f"hotm-verify: {out_dir} exists and is not a hotm-verify output directory; "
+            raise UsageError(f"hotm-verify: {out_dir} exists and is not a hotm-verify output directory; "
                              "choose another --output or add --force")
         for entry in OUR_ENTRIES:
             p = os.path.join(out_dir, entry)
@@ -590,7 +658,8 @@ def prepare_output(out_dir, force):
 def parse_args(argv):
     p = argparse.ArgumentParser(prog="hotm-verify", description="Runs a HOTM verification suite against analytic "
                                 "solutions and writes summary.csv, report.md and plots/.")
-    p.add_argument("--suite", default="conduction", help="suite directory under verification/ (default conduction)")
+    p.add_argument("--suite", default="conduction", help="suite directory under verification/ (default conduction), "
+                   "or a path to one")
     p.add_argument("--level", default="ci", choices=["ci", "long"], help="ci: three resolutions per case; long: "
                    "finer ones added")
     p.add_argument("--ranks", default="1,2", help="comma-separated MPI rank counts (default 1,2); the first is the "
@@ -611,19 +680,32 @@ def parse_args(argv):
 
 
 def main(argv=None):
+    try:
+        return _main(argv)
+    except UsageError as e:
+        print(str(e), file=sys.stderr, flush=True)
+        return 2
+
+
+def _main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+        signal.signal(sig, _stop)
     suite_dir = os.path.join(VERIFICATION_DIR, args.suite)
+    if os.sep in args.suite and os.path.isdir(args.suite):  # a suite outside the tree (e.g. a scratch copy)
+        suite_dir = os.path.abspath(args.suite)
+        args.suite = os.path.basename(suite_dir.rstrip(os.sep))
     if not os.path.isdir(suite_dir):
-        raise SystemExit(f"hotm-verify: no suite '{args.suite}' ({suite_dir} does not exist)")
+        raise UsageError(f"hotm-verify: no suite '{args.suite}' ({suite_dir} does not exist)")
     try:
         ranks_list = [int(x) for x in args.ranks.split(",") if x.strip()]
     except ValueError:
-        raise SystemExit(f"hotm-verify: --ranks must be comma-separated integers, got '{args.ranks}'")
+        raise UsageError(f"hotm-verify: --ranks must be comma-separated integers, got '{args.ranks}'") from None
     if not ranks_list or any(r < 1 for r in ranks_list) or len(set(ranks_list)) != len(ranks_list):
-        raise SystemExit(f"hotm-verify: --ranks must be distinct positive integers, got '{args.ranks}'")
+        raise UsageError(f"hotm-verify: --ranks must be distinct positive integers, got '{args.ranks}'")
     paths = select_cases(discover_cases(suite_dir), [c.strip() for c in args.cases.split(",") if c.strip()])
     if not paths:
-        raise SystemExit(f"hotm-verify: the suite '{args.suite}' has no cases")
+        raise UsageError(f"hotm-verify: the suite '{args.suite}' has no cases")
     cases = [Case(p) for p in paths]
     if args.list:
         for c in cases:
@@ -640,7 +722,21 @@ def main(argv=None):
 
     t_start = time.monotonic()
     all_rows, all_results, all_orders, agreements, plots = [], {}, {}, {}, {}
-    for case in cases:
+
+    def write_outputs(pending=()):
+        """summary.csv and report.md of the cases done so far (rewritten after every case)."""
+        with open(os.path.join(out_dir, "summary.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=SUMMARY_COLUMNS)
+            w.writeheader()
+            w.writerows(all_rows)
+        asserted = [r for r in all_rows if r["passed"] != ""]
+        overall_ok = bool(asserted) and all(r["passed"] == "true" for r in asserted)
+        total = time.monotonic() - t_start
+        write_report(os.path.join(out_dir, "report.md"), args.suite, args.level, hotm, launcher, ranks_list, cases,
+                     all_results, all_rows, all_orders, agreements, plots, total, overall_ok, pending)
+        return asserted, overall_ok, total
+
+    for icase, case in enumerate(cases):
         results, orders, agreement = {}, {}, {}
         for ranks in ranks_list:
             hs, runs = run_case_ranks(case, ranks, args.level, hotm, launcher, out_dir, args.keep_runs,
@@ -675,16 +771,10 @@ def main(argv=None):
             "asserted rows passed" + "".join(f"\n    failed: {r['case']} {r['quantity']} {r['resolution']} "
                                              f"(rel_error {r['rel_error'] or '-'}, order {r['observed_order'] or '-'}, "
                                              f"tolerance {r['tolerance'] or '-'})" for r in bad))
+        if icase + 1 < len(cases):
+            write_outputs(pending=cases[icase + 1:])
 
-    with open(os.path.join(out_dir, "summary.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=SUMMARY_COLUMNS)
-        w.writeheader()
-        w.writerows(all_rows)
-    asserted = [r for r in all_rows if r["passed"] != ""]
-    overall_ok = bool(asserted) and all(r["passed"] == "true" for r in asserted)
-    total = time.monotonic() - t_start
-    write_report(os.path.join(out_dir, "report.md"), args.suite, args.level, hotm, launcher, ranks_list, cases,
-                 all_results, all_rows, all_orders, agreements, plots, total, overall_ok)
+    asserted, overall_ok, total = write_outputs()
     n_bad = sum(r["passed"] != "true" for r in asserted)
     log(f"hotm-verify: {'PASS' if overall_ok else 'FAIL'}: {len(asserted) - n_bad} of {len(asserted)} asserted rows "
         f"passed in {total:.1f} s; {out_dir}/report.md")

@@ -51,18 +51,22 @@ PARAMETERS = {
 }
 
 JUSTIFICATION = """\
-Tolerance 1% at the finest CI resolution h = 10 um (h / sqrt(alpha t) = 0.14, 7 elements per diffusion length)
-for all three quantities. The measured errors there are 0.5% (`rise_l2`), 0.4% (`rise_l2_interior`) and 0.2%
-(`surface_rise`); the time error of BDF2 at these steps is below 1e-4 (measured against dt / 8). The interior
-norm converges at second order (2.1 measured over 20/14/10 um, 2.0 over five resolutions to 5 um), as expected
-for the smooth solution, and is asserted at >= 1.8. The norm over all points converges only at about 1.5
-(1.50 CI, 1.45 long): at the flux boundary the pointwise error has an O(h) scatter from element to element in
-a layer about one element thick (1-2% at h = 20 um, 0.5% at 5 um), which adds O(h^1.5) to an L2 norm. The
-scatter comes with HOTM's nodal flux (the flux times each surface node's tributary area, whereas the LME shape
-functions on the face are not the P1 hats that make that load consistent): the interior top-face LME
-coefficients spread by +-20% of the rise at h = 20 um. The full-domain order is therefore asserted at >= 1.3,
-not 1.8, and reported as a finding. The mean of the top layer converges quickly but its error changes sign
-between h = 10 and 7 um (-0.20%, 0.00%, +0.03%), so no order is asserted for it."""
+Tolerance 1% for each quantity at the finest CI resolution h = 10 um (h / sqrt(alpha t) = 0.14, seven elements
+per diffusion length), where 0.52% (`rise_l2`), 0.30% (`rise_l2_interior`) and 0.14% (`surface_rise`) are
+measured: a second-order method leaves about 0.5% at this h/sqrt(alpha t) here, so 1% fails a wrong flux,
+capacity or conductivity (each is a percent-level error) but not the discretisation. The BDF2 time error is
+2.4e-4 at h = 20 um and 6.0e-5 at 10 um (L2, against dt/4): 2% of the spatial error, and of the same order h^2.
+Orders: the interior norm (depth >= 20 um) converges at 1.97 and 1.74 pairwise, 1.85 least squares, and is
+asserted at >= 1.8 (the smooth solution, second-order expectation). The norm over all points converges at
+only 1.40 (2.12, then 0.68) and is asserted at >= 1.3, NOT at 1.8: a layer about one element thick under the
+heated face carries a pointwise error that scatters from element to element by about 1% of the rise and shrinks
+only like h (its L2 contribution ~ h^1.5). Two HOTM properties cause it, see verification/README.md: the flux is
+applied as q times each surface node's tributary area, which is not the consistent load for LME shape
+functions (the top-face LME coefficients scatter by +-20% of the rise at h = 20 um), and the one-point
+quadrature at the tetrahedron barycentres does not pass the linear patch test (a steady linear profile is
+reproduced only to 0.3% in L2 at h = 10 um). At the long level the interior norm also falls below 1.8 (1.73 over
+20..5 um: 0.94 between 7.1 and 5 um), which the long run reports as a failure. No order is asserted for the
+top-layer mean: its error changes sign between 7.1 and 5 um (-0.14%, -0.005%, +0.045% at 10, 7.1, 5 um)."""
 
 
 def resolutions(level):
@@ -102,7 +106,8 @@ def evaluate(run_dir, h):
     profile = dict(x=depth * 1e6, y=sim, x_ref=xs * 1e6, y_ref=A.semi_infinite_flux(xs, t, Q, K, ALPHA, depth=DEPTH),
                    xlabel="depth below the heated face (um)", ylabel="T - T0 (K)",
                    title=f"temperature rise at t = {t * 1e3:g} ms, all material points",
-                   label="HOTM material points", label_ref="exact (finite depth, adiabatic bottom)")
+                   label="HOTM material points", label_ref="exact (finite depth, adiabatic bottom)",
+                   y_exact=ref, error_label="HOTM - exact (K)")
     inner = depth >= INTERIOR_DEPTH
     top = depth < 0.5 * h
     if top.sum() < 4:
