@@ -17,15 +17,15 @@ P = 5.0                                   # W absorbed, the whole beam (the half
 SIGMA = 20.0e-6                           # m: q = P / (2 pi sigma^2) exp(-r^2 / (2 sigma^2)); w = 2 sigma
 W = 2.0 * SIGMA
 V, X_START = 0.4, 40.0e-6                 # m/s, m
-BOX = (0.0, 300.0e-6, 100.0e-6, 100.0e-6)  # x0, x1, Ly, Lz: [x0, x1] x [0, Ly] x [-Lz, 0]
+BOX = (0.0, 270.0e-6, 70.0e-6, 70.0e-6)  # x0, x1, Ly, Lz: [x0, x1] x [0, Ly] x [-Lz, 0]
 T0, DT_ISO = 300.0, 500.0                 # K: initial temperature, isotherm T0 + DT_ISO compared
 T_END = 0.5e-3                            # s: the beam is at X_START + V T_END = 240 um
 GAMMA = 4.0
 H_COARSE = 10.0e-6
-STEPS_COARSE = 200
+STEPS_COARSE = 100
 DX_LINE, DX_GRID, DY_GRID = 1.0e-6, 2.5e-6, 2.0e-6    # probe spacings (m)
-X_LINE = (100.0e-6, 290.0e-6)
-X_GRID, Y_GRID = (150.0e-6, 280.0e-6), 80.0e-6
+X_LINE = (100.0e-6, 265.0e-6)
+X_GRID, Y_GRID = (150.0e-6, 265.0e-6), 60.0e-6
 
 DESCRIPTION = f"""\
 A Gaussian beam (absorbed power P = {P:g} W, sigma = {SIGMA * 1e6:g} um, i.e. w = {W * 1e6:g} um) starts at x = {X_START * 1e6:g} um
