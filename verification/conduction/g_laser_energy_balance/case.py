@@ -60,9 +60,9 @@ Tolerance 0.5% (the issue's) on the balance against the exact absorbed energy. B
 lumped enthalpy exactly (`discrete_balance`, 1e-14 measured, asserted 1e-6), so what remains is the surface
 quadrature of the beam (each node's projected tributary area times the flux at the node) and its time
 quadrature (each step deposits the beam's average over the step: the step is cut into pieces along which the
-beam moves at most w / 5, and the laser's on-time within each piece is exact). Measured: 0.04%, 0.007%, 0.02% at
-h = 20, 14, 10 um -- already at the level of the quadrature's scatter on unstructured meshes, so no order is
-asserted. Before the loads were averaged over the step, the right-end sample dropped the last step of the beam
+beam moves at most w / 5, and the laser's on-time within each piece is exact). Measured: 0.24%, 0.20%, 0.04% at
+h = 28, 20, 14 um (and 0.04%, 0.007%, 0.02% at 20, 14, 10 um in an earlier series): at the level of the
+quadrature's scatter on unstructured meshes, so no order is asserted. Before the loads were averaged over the step, the right-end sample dropped the last step of the beam
 (errors 3.7%, 0.6%, 1.8% that did not converge)."""
 
 
