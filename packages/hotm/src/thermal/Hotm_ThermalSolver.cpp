@@ -11,7 +11,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iterator>
+
+#include <sys/mman.h>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "materials/Hotm_Material.hpp"
@@ -24,11 +27,173 @@ using op_t = Tpetra::Operator<SC, LO, GO, NT>;
 namespace {
 // Message tags of the ghost-row exchange.
 constexpr int kTagSizes = 7401, kTagPattern = 7402, kTagValues = 7403;
-constexpr int kPrefetch = 2;  // (row, point) pairs ahead
+constexpr int kPrefetch = 4;  // (row, point) pairs ahead
+// mirror_ entries that copy nothing: couplings formed in their own row (upper part, diagonal), and columns only
+// other ranks couple to the row.
+constexpr std::uint16_t kNone = 0xFFFF, kExtra = 0xFFFE;
+
+// Large buffers are first touched page by page, and on the benchmark machine (a VM) a 4 KiB page fault costs
+// ~25 us, a 2 MiB one ~1.8 ms (7 times less per byte): ask for transparent huge pages ("madvise" mode) for the
+// aligned part of a fresh buffer before it is touched.
+void adviseHuge(const void* p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+template <class T>
+void reserveHuge(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() >= n) return;
+  std::vector<T> fresh;
+  fresh.reserve(n);
+  adviseHuge(fresh.data(), n * sizeof(T));
+  fresh.assign(v.begin(), v.end());
+  v.swap(fresh);
+}
 }  // namespace
 
+// The Jacobian applied without a matrix (the "Matrix-Free" operator):
+//   J x = sum_p w_p grad N(x_p)^T (grad N(x_p) . x) + (C / dt - dQ/dT) x,   w_p = V_p k_p,
+// with the rows and columns of prescribed nodes those of the identity, as in the assembled matrix. One product
+// reads each support once: the point's gradients are gathered against x and, still in L1, scattered back. The
+// ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse diagonal (Jacobi) is
+// the preconditioner.
+class MatrixFreeJacobian : public op_t {
+ public:
+  explicit MatrixFreeJacobian(const LocalDiscretization& d)
+      : owned_(d.ownedNodeMap), overlap_(d.overlapNodeMap), importer_(d.nodeImporter), xOv_(d.overlapNodeMap, 1),
+        yOv_(d.overlapNodeMap, 2), y_(d.ownedNodeMap, 2), shift_(d.ownedNodeMap, 1),
+        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))) {}
+  bool sameMaps(const LocalDiscretization& d) const {
+    return owned_.get() == d.ownedNodeMap.get() && overlap_.get() == d.overlapNodeMap.get() &&
+           importer_.get() == d.nodeImporter.get();
+  }
+  // w: V_p k_p per point; capacity: C_a / dt per overlap node (this rank's points only); dheat: dQ/dT per owned
+  // node; fixedT: prescribed temperature per overlap node (NaN = free) or null.
+  void update(const MeshfreeConnectivity& c, const double* w, const double* capacity, const double* dheat,
+              const double* fixedT) {
+    c_ = &c;
+    w_ = w;
+    fixedT_ = fixedT;
+    const LO nl = static_cast<LO>(overlap_->getNodeNumElements()), no = static_cast<LO>(owned_->getNodeNumElements());
+    const auto& off = c.offsets();
+    const auto& nodes = c.nodes();
+    const double* G = c.gradient().data();
+    {
+      // Column 0: capacity, column 1: capacity + conduction diagonal, then summed into the owners.
+      auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
+      for (std::size_t p = 0; p + 1 < off.size(); ++p)
+        for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+          y(nodes[e], 1) += w[p] * (G[3 * e] * G[3 * e] + G[3 * e + 1] * G[3 * e + 1] + G[3 * e + 2] * G[3 * e + 2]);
+    }
+    y_.putScalar(0.0);
+    y_.doExport(yOv_, *importer_, Tpetra::ADD);
+    auto y = y_.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto s = shift_.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto di = inverseDiagonal_->values().getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO a = 0; a < no; ++a) {
+      const bool fixed = fixedT && !std::isnan(fixedT[a]);
+      s(a, 0) = y(a, 0) - dheat[a];
+      di(a, 0) = fixed ? 1.0 : 1.0 / (y(a, 1) - dheat[a]);
+    }
+  }
+  Teuchos::RCP<const op_t> inverseDiagonal() const { return inverseDiagonal_; }
+  Teuchos::RCP<const map_t> getDomainMap() const override { return owned_; }
+  Teuchos::RCP<const map_t> getRangeMap() const override { return owned_; }
+  // Y = alpha J X + beta Y.
+  void apply(const mv_t& X, mv_t& Y, Teuchos::ETransp = Teuchos::NO_TRANS, SC alpha = 1, SC beta = 0) const override {
+    const LO nl = static_cast<LO>(overlap_->getNodeNumElements()), no = static_cast<LO>(owned_->getNodeNumElements());
+    const auto& off = c_->offsets();
+    const LO* nodes = c_->nodes().data();
+    const double* G = c_->gradient().data();
+    const auto isFixed = [&](LO a) { return fixedT_ && !std::isnan(fixedT_[a]); };
+    for (std::size_t j = 0; j < X.getNumVectors(); ++j) {
+      auto Xj = X.getVector(j);
+      auto Yj = Y.getVectorNonConst(j);
+      xOv_.doImport(*Xj, *importer_, Tpetra::INSERT);
+      {
+        auto x = xOv_.getLocalViewHost(Tpetra::Access::ReadWrite);
+        auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
+        for (LO a = 0; a < nl; ++a) {
+          if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
+          y(a, 0) = 0.0;
+        }
+        const double* xv = x.data();
+        double* yv = y.data();
+        for (std::size_t p = 0; p + 1 < off.size(); ++p) {
+          // grad(x) at the point, with four partial sums per component: one sum would be bound by the
+          // latency of the additions.
+          const std::int64_t b = off[p], e1 = off[p + 1];
+          double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0};
+          std::int64_t e = b;
+          for (; e + 4 <= e1; e += 4)
+            for (int u = 0; u < 4; ++u) {
+              const double xa = xv[nodes[e + u]];
+              const double* g = G + 3 * (e + u);
+              s0[u] += g[0] * xa;
+              s1[u] += g[1] * xa;
+              s2[u] += g[2] * xa;
+            }
+          for (; e < e1; ++e) {
+            const double xa = xv[nodes[e]];
+            s0[0] += G[3 * e] * xa;
+            s1[0] += G[3 * e + 1] * xa;
+            s2[0] += G[3 * e + 2] * xa;
+          }
+          const double g0 = w_[p] * ((s0[0] + s0[1]) + (s0[2] + s0[3]));
+          const double g1 = w_[p] * ((s1[0] + s1[1]) + (s1[2] + s1[3]));
+          const double g2 = w_[p] * ((s2[0] + s2[1]) + (s2[2] + s2[3]));
+          for (std::int64_t e = b; e < e1; ++e) yv[nodes[e]] += G[3 * e] * g0 + G[3 * e + 1] * g1 + G[3 * e + 2] * g2;
+        }
+      }
+      auto k = y_.getVectorNonConst(0);
+      k->putScalar(0.0);
+      k->doExport(*yOv_.getVector(0), *importer_, Tpetra::ADD);
+      auto kv = k->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto xv = Xj->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto sv = shift_.getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto yv = Yj->getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (LO a = 0; a < no; ++a) {
+        const double jx = isFixed(a) ? xv(a, 0) : kv(a, 0) + sv(a, 0) * xv(a, 0);
+        yv(a, 0) = beta == 0.0 ? alpha * jx : alpha * jx + beta * yv(a, 0);
+      }
+    }
+  }
+
+ private:
+  // Y = alpha D^-1 X + beta Y.
+  class Diagonal : public op_t {
+   public:
+    explicit Diagonal(const Teuchos::RCP<const map_t>& m) : map_(m), d_(m, 1) {}
+    mv_t& values() { return d_; }
+    Teuchos::RCP<const map_t> getDomainMap() const override { return map_; }
+    Teuchos::RCP<const map_t> getRangeMap() const override { return map_; }
+    void apply(const mv_t& X, mv_t& Y, Teuchos::ETransp = Teuchos::NO_TRANS, SC alpha = 1, SC beta = 0) const override {
+      Y.elementWiseMultiply(alpha, *d_.getVector(0), X, beta);
+    }
+
+   private:
+    Teuchos::RCP<const map_t> map_;
+    mv_t d_;
+  };
+  Teuchos::RCP<const map_t> owned_, overlap_;
+  Teuchos::RCP<const import_t> importer_;
+  mutable mv_t xOv_, yOv_, y_;
+  mv_t shift_;
+  Teuchos::RCP<Diagonal> inverseDiagonal_;
+  const MeshfreeConnectivity* c_ = nullptr;
+  const double* w_ = nullptr;
+  const double* fixedT_ = nullptr;
+};
+
 ParameterSchema ThermalSolver::schema() {
-  ParameterSchema s("The implicit thermal step (backward Euler, Newton, Belos + Ifpack2). Present = heat conduction on.");
+  ParameterSchema s("The implicit thermal step (backward Euler or BDF2, Newton, Belos). Present = heat conduction on.");
   s.addDouble("Newton Tolerance", 1e-8, "Newton stops when the residual norm has dropped by this factor (relative to "
                                         "the first residual of the step) or the update is below it times the temperature scale.", "-")
       .positive().lessThan(1);
@@ -41,7 +206,17 @@ ParameterSchema ThermalSolver::schema() {
   auto ls = std::make_shared<ParameterSchema>("The linear solver of each Newton iteration.");
   ls->addString("Solver Type", "CG", "A Belos solver name: 'CG' (the system is symmetric positive definite), 'GMRES', "
                                      "'BICGSTAB', 'MINRES', ... (any name Belos' SolverFactory knows).").nonEmpty();
-  ls->addString("Preconditioner Type", "RELAXATION", "An Ifpack2 preconditioner.")
+  ls->addString("Operator", "Automatic",
+                "How the Jacobian reaches Belos. 'Matrix-Free': applied through the material points' supports (no "
+                "pattern, no matrix), preconditioned by its diagonal (Jacobi); 'Assembled': assembled into a Tpetra "
+                "matrix (the pattern is rebuilt when the connectivity changes) for an Ifpack2 preconditioner; "
+                "'Automatic': Matrix-Free unless 'Preconditioner Type' names an Ifpack2 preconditioner other than "
+                "'DIAGONAL'. At gamma = 1.8 the matrix-free step measured 2.5 to 6 times cheaper (docs/thermal.md, "
+                "Benchmark).")
+      .oneOf({"Automatic", "Matrix-Free", "Assembled"});
+  ls->addString("Preconditioner Type",
+                "With the assembled Jacobian, an Ifpack2 preconditioner (default 'RELAXATION', symmetric Gauss-Seidel); "
+                "with the matrix-free one, 'DIAGONAL' (Jacobi, the default) only.")
       .oneOf({"RELAXATION", "RILUK", "ILUT", "CHEBYSHEV", "DIAGONAL", "SCHWARZ"});
   ls->addPassThroughSublist("Solver Parameters", "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\")");
   ls->addPassThroughSublist("Preconditioner Parameters", "passed to Ifpack2 (e.g. \"relaxation: type\" = \"Symmetric Gauss-Seidel\")");
@@ -58,7 +233,13 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   report_ = rep && *rep && std::string(rep) != "0";
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
-  precType_ = ls.get<std::string>("Preconditioner Type");
+  const std::string op = ls.get<std::string>("Operator");
+  precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
+  matrixFree_ = op == "Matrix-Free" || (op == "Automatic" && (precType_.empty() || precType_ == "DIAGONAL"));
+  if (precType_.empty()) precType_ = matrixFree_ ? "DIAGONAL" : "RELAXATION";
+  if (matrixFree_ && precType_ != "DIAGONAL")
+    throw std::invalid_argument("'Operator' 'Matrix-Free' has no matrix for the Ifpack2 preconditioner '" + precType_ +
+                                "'; set 'Preconditioner Type' to 'DIAGONAL' (Jacobi), or use 'Operator' 'Assembled'");
   if (ls.isSublist("Solver Parameters")) solverParams_ = ls.sublist("Solver Parameters");
   if (ls.isSublist("Preconditioner Parameters")) precParams_ = ls.sublist("Preconditioner Parameters");
   if (!solverParams_.isParameter("Convergence Tolerance")) solverParams_.set("Convergence Tolerance", 1e-10);
@@ -84,14 +265,11 @@ void ThermalSolver::accept(const mv_t& Tn, double dt) {
 }
 
 // The pattern: row a couples to every node of every support that holds a. Cost and memory matter here: at
-// gamma = 1.8 a node lies in ~450 supports of ~87 nodes, so a row is the union of ~40,000 support entries into
-// ~500 columns. Every coupling (a, b) appears in both rows, so only the upper part (gid b >= gid a: the tail of
-// each sorted support from a on) is formed by the union, and the lower part is its transpose. The union uses
-// a bitset over the overlap nodes and the list of words it touched: the row comes out sorted without sorting
-// its entries. Tpetra's own insertion (insertLocalIndices, and FECrsGraph's export of the ghost rows) searches
+// gamma = 1.8 a node lies in ~500 supports of ~90 nodes, so a row is the union of ~45,000 support entries into
+// ~650 columns. Tpetra's own insertion (insertLocalIndices, and FECrsGraph's export of the ghost rows) searches
 // every row for duplicates (linearly up to 400 entries, through a hash map beyond), which cost more than
-// everything else together; here the CSR arrays are built directly and handed to a fill-complete CrsGraph,
-// and the ghost rows travel to their owners by point-to-point messages whose layout is fixed per pattern.
+// everything else together; here the CSR arrays are built directly and handed to a fill-complete CrsGraph, and
+// the ghost rows travel to their owners by point-to-point messages whose layout is fixed per pattern.
 void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
   const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;
   const std::size_t np = c.numPoints();
@@ -99,76 +277,86 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
   const auto& nodes = c.nodes();
   const std::vector<GO>& gid = d.nodeGid;
   const auto comm = d.ownedNodeMap->getComm();
+  comm_ = comm;
   // Node -> (point, slot) transpose, points in increasing order (the order of every sum over a row).
   rowStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
   for (LO n : nodes) ++rowStart_[static_cast<std::size_t>(n) + 1];
   for (LO i = 0; i < nl; ++i) rowStart_[i + 1] += rowStart_[i];
+  reserveHuge(rowPoint_, nodes.size());
+  reserveHuge(rowSlot_, nodes.size());
   rowPoint_.resize(nodes.size());
   rowSlot_.resize(nodes.size());
   {
     std::vector<std::int64_t> fill(rowStart_.begin(), rowStart_.end() - 1);
-    for (std::size_t p = 0; p < np; ++p)
+    for (std::size_t p = 0; p < np; ++p) {
+      if (off[p + 1] - off[p] > 65535) throw std::runtime_error("ThermalSolver: a support of more than 65535 nodes");
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
         const std::int64_t k = fill[static_cast<std::size_t>(nodes[e])]++;
         rowPoint_[k] = static_cast<LO>(p);
-        rowSlot_[k] = static_cast<int>(e - off[p]);
+        rowSlot_[k] = static_cast<std::uint16_t>(e - off[p]);
       }
+    }
   }
-  // Upper part of each row, sorted by local index. A row without points keeps its diagonal (no empty rows).
-  // Each node is met ~70 times per row: a stamp per node finds the ~270 distinct ones (a read and a
-  // well-predicted branch per entry), and a bitset over them sorts them.
-  upStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
-  upCol_.clear();
+  // Each point's support as (word, bits) pairs over the overlap-local node numbering, 64 nodes a word. Nodes
+  // close in space are close in the numbering (Z-order), so a support of ~90 nodes fills ~15-25 words, and a
+  // row, the union of ~500 supports, is the OR of ~10,000 words instead of ~45,000 node entries. The words
+  // touched, sorted, give the row sorted.
+  maskStart_.assign(np + 1, 0);
+  maskWord_.clear();
+  maskBits_.clear();
+  reserveHuge(maskWord_, nodes.size() / 2);
+  reserveHuge(maskBits_, nodes.size() / 2);
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::size_t first = maskWord_.size();
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const LO w = nodes[e] >> 6;
+      const std::uint64_t bit = std::uint64_t(1) << (nodes[e] & 63);
+      std::size_t q = maskWord_.size();
+      while (q > first && maskWord_[q - 1] != w) --q;  // from the back: consecutive nodes mostly share a word
+      if (q == first) {
+        maskWord_.push_back(w);
+        maskBits_.push_back(bit);
+      } else {
+        maskBits_[q - 1] |= bit;
+      }
+    }
+    maskStart_[p + 1] = maskWord_.size();
+  }
+  // Full local rows, sorted by local index; a row without points keeps its diagonal (no empty rows).
+  fullStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
+  fullCol_.clear();
+  reserveHuge(fullCol_, 2 * nodes.size());  // virtual until touched; rows hold ~1.2 entries per support entry
   {
-    std::vector<LO> stamp(static_cast<std::size_t>(nl), -1), distinct, words;
     std::vector<std::uint64_t> bits((static_cast<std::size_t>(nl) + 63) / 64, 0);
+    std::vector<LO> words;
+    const std::size_t* startP = maskStart_.data();
+    const LO* wordP = maskWord_.data();
+    const std::uint64_t* bitsP = maskBits_.data();
+    const LO* pointP = rowPoint_.data();
+    std::uint64_t* rowBits = bits.data();
     for (LO a = 0; a < nl; ++a) {
-      distinct.clear();
+      words.clear();
       for (std::int64_t k = rowStart_[a]; k < rowStart_[a + 1]; ++k) {
-        const LO p = rowPoint_[k];
-        for (std::int64_t e = off[p] + rowSlot_[k]; e < off[p + 1]; ++e) {
-          const LO n = nodes[e];
-          if (stamp[n] != a) {
-            stamp[n] = a;
-            distinct.push_back(n);
-          }
+        const LO p = pointP[k];
+        for (std::size_t q = startP[p]; q < startP[p + 1]; ++q) {
+          std::uint64_t& x = rowBits[wordP[q]];
+          if (!x) words.push_back(wordP[q]);
+          x |= bitsP[q];
         }
       }
-      if (distinct.empty()) distinct.push_back(a);
-      words.clear();
-      for (LO n : distinct) {
-        std::uint64_t& w = bits[static_cast<std::size_t>(n) >> 6];
-        if (!w) words.push_back(n >> 6);
-        w |= std::uint64_t(1) << (n & 63);
+      if (words.empty()) {
+        words.push_back(a >> 6);
+        rowBits[a >> 6] = std::uint64_t(1) << (a & 63);
       }
       std::sort(words.begin(), words.end());
       for (LO wi : words) {
-        std::uint64_t x = bits[wi];
-        bits[wi] = 0;
-        for (; x; x &= x - 1) upCol_.push_back(wi * 64 + __builtin_ctzll(x));
+        std::uint64_t x = rowBits[wi];
+        rowBits[wi] = 0;
+        for (; x; x &= x - 1) fullCol_.push_back(wi * 64 + __builtin_ctzll(x));
       }
-      upStart_[a + 1] = static_cast<std::int64_t>(upCol_.size());
+      fullStart_[a + 1] = static_cast<std::int64_t>(fullCol_.size());
     }
   }
-  // Full local rows: the lower part (the transpose of the upper, increasing local index by construction) is
-  // put at the front of each row, then merged from the back with the upper part.
-  fullStart_.assign(static_cast<std::size_t>(nl) + 1, 0);
-  for (LO b = 0; b < nl; ++b)
-    for (std::int64_t j = upStart_[b]; j < upStart_[b + 1]; ++j)
-      if (upCol_[j] != b) ++fullStart_[static_cast<std::size_t>(upCol_[j]) + 1];
-  for (LO a = 0; a < nl; ++a) fullStart_[a + 1] += fullStart_[a] + (upStart_[a + 1] - upStart_[a]);
-  fullCol_.resize(static_cast<std::size_t>(fullStart_[nl]));
-  {
-    std::vector<std::int64_t> cursor(fullStart_.begin(), fullStart_.end() - 1);
-    for (LO b = 0; b < nl; ++b)
-      for (std::int64_t j = upStart_[b]; j < upStart_[b + 1]; ++j)
-        if (upCol_[j] != b) fullCol_[cursor[upCol_[j]]++] = b;
-    for (LO a = 0; a < nl; ++a) {
-      std::int64_t i = cursor[a] - 1, u = upStart_[a + 1] - 1, w = fullStart_[a + 1] - 1;
-      while (u >= upStart_[a]) fullCol_[w--] = (i >= fullStart_[a] && fullCol_[i] > upCol_[u]) ? fullCol_[i--] : upCol_[u--];
-    }
-  }
-
   // Ghost rows -> owners: their columns (global ids) tell each owner which couplings other ranks add to its
   // rows, some of them to nodes outside its overlap map ("extra" columns, numbered nl, nl + 1, ... in the
   // column map).
@@ -176,11 +364,10 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
   recvRanks_.clear();
   sendRows_.clear();
   recvPos_.clear();
-  std::vector<std::vector<LO>> addCols(static_cast<std::size_t>(no));  // per owned row: remote columns
+  std::vector<std::vector<LO>> addCols(static_cast<std::size_t>(no));  // per owned row: remote-only columns
   std::vector<GO> extras;
-  std::vector<std::vector<GO>> received;  // per receive rank: (row gid, count, column gids...)*
+  std::vector<std::vector<GO>> received;      // per receive rank: (row gid, count, column gids...)*
   std::vector<std::vector<LO>> receivedCols;  // the same columns in the column map
-  comm_ = comm;
   if (comm->getSize() > 1) {
     Teuchos::Array<int> owner(nl - no);
     d.ownedNodeMap->getRemoteIndexList(Teuchos::ArrayView<const GO>(gid.data() + no, nl - no), owner());
@@ -252,42 +439,51 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
         }
       }
     }
-  }
-  // The final rows: owned rows = local row + remote columns (the entries only other ranks couple are flagged
-  // -2 in mirror_), ghost rows = local row.
-  rowPtr_.assign(static_cast<std::size_t>(nl) + 1, 0);
-  for (LO a = 0; a < no; ++a) {
-    auto& add = addCols[a];
-    if (!add.empty()) {
+    // Keep the remote columns absent from the local row (the local row = lower + upper part).
+    std::vector<LO> only;
+    for (LO a = 0; a < no; ++a) {
+      auto& add = addCols[a];
+      if (add.empty()) continue;
       std::sort(add.begin(), add.end());
       add.erase(std::unique(add.begin(), add.end()), add.end());
-      std::vector<LO> only;  // remote columns absent from the local row
-      std::set_difference(add.begin(), add.end(), fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1],
-                          std::back_inserter(only));
+      only.clear();
+      for (LO b : add) {
+        if (!std::binary_search(fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1], b)) only.push_back(b);
+      }
       add.swap(only);
     }
-    rowPtr_[a + 1] = rowPtr_[a] + (fullStart_[a + 1] - fullStart_[a]) + static_cast<std::int64_t>(add.size());
   }
+  // The final rows: owned rows = lower part + upper part + remote-only columns, in matrix_'s CSR arrays;
+  // ghost rows = ghostCols_. The entries only other ranks couple are flagged kExtra in mirror_.
+  rowPtr_.assign(static_cast<std::size_t>(nl) + 1, 0);
+  std::size_t maxRow = 0;
+  for (LO a = 0; a < nl; ++a)
+    rowPtr_[a + 1] = rowPtr_[a] + (fullStart_[a + 1] - fullStart_[a]) + (a < no ? static_cast<std::int64_t>(addCols[a].size()) : 0);
   ownedEntries_ = rowPtr_[no];
-  for (LO a = no; a < nl; ++a) rowPtr_[a + 1] = rowPtr_[a] + (fullStart_[a + 1] - fullStart_[a]);
-  mirror_.assign(static_cast<std::size_t>(rowPtr_[nl]), -1);
+  for (LO a = 0; a < nl; ++a) maxRow = std::max(maxRow, static_cast<std::size_t>(rowPtr_[a + 1] - rowPtr_[a]));
+  if (maxRow >= kExtra) throw std::runtime_error("ThermalSolver: a matrix row of more than 65533 entries");
+  reserveHuge(mirror_, static_cast<std::size_t>(rowPtr_[nl]));
+  mirror_.assign(static_cast<std::size_t>(rowPtr_[nl]), kNone);
   using graph_t = Tpetra::CrsGraph<LO, GO, NT>;
   using local_graph_t = typename graph_t::local_graph_device_type;
   typename local_graph_t::row_map_type::non_const_type ptr("thermal row pointers", static_cast<std::size_t>(no) + 1);
   typename local_graph_t::entries_type::non_const_type ind(Kokkos::view_alloc(Kokkos::WithoutInitializing, "thermal columns"),
                                                            static_cast<std::size_t>(ownedEntries_));
+  adviseHuge(ind.data(), ind.size() * sizeof(LO));
+  LO* ownedCols = ind.data();
   for (LO a = 0; a < no; ++a) {
     ptr(a + 1) = static_cast<std::size_t>(rowPtr_[a + 1]);
     const auto& add = addCols[a];
-    std::merge(fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1], add.begin(), add.end(),
-               ind.data() + rowPtr_[a]);
-    if (!add.empty())
-      for (std::int64_t j = rowPtr_[a]; j < rowPtr_[a + 1]; ++j)
-        if (std::binary_search(add.begin(), add.end(), ind(j))) mirror_[j] = -2;
+    if (add.empty()) {
+      std::copy(fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1], ownedCols + rowPtr_[a]);
+      continue;
+    }
+    std::merge(fullCol_.begin() + fullStart_[a], fullCol_.begin() + fullStart_[a + 1], add.begin(), add.end(), ownedCols + rowPtr_[a]);
+    for (std::int64_t j = rowPtr_[a]; j < rowPtr_[a + 1]; ++j)
+      if (std::binary_search(add.begin(), add.end(), ownedCols[j])) mirror_[j] = kExtra;
   }
-  ghostCols_.assign(fullCol_.begin() + fullStart_[no], fullCol_.end());
+  ghostCols_.assign(fullCol_.begin() + fullStart_[no], fullCol_.begin() + fullStart_[nl]);
   std::vector<std::vector<LO>>().swap(addCols);
-  const LO* ownedCols = ind.data();
   const auto col = [&](std::int64_t j) { return j < ownedEntries_ ? ownedCols[j] : ghostCols_[j - ownedEntries_]; };
   // Where each received entry is added: its position in the owned row.
   for (std::size_t i = 0; i < received.size(); ++i) {
@@ -308,16 +504,16 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
     std::vector<std::int64_t> cursor(rowPtr_.begin(), rowPtr_.end() - 1);
     const auto localLower = [&](std::int64_t k, LO a) {
       const LO cb = col(k);
-      return cb < nl && mirror_[k] != -2 && gid[cb] < gid[a];
+      return cb < nl && mirror_[k] != kExtra && gid[cb] < gid[a];
     };
     for (LO b = 0; b < nl; ++b)
       for (std::int64_t j = rowPtr_[b]; j < rowPtr_[b + 1]; ++j) {
         const LO a = col(j);
-        if (a >= nl || a == b || mirror_[j] == -2 || gid[a] < gid[b]) continue;
+        if (a >= nl || a == b || mirror_[j] == kExtra || gid[a] < gid[b]) continue;
         std::int64_t k = cursor[a];
         while (k < rowPtr_[a + 1] && !localLower(k, a)) ++k;
         if (k == rowPtr_[a + 1] || col(k) != b) throw std::logic_error("ThermalSolver: the local pattern is not symmetric");
-        mirror_[k] = static_cast<int>(j - rowPtr_[b]);
+        mirror_[k] = static_cast<std::uint16_t>(j - rowPtr_[b]);
         cursor[a] = k + 1;
       }
   }
@@ -334,11 +530,17 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
   const auto colMap = Teuchos::rcp(new map_t(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
                                              Teuchos::ArrayView<const GO>(colGids), 0, comm));
   auto graph = Teuchos::rcp(new graph_t(local_graph_t(ind, ptr), d.ownedNodeMap, colMap, d.ownedNodeMap, d.ownedNodeMap));
-  matrix_ = Teuchos::rcp(new crs_t(graph));
-  matrix_->fillComplete();
+  typename crs_t::local_matrix_device_type::values_type values(
+      Kokkos::view_alloc(Kokkos::WithoutInitializing, "thermal values"), static_cast<std::size_t>(ownedEntries_));
+  adviseHuge(values.data(), values.size() * sizeof(double));
+  std::fill(values.data(), values.data() + values.size(), 0.0);
+  matrix_ = Teuchos::null;  // the old matrix's memory first
   prec_ = Teuchos::null;
+  matrix_ = Teuchos::rcp(new crs_t(graph, values));
+  matrix_->fillComplete();
   overlapMap_ = d.overlapNodeMap;
   lastOffsets_ = off;
+  reserveHuge(lastNodes_, nodes.size());
   lastNodes_ = nodes;
   GO local[3] = {static_cast<GO>(nodes.size()), 0, 0}, global[3] = {0, 0, 0};
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 1, local, global);
@@ -354,9 +556,11 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
 void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, const double* fixedT, LO no,
                              const std::function<void(LO, double&)>& addToDiagonal) {
   const LO nl = static_cast<LO>(diagonal_.size());
-  const auto& off = c.offsets();
-  const auto& nodes = c.nodes();
+  const std::int64_t* off = c.offsets().data();
+  const LO* nodes = c.nodes().data();
   const double* G = c.gradient().data();
+  const LO* rowPoint = rowPoint_.data();
+  const std::uint16_t* rowSlot = rowSlot_.data();
   auto lcl = matrix_->getLocalMatrixHost();
   double* ownedVals = lcl.values.data();
   const LO* ownedCols = lcl.graph.entries.data();
@@ -377,12 +581,12 @@ void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, con
     const std::int64_t kEnd = rowStart_[a + 1];
     for (std::int64_t k = rowStart_[a]; k < kEnd; ++k) {
       if (k + kPrefetch < kEnd) {  // the next tails start in cold cache lines
-        const std::int64_t en = off[rowPoint_[k + kPrefetch]] + rowSlot_[k + kPrefetch];
+        const std::int64_t en = off[rowPoint[k + kPrefetch]] + rowSlot[k + kPrefetch];
         __builtin_prefetch(G + 3 * en);
-        __builtin_prefetch(nodes.data() + en);
+        __builtin_prefetch(nodes + en);
       }
-      const LO p = rowPoint_[k];
-      const std::int64_t ea = off[p] + rowSlot_[k], end = off[p + 1];
+      const LO p = rowPoint[k];
+      const std::int64_t ea = off[p] + rowSlot[k], end = off[p + 1];
       const double ga0 = G[3 * ea], ga1 = G[3 * ea + 1], ga2 = G[3 * ea + 2], wp = w[p];
       for (std::int64_t e = ea; e < end; ++e) {
         const double* gb = G + 3 * e;
@@ -394,14 +598,14 @@ void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, con
   for (LO a = 0; a < nl; ++a) {
     double* v = rowVals(a);
     const LO* cols = rowCols(a);
-    const int* mir = mirror_.data() + rowPtr_[a];
+    const std::uint16_t* mir = mirror_.data() + rowPtr_[a];
     const int nc = static_cast<int>(rowPtr_[a + 1] - rowPtr_[a]);
     if (isFixed(a)) {
       if (a < no) v[diagonal_[a]] = 1.0;
       continue;
     }
     for (int j = 0; j < nc; ++j)
-      if (mir[j] >= 0) v[j] = rowVals(cols[j])[mir[j]];
+      if (mir[j] < kExtra) v[j] = rowVals(cols[j])[mir[j]];
     addToDiagonal(a, v[diagonal_[a]]);
     if (fixedT)
       for (int j = 0; j < nc; ++j)
@@ -433,9 +637,26 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
                                       const Loads& loads) {
   using clock = std::chrono::steady_clock;
   const auto since = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  const auto cpuNow = [] {  // thread CPU time: unlike the wall time, not inflated when the cores are shared
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
   ThermalStepResult res;
-  {
+  if (matrixFree_) {  // nothing to build; the operator follows the overlap map
     const auto t0 = clock::now();
+    const double cpu0 = cpuNow();
+    if (mfJacobian_.is_null() || !mfJacobian_->sameMaps(d)) mfJacobian_ = Teuchos::rcp(new MatrixFreeJacobian(d));
+    res.patternSeconds = since(t0);
+    res.cpuSeconds[0] = cpuNow() - cpu0;
+    GO local[3] = {static_cast<GO>(c.nodes().size()), 0, 0}, global[3] = {0, 0, 0};
+    Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_SUM, 1, local, global);
+    globalSupport_ = global[0];
+    globalRows_ = static_cast<GO>(d.ownedNodeMap->getGlobalNumElements());
+    globalEntries_ = 0;
+  } else {
+    const auto t0 = clock::now();
+    const double cpu0 = cpuNow();
     // Collective (isSameAs reduces over the ranks); a new but identical overlap map keeps the pattern.
     const bool sameMap = !overlapMap_.is_null() && (overlapMap_.get() == d.overlapNodeMap.get() ||
                                                      overlapMap_->isSameAs(*d.overlapNodeMap));
@@ -446,6 +667,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       res.patternBuilt = true;
     }
     res.patternSeconds = since(t0);
+    res.cpuSeconds[0] = cpuNow() - cpu0;
   }
   const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;
   const std::size_t np = c.numPoints();
@@ -479,19 +701,24 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   // sum_p N_a m_p e_p(T_a) is then sum_m M_am e_m(T_a), one enthalpy evaluation per node and material instead of
   // one per support entry.
   std::vector<const Material*> mats;
-  std::vector<int> pointMat(np);
+  // The per-step arrays live in scratch_ (reused: fresh memory is first touched page by page, which is slow).
+  auto& sc = scratch_;
+  std::vector<int>& pointMat = sc.pointMat;
+  pointMat.assign(np, 0);
   for (std::size_t p = 0; p < np; ++p) {
     auto it = std::find(mats.begin(), mats.end(), mat[p]);
     if (it == mats.end()) it = mats.insert(mats.end(), mat[p]);
     pointMat[p] = static_cast<int>(it - mats.begin());
   }
   const std::size_t nm = mats.size();
-  std::vector<double> lumped(static_cast<std::size_t>(nl) * nm, 0.0);
+  std::vector<double>& lumped = sc.lumped;
+  lumped.assign(static_cast<std::size_t>(nl) * nm, 0.0);
   for (std::size_t p = 0; p < np; ++p)
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
       lumped[static_cast<std::size_t>(nodes[e]) * nm + pointMat[p]] += N[e] * d.mpMass[p];
   // The old levels' enthalpy part, constant over the Newton iterations: c1 H(T^n) + c2 H(T^n-1) per overlap node.
-  std::vector<double> oldH(static_cast<std::size_t>(nl), 0.0);
+  std::vector<double>& oldH = sc.oldH;
+  oldH.assign(static_cast<std::size_t>(nl), 0.0);
   {
     auto tnv = Tnov.getLocalViewHost(Tpetra::Access::ReadOnly);
     auto tmv = Tmov.getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -502,8 +729,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         oldH[a] += M * (c1 * mats[m]->enthalpy(tnv(a, 0)) + (bdf2 ? c2 * mats[m]->enthalpy(tmv(a, 0)) : 0.0));
       }
   }
-  std::vector<double> Tp(np), kp(np), gradT(3 * np), heat(static_cast<std::size_t>(no)), dheat(static_cast<std::size_t>(no));
-  std::vector<double> wp(np);
+  std::vector<double> &Tp = sc.Tp, &kp = sc.kp, &gradT = sc.gradT, &heat = sc.heat, &dheat = sc.dheat, &wp = sc.wp,
+                      &capOv = sc.capOv, &Town = sc.ownedT;
+  Tp.assign(np, 0.0);
+  kp.assign(np, 0.0);
+  gradT.assign(3 * np, 0.0);
+  heat.assign(static_cast<std::size_t>(no), 0.0);
+  dheat.assign(static_cast<std::size_t>(no), 0.0);
+  wp.assign(np, 0.0);
+  capOv.assign(matrixFree_ ? static_cast<std::size_t>(nl) : 0, 0.0);
   double pointHeatSum = 0;
   if (loads.pointHeat)
     for (std::size_t p = 0; p < np; ++p) pointHeatSum += loads.pointHeat[p];
@@ -512,6 +746,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   // the heat into the body in res.heatInput.
   auto residual = [&](const mv_t& Tcur) {
     const auto t0 = clock::now();
+    const double cpu0 = cpuNow();
     Tov.doImport(Tcur, *d.nodeImporter, Tpetra::INSERT);
     auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
     // Point temperatures, gradients and conductivities.
@@ -553,7 +788,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       std::fill(heat.begin(), heat.end(), 0.0);
       std::fill(dheat.begin(), dheat.end(), 0.0);
       auto to = Tcur.getLocalViewHost(Tpetra::Access::ReadOnly);
-      std::vector<double> Town(to.data(), to.data() + no);
+      Town.assign(to.data(), to.data() + no);
       if (loads.surfaceHeat) loads.surfaceHeat(Town.data(), heat.data(), dheat.data());
       auto b = rhs.getLocalViewHost(Tpetra::Access::ReadWrite);
       double in = pointHeatSum;
@@ -572,6 +807,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     Teuchos::Array<double> nrm(1);
     rhs.norm2(nrm());
     res.residualSeconds += since(t0);
+    res.cpuSeconds[3] += cpuNow() - cpu0;
     return nrm[0];
   };
   const auto finish = [&](bool ok) {
@@ -588,11 +824,12 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     if (report_ && d.ownedNodeMap->getComm()->getRank() == 0)
       std::fprintf(stderr,
                    "hotm thermal report: rows %lld entries %lld support_entries %lld pattern_built %d newton %d "
-                   "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f\n",
+                   "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f pattern_cpu %.6f "
+                   "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f\n",
                    static_cast<long long>(res.matrixRows), static_cast<long long>(res.matrixEntries),
                    static_cast<long long>(res.supportEntries), res.patternBuilt ? 1 : 0, res.newtonIterations,
                    res.linearIterations, ok ? 1 : 0, res.patternSeconds, res.assemblySeconds, res.solveSeconds,
-                   res.residualSeconds);
+                   res.residualSeconds, res.cpuSeconds[0], res.cpuSeconds[1], res.cpuSeconds[2], res.cpuSeconds[3]);
     return res;
   };
   double r0 = -1, rNorm = residual(T);
@@ -604,31 +841,53 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     // Jacobian: lumped capacity + conduction (the k'(T) term left out), minus the derivative of the surface heat
     // that depends on T (convection, radiation).
     auto ta = clock::now();
+    double cpu0 = cpuNow();
+    Teuchos::RCP<const op_t> A, M;
     {
       // Host view of the iterate: released before the line search imports into Tov again.
       auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t p = 0; p < np; ++p) wp[p] = d.mpVolume[p] * kp[p];
-      assemble(c, wp.data(), fixedT, no, [&](LO a, double& diag) {
+      const auto capacity = [&](LO a) {  // summed per material, in material order (the assembled diagonal's order)
+        double cap = 0;
         for (std::size_t m = 0; m < nm; ++m) {
           const double M = lumped[static_cast<std::size_t>(a) * nm + m];
-          if (M != 0) diag += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
+          if (M != 0) cap += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
         }
-        if (a < no) diag -= dheat[a];
-      });
+        return cap;
+      };
+      if (matrixFree_) {
+        for (LO a = 0; a < nl; ++a) capOv[a] = capacity(a);
+        mfJacobian_->update(c, wp.data(), capOv.data(), dheat.data(), fixedT);
+        A = mfJacobian_;
+        M = mfJacobian_->inverseDiagonal();
+      } else {
+        assemble(c, wp.data(), fixedT, no, [&](LO a, double& diag) {
+          for (std::size_t m = 0; m < nm; ++m) {
+            const double M = lumped[static_cast<std::size_t>(a) * nm + m];
+            if (M != 0) diag += c0 * M * mats[m]->apparentHeatCapacity(tv(a, 0)) / dt;
+          }
+          if (a < no) diag -= dheat[a];
+        });
+      }
     }
     res.assemblySeconds += since(ta);
+    res.cpuSeconds[1] += cpuNow() - cpu0;
     const auto ts = clock::now();
-    Teuchos::RCP<const crs_t> A = matrix_;
-    if (prec_.is_null()) {
-      prec_ = Ifpack2::Factory::create<crs_t>(precType_, A);
-      Teuchos::ParameterList pp = precParams_;  // Ifpack2 writes its defaults back: give it a copy
-      prec_->setParameters(pp);
-      prec_->initialize();
+    cpu0 = cpuNow();
+    if (!matrixFree_) {
+      if (prec_.is_null()) {
+        prec_ = Ifpack2::Factory::create<crs_t>(precType_, Teuchos::RCP<const crs_t>(matrix_));
+        Teuchos::ParameterList pp = precParams_;  // Ifpack2 writes its defaults back: give it a copy
+        prec_->setParameters(pp);
+        prec_->initialize();
+      }
+      prec_->compute();
+      A = matrix_;
+      M = prec_;
     }
-    prec_->compute();
     dT.putScalar(0.0);
     auto problem = Teuchos::rcp(new Belos::LinearProblem<SC, mv_t, op_t>(A, Teuchos::rcpFromRef(dT), Teuchos::rcpFromRef(rhs)));
-    problem->setLeftPrec(prec_);
+    problem->setLeftPrec(M);
     if (!problem->setProblem()) {
       res.failure = "Belos could not set up the linear problem";
       return finish(false);
@@ -640,6 +899,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const Belos::ReturnType rt = solver->solve();
     res.linearIterations += solver->getNumIters();
     res.solveSeconds += since(ts);
+    res.cpuSeconds[2] += cpuNow() - cpu0;
     if (rt != Belos::Converged) {
       res.failure = "the linear solver (" + solverType_ + ") did not converge in " + std::to_string(solver->getNumIters()) +
                     " iterations (achieved tolerance " + std::to_string(solver->achievedTol()) + ")";

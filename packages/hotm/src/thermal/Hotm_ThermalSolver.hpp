@@ -9,10 +9,11 @@
 // surface fluxes and volumetric sources bring to node a. Summing R_a over all nodes, the conduction term vanishes (sum_a grad N_a = 0),
 // so sum_a (H_a(T^n+1) - H_a(T^n)) = dt sum_a Q_a: energy is conserved exactly by each step (docs/thermal.md).
 // Newton's method with the Jacobian C_a/dt delta_ab + K_ab - dQ_a/dT_a delta_ab (the k'(T) term is left out: a
-// quasi-Newton step; it converges to the same solution) and each linear system solved by Belos with an Ifpack2
-// preconditioner, both configured from XML. Prescribed temperatures replace their nodes' equations by T_a = T_D
-// (row and column eliminated, so the matrix stays symmetric); the heat they supply is the residual of the
-// eliminated equation, reported with the other heat inputs.
+// quasi-Newton step; it converges to the same solution) and each linear system solved by Belos, configured from
+// XML, with the Jacobian either applied matrix-free through the supports (Jacobi preconditioner; the default) or
+// assembled into a Tpetra matrix for an Ifpack2 preconditioner. Prescribed temperatures replace their nodes'
+// equations by T_a = T_D (row and column eliminated, so the matrix stays symmetric); the heat they supply is the
+// residual of the eliminated equation, reported with the other heat inputs.
 #include <Teuchos_ParameterList.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 
@@ -32,6 +33,7 @@ class Preconditioner;
 
 namespace hotm {
 
+class MatrixFreeJacobian;
 struct LocalDiscretization;
 class MeshfreeConnectivity;
 class Material;
@@ -51,6 +53,7 @@ struct ThermalStepResult {
   GO matrixRows = 0, matrixEntries = 0, supportEntries = 0;
   // Wall time of this call by phase (s): pattern build, matrix assembly, preconditioner + Krylov, residuals.
   double patternSeconds = 0, assemblySeconds = 0, solveSeconds = 0, residualSeconds = 0;
+  double cpuSeconds[4] = {0, 0, 0, 0};  // the same phases in thread CPU time (s)
 };
 
 class ThermalSolver {
@@ -98,6 +101,8 @@ class ThermalSolver {
   double previousDt_ = 0;
   std::string solverType_, precType_;
   Teuchos::ParameterList solverParams_, precParams_;
+  bool matrixFree_ = false;  // the "Operator" chosen is matrix-free: Belos applies the Jacobian through the supports
+  Teuchos::RCP<MatrixFreeJacobian> mfJacobian_;
   bool report_ = false;  // HOTM_THERMAL_REPORT set: rank 0 prints the size and phase times of every step
   // Connectivity the pattern was built for.
   std::vector<std::int64_t> lastOffsets_;
@@ -106,21 +111,24 @@ class ThermalSolver {
   // in that support.
   std::vector<std::int64_t> rowStart_;
   std::vector<LO> rowPoint_;
-  std::vector<int> rowSlot_;
+  std::vector<std::uint16_t> rowSlot_;
   // Local pattern, nl rows: entries [rowPtr_[a], rowPtr_[a+1]) of the concatenation (matrix_ values of the owned
   // rows | ghostValues_), columns sorted by local index (overlap-local; columns >= nl are nodes outside the
   // overlap map, in owned rows only). mirror_[j] of the entry (a, b), gid b < gid a, coupled by a local point:
-  // the offset of (b, a) in row b (the value is copied from there); -1 otherwise.
+  // the offset of (b, a) in row b (the value is copied from there); kNone or kExtra (the .cpp) otherwise.
   std::vector<std::int64_t> rowPtr_;
   std::vector<LO> ghostCols_;
   std::vector<double> ghostValues_;
-  std::vector<int> mirror_;
+  std::vector<std::uint16_t> mirror_;
   std::vector<int> diagonal_;  // offset of (a, a) in row a
   std::vector<int> pos_;       // assembly scratch
   // Pattern-build scratch (upper rows, full local rows), kept so that a rebuild reuses the pages: first-touching
   // memory is expensive (measured 25 us per 4 KiB page on the benchmark machine).
-  std::vector<std::int64_t> upStart_, fullStart_;
-  std::vector<LO> upCol_, fullCol_;
+  std::vector<std::size_t> maskStart_;  // per point: its support as (word, bits) pairs, 64 nodes a word
+  std::vector<LO> maskWord_;
+  std::vector<std::uint64_t> maskBits_;
+  std::vector<std::int64_t> fullStart_;  // the local rows
+  std::vector<LO> fullCol_;
   std::int64_t ownedEntries_ = 0;
   // Ghost rows to their owners: per neighbour rank, the ghost rows sent (in order) and the positions in the
   // owned values where the received entries are added.
@@ -129,6 +137,10 @@ class ThermalSolver {
   std::vector<std::vector<std::int64_t>> recvPos_;
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   GO globalRows_ = 0, globalEntries_ = 0, globalSupport_ = 0;
+  struct Scratch {  // step()'s arrays, kept between calls
+    std::vector<int> pointMat;
+    std::vector<double> lumped, oldH, Tp, kp, gradT, heat, dheat, wp, capOv, ownedT;
+  } scratch_;
   Teuchos::RCP<crs_t> matrix_;
   Teuchos::RCP<Ifpack2::Preconditioner<SC, LO, GO, NT>> prec_;
   Teuchos::RCP<const map_t> overlapMap_;

@@ -1,0 +1,125 @@
+#!/bin/sh
+# Thermal-step benchmark (docs/thermal.md, "Benchmark"): the cost per node of one implicit thermal step at
+# gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
+#  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
+#     Gauss-Seidel, the default) and the matrix-free one (Jacobi): nodes, material points, mean support size,
+#     matrix entries per row, per step the pattern / assembly / solve / residual time per node (core-us = rank 0
+#     wall time x ranks / nodes), Newton and Krylov iterations, and the peak resident memory of each rank.
+#  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
+#     preconditioner the solver offers, to show how the iteration count grows as h shrinks at fixed dt.
+# usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
+# Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
+# nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
+# "temperature-dependent"), PARTS ("1 2"), KEEP=1 keeps the run directories (printed at the end).
+# Part 1 takes about 20 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
+set -eu
+HERE=$(cd "$(dirname "$0")" && pwd)
+BUILD=$(cd "${BUILD:-$HERE/../build}" && pwd)
+H=${H:-1.95e-6}
+SERIES=${SERIES:-"8e-6 5.66e-6 4e-6"}
+MATERIAL=${MATERIAL:-constant}
+PARTS=${PARTS:-"1 2"}
+RANKS=${1:-"1 2"}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
+WORK=$(mktemp -d)
+if [ "${KEEP:-0}" = 1 ]; then trap 'echo "runs kept in $WORK"' EXIT; else trap 'rm -rf "$WORK"' EXIT; fi
+TIME=""
+if [ -x /usr/bin/time ]; then TIME="/usr/bin/time -v"; fi
+
+# run <name> <ranks> <element size> <operator> <preconditioner>: writes $WORK/<name>.{xml,log,err}
+run() {
+  sed -e "s/@ELEMENT_SIZE@/$3/" -e "s/@MATERIAL@/$MATERIAL/" -e "s/@OPERATOR@/$4/" -e "s/@PRECONDITIONER@/$5/" \
+      -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
+  cut -d' ' -f1-3 /proc/loadavg > "$WORK/$1.load"
+  (cd "$WORK" && mpirun --oversubscribe -np "$2" $TIME "$BUILD/drivers/hotm" "$1.xml" > "$1.log" 2> "$1.err") ||
+    { echo "run $1 failed:"; tail -5 "$WORK/$1.err"; return 1; }
+  cut -d' ' -f1-3 /proc/loadavg >> "$WORK/$1.load"
+  [ "${KEEP:-0}" = 1 ] || rm -rf "$WORK/$1"  # the fields (initial and final state only)
+}
+
+# summary <mode> <ranks> <names...>: the tables (mode "big" or "series")
+summary() {
+  python3 - "$WORK" "$@" <<'EOF'
+import re, sys
+work, mode, ranks, names = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+def parse(name):
+    log, err = open(f"{work}/{name}.log").read(), open(f"{work}/{name}.err").read()
+    m = re.search(r"mesh: (\d+) nodes, (\d+) material points", log)
+    r = {"nodes": int(m.group(1)), "points": int(m.group(2)), "steps": []}
+    for line in err.splitlines():
+        if line.startswith("hotm thermal report:"):
+            f = line.split()[3:]
+            r["steps"].append({f[i]: float(f[i + 1]) for i in range(0, len(f), 2)})
+    r["rss"] = [int(x) / 1048576 for x in re.findall(r"Maximum resident set size \(kbytes\): (\d+)", err)]
+    r["load"] = " -> ".join(open(f"{work}/{name}.load").read().split("\n")[:2])
+    r["np"] = int(re.search(r"on (\d+) MPI rank", log).group(1))
+    return r
+if mode == "big":
+    for name in names:
+        r = parse(name)
+        s0 = r["steps"][0]
+        us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
+        op, pc = name.split("_")[1], name.split("_")[2]
+        entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
+        print(f"-- {r['np']} rank(s), {op}, {pc}: {r['nodes']} nodes, {r['points']} material points, "
+              f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
+              f"load average {r['load']}")
+        print("   step | pattern | assembly |  solve |  p+a+s | residual | Newton | Krylov | core-us per node; p+a+s from "
+              "the CPU time of rank 0")
+        for i, s in enumerate(r["steps"]):
+            tot = us(s["pattern_s"] + s["assembly_s"] + s["solve_s"])
+            cpu = us(s["pattern_cpu"] + s["assembly_cpu"] + s["solve_cpu"])
+            print(f"   {i + 1:4d} | {us(s['pattern_s']):7.2f} | {us(s['assembly_s']):8.2f} | {us(s['solve_s']):6.2f} | "
+                  f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {int(s['newton']):6d} | {int(s['krylov']):6d} | {cpu:.2f}")
+        if r["rss"]:
+            print(f"   peak resident memory per rank: {', '.join(f'{x:.2f}' for x in r['rss'])} GiB "
+                  f"({1024 ** 3 * sum(r['rss']) / r['nodes'] / 1024:.1f} KiB per node in all)")
+else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
+    rows, sizes = {}, {}
+    for name in names:
+        _, k, op, pc = name.split("_")
+        r = parse(name)
+        sizes[int(k)] = r["nodes"]
+        its = [s["krylov"] / max(1, s["newton"]) for s in r["steps"]]
+        solve = sum(s["solve_s"] for s in r["steps"]) / max(1, sum(s["newton"] for s in r["steps"]))
+        rows.setdefault(f"{op} {pc}", {})[int(k)] = (its, 1e6 * solve / r["nodes"])
+    ks = sorted(sizes)
+    print("   Krylov iterations per Newton iteration (steps 1, 2) and solve core-us per node per Newton iteration")
+    print("   " + "preconditioner".ljust(24) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
+    for key, v in rows.items():
+        print("   " + key.ljust(24) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
+EOF
+}
+
+echo "== thermal step benchmark: material '$MATERIAL', gamma 1.8, dt 2 us, build $BUILD"
+echo "   (core-us per node = wall time of rank 0 x ranks / nodes; the machine's load average before -> after each run)"
+case " $PARTS " in *" 1 "*)
+  echo "== 1. large case, element size $H"
+  names=""
+  for np in $RANKS; do
+    for cfg in "Assembled RELAXATION" "Matrix-Free DIAGONAL"; do
+      set -- $cfg
+      name="big_$1_$2_np$np"
+      run "$name" "$np" "$H" "$1" "$2"
+      names="$names $name"
+    done
+  done
+  summary big 0 $names
+esac
+case " $PARTS " in *" 2 "*)
+  echo "== 2. refinement series, 1 rank, element sizes $SERIES"
+  names=""
+  k=0
+  for h in $SERIES; do
+    k=$((k + 1))
+    for cfg in "Assembled RELAXATION" "Assembled CHEBYSHEV" "Assembled DIAGONAL" "Assembled RILUK" "Assembled ILUT" \
+               "Assembled SCHWARZ" "Matrix-Free DIAGONAL"; do
+      set -- $cfg
+      name="ser_${k}_$1_$2"
+      run "$name" 1 "$h" "$1" "$2"
+      names="$names $name"
+    done
+  done
+  summary series 1 $names
+esac
