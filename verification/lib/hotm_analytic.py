@@ -8,7 +8,7 @@ Dependencies: numpy (required), scipy (OPTIONAL).
     Runge-Kutta), only slower.
 
 All quantities are SI.  The formulas follow
-/work/shared/reference/verification_formulas.md section 3; textbook sources:
+shared/reference/verification_formulas.md (the workspace reference beside this repository) section 3; textbook sources:
 C&J = Carslaw & Jaeger, "Conduction of Heat in Solids", 2nd ed. (1959).  Section numbers are
 quoted as in the reference file / from memory; equation numbers were not re-checked.
 
