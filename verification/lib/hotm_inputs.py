@@ -10,7 +10,7 @@ import os
 import re
 import subprocess
 
-__all__ = ["fmt", "render_template", "hotm_parameter_allowed", "hotm_executable"]
+__all__ = ["fmt", "render_template", "hotm_parameter_allowed", "hotm_executable", "refinement_series"]
 
 _PLACEHOLDER = re.compile(r"@([A-Z][A-Z0-9_]*)@")
 
@@ -48,6 +48,15 @@ def render_template(template_path, out_path, **values):
     with open(out_path, "w") as f:
         f.write(text)
     return out_path
+
+
+def refinement_series(h_coarse, level):
+    """The element sizes of a case: h, h / sqrt 2, h / 2 (CI), then h / (2 sqrt 2), h / 4 (long)."""
+    import math
+    hs = [h_coarse, h_coarse / math.sqrt(2.0), h_coarse / 2.0]
+    if level == "long":
+        hs += [h_coarse / (2.0 * math.sqrt(2.0)), h_coarse / 4.0]
+    return hs
 
 
 def hotm_executable():

@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 import hotm_analytic as A
+from hotm_inputs import refinement_series
 from hotm_column import column_input, material_xml, read_probes, top_convection_xml, top_dirichlet_xml
 
 K, RHO, C = 20.0, 8000.0, 500.0
@@ -23,10 +24,7 @@ PROBES = 21                  # on the axis, from just inside the mid-plane to ju
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def _steps(h):

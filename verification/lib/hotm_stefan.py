@@ -5,7 +5,8 @@ import math
 import numpy as np
 
 import hotm_analytic as A
-from hotm_column import column_input, material_xml, read_probes, top_dirichlet_xml
+from hotm_inputs import refinement_series
+from hotm_column import column_input, material_xml, top_dirichlet_xml
 
 K, RHO, C = 20.0, 8000.0, 500.0          # W/(m K), kg/m^3, J/(kg K): alpha = 5e-6 m^2/s, same in both phases
 ALPHA = K / (RHO * C)
@@ -18,27 +19,6 @@ SUBCOOLING = 3.0                         # initial temperature Tm - 3 sigma_T: f
 SETUPS = {0.1: dict(t_end=10.0e-3, depth=200.0e-6), 1.0: dict(t_end=2.0e-3, depth=250.0e-6)}
 INTEGRATOR = "Backward Euler"           # exact energy bookkeeping: BDF2 is not better on the non-smooth enthalpy
 FIT_FROM = 0.2                           # the front is fitted over t in [0.2, 1] t_end
-
-
-def lambda_subcooled(st, subcooling):
-    """Two-phase Neumann melting with equal properties in both phases: liquid 0 < x < s next to the wall at
-    Tw = Tm + dTw, solid initially at Tm - subcooling; s = 2 lambda sqrt(alpha t) with (Carslaw & Jaeger 11.2,
-    the melting form of verification_formulas.md sec. 3.5 with nu = 1)
-      e^(-l^2) / erf(l) - (subcooling / dTw) e^(-l^2) / erfc(l) = l sqrt(pi) L / (c dTw).
-    subcooling = 0 gives the one-phase lambda."""
-    dtw = wall_rise(st)
-
-    def f(l):
-        return (math.exp(-l * l) / math.erf(l) - subcooling / dtw * math.exp(-l * l) / math.erfc(l)
-                - l * math.sqrt(math.pi) * LATENT / (C * dtw))
-    lo, hi = 1e-6, 3.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if f(mid) > 0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
 
 
 def wall_rise(st):
@@ -71,10 +51,7 @@ every step and lambda is fitted by least squares to s = 2 lambda sqrt(alpha t) o
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def write_input(st, h, run_dir, path):
@@ -87,19 +64,6 @@ def write_input(st, h, run_dir, path):
                  steps=int(round(STEPS_COARSE * H_COARSE / h)), run_dir=run_dir, probe_depths=depths,
                  probe_interval_steps=1000000,
                  newton_iterations=50)
-
-
-def front_positions(times, depth, vals):
-    """Depth of the first crossing of Tm below the heated face at each time (nan before the front exists)."""
-    out = np.full(len(times), np.nan)
-    for i in range(len(times)):
-        T = vals[i]
-        below = np.nonzero(T < TM)[0]
-        if len(below) == 0 or below[0] == 0:
-            continue
-        j = below[0]
-        out[i] = depth[j - 1] + (T[j - 1] - TM) / (T[j - 1] - T[j]) * (depth[j] - depth[j - 1])
-    return out
 
 
 def melted_depth(run_dir, h, st):

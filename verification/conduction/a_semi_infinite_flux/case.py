@@ -6,7 +6,7 @@ import os
 import numpy as np
 
 import hotm_analytic as A
-from hotm_inputs import hotm_parameter_allowed, render_template
+from hotm_inputs import hotm_parameter_allowed, render_template, refinement_series
 from hotm_results import read_material_points
 
 NAME = "a_semi_infinite_flux"
@@ -70,10 +70,7 @@ top-layer mean: its error changes sign between 7.1 and 5 um (-0.14%, -0.005%, +0
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def steps(h):

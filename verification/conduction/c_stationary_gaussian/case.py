@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 import hotm_analytic as A
-from hotm_inputs import render_template
+from hotm_inputs import render_template, refinement_series
 
 NAME = "c_stationary_gaussian"
 
@@ -59,10 +59,7 @@ nodes per point)."""
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def _eps(h):

@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 import hotm_analytic as A
-from hotm_inputs import render_template
+from hotm_inputs import render_template, refinement_series
 
 NAME = "d_moving_gaussian"
 
@@ -60,10 +60,7 @@ monotonically (unstructured meshes), so no order is asserted for either; gamma =
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def _probes(h):

@@ -5,7 +5,7 @@ import os
 
 import numpy as np
 
-from hotm_inputs import render_template
+from hotm_inputs import render_template, refinement_series
 from hotm_results import read_time_history
 
 NAME = "g_laser_energy_balance"
@@ -67,10 +67,7 @@ quadrature's scatter on unstructured meshes, so no order is asserted. Before the
 
 
 def resolutions(level):
-    hs = [H_COARSE, H_COARSE / math.sqrt(2.0), H_COARSE / 2.0]
-    if level == "long":
-        hs += [H_COARSE / (2.0 * math.sqrt(2.0)), H_COARSE / 4.0]
-    return hs
+    return refinement_series(H_COARSE, level)
 
 
 def write_input(h, run_dir, path):
