@@ -2,7 +2,7 @@
 # Thermal-step benchmark (docs/thermal.md, "Benchmark"): the cost per node of one implicit thermal step at
 # gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
 #  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
-#     Gauss-Seidel, the default) and the matrix-free one (Jacobi): nodes, material points, mean support size,
+#     Gauss-Seidel) and the matrix-free one (Jacobi, the default): nodes, material points, mean support size,
 #     matrix entries per row, per step the pattern / assembly / solve / residual time per node (core-us = rank 0
 #     wall time x ranks / nodes), Newton and Krylov iterations, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every

@@ -211,7 +211,7 @@ ParameterSchema ThermalSolver::schema() {
                 "pattern, no matrix), preconditioned by its diagonal (Jacobi); 'Assembled': assembled into a Tpetra "
                 "matrix (the pattern is rebuilt when the connectivity changes) for an Ifpack2 preconditioner; "
                 "'Automatic': Matrix-Free unless 'Preconditioner Type' names an Ifpack2 preconditioner other than "
-                "'DIAGONAL'. At gamma = 1.8 the matrix-free step measured 2.5 to 6 times cheaper (docs/thermal.md, "
+                "'DIAGONAL'. At gamma = 1.8 the matrix-free step measured 2 to 7 times cheaper (docs/thermal.md, "
                 "Benchmark).")
       .oneOf({"Automatic", "Matrix-Free", "Assembled"});
   ls->addString("Preconditioner Type",
@@ -439,7 +439,7 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
         }
       }
     }
-    // Keep the remote columns absent from the local row (the local row = lower + upper part).
+    // Keep the remote columns absent from the local row.
     std::vector<LO> only;
     for (LO a = 0; a < no; ++a) {
       auto& add = addCols[a];
@@ -453,7 +453,7 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
       add.swap(only);
     }
   }
-  // The final rows: owned rows = lower part + upper part + remote-only columns, in matrix_'s CSR arrays;
+  // The final rows: owned rows = local row + remote-only columns, in matrix_'s CSR arrays;
   // ghost rows = ghostCols_. The entries only other ranks couple are flagged kExtra in mirror_.
   rowPtr_.assign(static_cast<std::size_t>(nl) + 1, 0);
   std::size_t maxRow = 0;
@@ -498,8 +498,8 @@ void ThermalSolver::buildPattern(const LocalDiscretization& d, const MeshfreeCon
         recvPos_.back().push_back(rowPtr_[a] + (std::lower_bound(b, e, receivedCols[i][k]) - b));
     }
   }
-  // mirror_: visiting the rows b in increasing local index, each upper entry (b, a) is the next lower entry of
-  // row a (whose lower entries are sorted by local index too).
+  // mirror_: visiting the rows b in increasing local index, each upper entry (b, a) (gid a > gid b, coupled by a
+  // local point) is the next lower entry of row a (whose lower entries are sorted by local index too).
   {
     std::vector<std::int64_t> cursor(rowPtr_.begin(), rowPtr_.end() - 1);
     const auto localLower = [&](std::int64_t k, LO a) {
@@ -569,7 +569,8 @@ void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, con
   const auto isFixed = [&](LO a) { return fixedT && a < nl && !std::isnan(fixedT[a]); };
   pos_.resize(static_cast<std::size_t>(nl));
   int* pos = pos_.data();
-  // Upper part. pos maps a column to its offset in the current row; only the row's own columns are read.
+  // Upper part: for each point of row a, its support from a on (gid b >= gid a). pos maps a column to its offset
+  // in the current row; only the row's own columns are read.
   for (LO a = 0; a < nl; ++a) {
     double* v = rowVals(a);
     const LO* cols = rowCols(a);
@@ -842,12 +843,12 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     // that depends on T (convection, radiation).
     auto ta = clock::now();
     double cpu0 = cpuNow();
-    Teuchos::RCP<const op_t> A, M;
+    Teuchos::RCP<const op_t> A, prec;  // the operator and preconditioner Belos gets
     {
       // Host view of the iterate: released before the line search imports into Tov again.
       auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t p = 0; p < np; ++p) wp[p] = d.mpVolume[p] * kp[p];
-      const auto capacity = [&](LO a) {  // summed per material, in material order (the assembled diagonal's order)
+      const auto capacity = [&](LO a) {  // C_a / dt from this rank's points
         double cap = 0;
         for (std::size_t m = 0; m < nm; ++m) {
           const double M = lumped[static_cast<std::size_t>(a) * nm + m];
@@ -859,8 +860,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         for (LO a = 0; a < nl; ++a) capOv[a] = capacity(a);
         mfJacobian_->update(c, wp.data(), capOv.data(), dheat.data(), fixedT);
         A = mfJacobian_;
-        M = mfJacobian_->inverseDiagonal();
-      } else {
+        prec = mfJacobian_->inverseDiagonal();
+      } else {  // the terms added to the conduction diagonal one by one, as before (the same bits)
         assemble(c, wp.data(), fixedT, no, [&](LO a, double& diag) {
           for (std::size_t m = 0; m < nm; ++m) {
             const double M = lumped[static_cast<std::size_t>(a) * nm + m];
@@ -883,11 +884,11 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       }
       prec_->compute();
       A = matrix_;
-      M = prec_;
+      prec = prec_;
     }
     dT.putScalar(0.0);
     auto problem = Teuchos::rcp(new Belos::LinearProblem<SC, mv_t, op_t>(A, Teuchos::rcpFromRef(dT), Teuchos::rcpFromRef(rhs)));
-    problem->setLeftPrec(M);
+    problem->setLeftPrec(prec);
     if (!problem->setProblem()) {
       res.failure = "Belos could not set up the linear problem";
       return finish(false);

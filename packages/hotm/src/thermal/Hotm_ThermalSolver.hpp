@@ -122,7 +122,7 @@ class ThermalSolver {
   std::vector<std::uint16_t> mirror_;
   std::vector<int> diagonal_;  // offset of (a, a) in row a
   std::vector<int> pos_;       // assembly scratch
-  // Pattern-build scratch (upper rows, full local rows), kept so that a rebuild reuses the pages: first-touching
+  // Pattern-build scratch (support words, full local rows), kept so that a rebuild reuses the pages: first-touching
   // memory is expensive (measured 25 us per 4 KiB page on the benchmark machine).
   std::vector<std::size_t> maskStart_;  // per point: its support as (word, bits) pairs, 64 nodes a word
   std::vector<LO> maskWord_;
