@@ -100,7 +100,7 @@ Surface flatGrid(double reach) { return plane(400, reach, 400, reach, {1, 0, 0},
 TEST(HeatFluxes, AllFluxTypesRegistered) {
   const auto names = hotm::Registry<HeatFlux>::instance().typeNames();
   for (const char* t : {"Gaussian Laser", "Super-Gaussian Laser", "Convection", "Radiation", "Prescribed Flux",
-                        "Uniform Flux", "Prescribed Temperature", "Volumetric Source"})
+                        "Uniform Flux", "Prescribed Temperature", "Volumetric Source", "Evaporation"})
     EXPECT_NE(std::find(names.begin(), names.end(), t), names.end()) << t;
 }
 
@@ -435,6 +435,36 @@ TEST(HeatFluxes, RadiationValuesAndDerivative) {
     EXPECT_NEAR(centralDifference(*f, g, i), g.dheat[i], 1e-8 * std::abs(g.dheat[i]));
   p.set("Emissivity", 1.1);
   EXPECT_NE(rejection(p).find("Emissivity"), std::string::npos);
+}
+
+TEST(HeatFluxes, EvaporationValuesAndDerivative) {
+  Teuchos::ParameterList p;
+  p.set("Type", std::string("Evaporation"));
+  p.set("Latent Heat of Vaporization", 8.88e6);
+  p.set("Molar Mass", 0.0459);
+  p.set("Boiling Temperature", 3315.0);
+  const auto f = make(p);
+  Surface g;
+  g.x.assign(9, 0.0);
+  g.n = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+  g.area = {1e-10, 1e-10, 2e-10};
+  g.T = {3315, 4000, 1000};
+  g.apply(*f);
+  // At the boiling point p_sat = p_amb: mdot = 0.82 * 101325 * sqrt(M / (2 pi R T_b)) = 42.77 kg/(m^2 s)
+  // (hand value), q = L_v mdot = 3.798e8 W/m^2.
+  const double R = 8.314462618, pi = 3.14159265358979323846;
+  const double mdotB = 0.82 * 101325.0 * std::sqrt(0.0459 / (2 * pi * R * 3315.0));
+  EXPECT_NEAR(mdotB, 42.77, 0.01);  // hand value
+  EXPECT_NEAR(g.heat[0], -8.88e6 * mdotB * 1e-10, 1e-12 * 8.88e6 * mdotB * 1e-10);
+  // Clausius-Clapeyron at 4000 K: p_sat / p_amb = exp(L_v M / R (1/3315 - 1/4000)).
+  const double ratio = std::exp(8.88e6 * 0.0459 / R * (1 / 3315.0 - 1 / 4000.0));
+  EXPECT_NEAR(g.heat[1] / g.heat[0], ratio * std::sqrt(3315.0 / 4000.0), 1e-12 * ratio);
+  EXPECT_LT(std::abs(g.heat[2]), 1e-12 * std::abs(g.heat[0]));  // negligible far below boiling
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(centralDifference(*f, g, i), g.dheat[i], 1e-6 * std::abs(g.dheat[i]) + 1e-300);
+  EXPECT_LT(g.dheat[1], 0.0);
+  p.set("Recondensation Fraction", 1.0);
+  EXPECT_NE(rejection(p).find("Recondensation Fraction"), std::string::npos);
 }
 
 TEST(HeatFluxes, PrescribedFluxSelection) {

@@ -25,7 +25,7 @@ TEST(Registry, AllBuiltInTypesRegistered) {
             sorted({"Constant Properties", "Temperature Dependent"}));
   EXPECT_EQ(Registry<hotm::Traction>::instance().typeNames(), std::vector<std::string>({"Uniform Pressure"}));
   EXPECT_EQ(sorted(Registry<hotm::HeatFlux>::instance().typeNames()),
-            sorted({"Convection", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
+            sorted({"Convection", "Evaporation", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
                     "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
   EXPECT_EQ(sorted(Registry<hotm::Output>::instance().typeNames()), sorted({"Probes", "XDMF"}));
   EXPECT_EQ(hotm::RegistryBase::all().size(), 5u);

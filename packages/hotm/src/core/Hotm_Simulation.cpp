@@ -25,6 +25,7 @@
 #include "parallel/Hotm_Collective.hpp"
 #include "parallel/Hotm_GhostLayer.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
+#include "analysis/Hotm_MeltPool.hpp"
 #include "analysis/Hotm_Probes.hpp"
 #include "parallel/Hotm_NodalFields.hpp"
 #include "parallel/Hotm_Partitioner.hpp"
@@ -113,6 +114,7 @@ std::shared_ptr<ParameterSchema> makeSchema() {
 
   top->addSublist("Meshfree", std::make_shared<ParameterSchema>(MeshfreeParameters::schema()));
   top->addSublist("Thermal Solver", std::make_shared<ParameterSchema>(ThermalSolver::schema()));
+  top->addSublist("Melt Pool", MeltPoolAnalysis::schema());
 
   auto output = std::make_shared<ParameterSchema>("Where and how results are written.");
   output->addString("Run Directory", "hotm_run", "Directory for this run's results, relative to the working directory. It must not exist unless Overwrite is true.").nonEmpty();
@@ -187,7 +189,12 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   // 2. The fixed structure (depth 0 plus fixed sublists), then each module's own list. Optional sublists are
   //    filled with defaults by the validation, so note first which ones the user wrote.
   const bool thermalOn = top.isSublist("Thermal Solver");
+  const bool meltPoolOn = top.isSublist("Melt Pool");
   schema()->validate(top, topCtx);
+  if (meltPoolOn && !thermalOn)
+    throw InputError(ctx("Melt Pool"), "", "melt-pool metrics are asked for but there is no \"Thermal Solver\" list, so no "
+                     "temperature is computed", "add <ParameterList name=\"Thermal Solver\"/> or remove \"Melt Pool\"");
+  if (meltPoolOn) meltPool_ = std::make_unique<MeltPoolAnalysis>(top.sublist("Melt Pool"), ctx("Melt Pool"));
   if (thermalOn) {
     try {
       thermal_ = std::make_unique<ThermalSolver>(top.sublist("Thermal Solver"));
@@ -378,6 +385,7 @@ void Simulation::setup() {
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
   reconnect(0, true);
+  if (meltPool_) meltPool_->setup(disc_, *comm_);
 
   const DistributionStats st = distributionStats(disc_);
   log_.line("HOTM " + version() + " on " + std::to_string(comm_->getSize()) + " MPI rank(s); input '" + inputPath_ + "'");
@@ -561,6 +569,10 @@ std::vector<std::string> Simulation::historyExtraColumns() const {
   const Teuchos::ParameterList& hfs = input_->sublist("Heat Fluxes");
   for (auto it = hfs.begin(); it != hfs.end(); ++it) c.push_back("heat_integral_J:" + hfs.name(it));
   if (prescribedT_) c.push_back("prescribed_temperature_heat_integral_J");
+  c.push_back("max_temperature_K");
+  c.push_back("molten_volume_m3");
+  if (meltPool_)
+    for (const char* n : {"melt_pool_length_m", "melt_pool_width_m", "melt_pool_depth_m"}) c.push_back(n);
   return c;
 }
 
@@ -807,8 +819,45 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   if (thermal_) {
     row.insert(row.end(), moduleHeatIntegral_.begin(), moduleHeatIntegral_.end());
     if (prescribedT_) row.push_back(constraintHeatIntegral_);
+    row.push_back(maxTemperature());
+    row.push_back(moltenVolume());
+    if (meltPool_) row.insert(row.end(), {meltNow_.length, meltNow_.width, meltNow_.depth});
   }
   return row;
+}
+
+double Simulation::maxTemperature() const {
+  double m = -std::numeric_limits<double>::infinity(), g = m;
+  auto T = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (LO i = 0; i < disc_.numOwnedNodes; ++i) m = std::max(m, T(i, 0));
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, m, Teuchos::outArg(g));
+  return g;
+}
+
+double Simulation::moltenVolume() const {
+  double v = 0, g = 0;
+  for (LO p = 0; p < disc_.numPoints(); ++p)
+    if (mpPhase_[p] >= 0.5) v += disc_.mpVolume[p];
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, v, Teuchos::outArg(g));
+  return g;
+}
+
+void Simulation::writeMeltPoolSummary() {
+  const TrackSummary tr = meltPool_->track(disc_, *comm_);
+  const auto um = [](double m) { return fixed(1e6 * m, 1); };
+  log_.line("melt pool: track of " + std::to_string(tr.sections.size()) + " sections (" +
+            std::to_string(tr.sectionsCounted) + " in the mean): width mean " + um(tr.meanWidth) + " um, max " +
+            um(tr.maxWidth) + " um; depth below the substrate top (z = " + um(meltPool_->substrateTop()) +
+            " um) mean " + um(tr.meanDepth) + " um, max " + um(tr.maxDepth) + " um");
+  log_.line("  particles: " + std::to_string(tr.meltedParticles) + " of " + std::to_string(tr.particles) +
+            " melted entirely, " + std::to_string(tr.touchedParticles) + " in part or entirely; melted-particle ratio " +
+            fixed(tr.meltedParticleRatio, 4) + " (by volume)");
+  runOnRoot(*comm_, [&] {
+    std::ofstream f(runDir_ + "/melt_pool_track.csv");
+    f << "section_center_m,width_m,depth_m\n" << std::setprecision(10);
+    for (const auto& s : tr.sections) f << s.s << "," << s.width << "," << s.depth << "\n";
+    if (!f.flush()) throw Error(ExitCode::Output, "output error: cannot write " + runDir_ + "/melt_pool_track.csv");
+  });
 }
 
 void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>& due) {
@@ -918,6 +967,7 @@ RunSummary Simulation::runLoop() {
   writeSnapshot(0, 0, all);
   std::vector<double> lastOutputTime(outputs_.size(), 0.0);
   std::vector<long long> lastOutputStep(outputs_.size(), 0);
+  if (meltPool_) meltNow_ = meltPool_->update(disc_, mpPhase_.data(), *comm_);
   {
     auto g = globalQuantities(0, 0, 0);
     initialEnthalpy_ = g[14];
@@ -925,6 +975,24 @@ RunSummary Simulation::runLoop() {
   }
   const auto loopStart = std::chrono::steady_clock::now();
   nextDt_ = timeStep_;
+  // The thermal part of a status line: since the last status line, Newton iterations per (sub-)step and Krylov
+  // iterations per Newton iteration; the hottest node; the melt pool now.
+  long long newtonMark = 0, krylovMark = 0, subMark = 0;
+  const auto thermalStatus = [&](const std::vector<double>& row) -> std::string {
+    if (!thermal_) return "";
+    const std::size_t iT = 16 + moduleHeatIntegral_.size() + (prescribedT_ ? 1 : 0);
+    const double subs = double(std::max<long long>(1, thermalSubsteps_ - subMark));
+    const double newt = double(thermalNewton_ - newtonMark);
+    std::string out = " | T max " + fixed(row[iT], 0) + " K, Newton " + fixed(newt / subs, 1) + "/step, Krylov " +
+                      fixed(double(thermalKrylov_ - krylovMark) / std::max(1.0, newt), 1) + "/Newton";
+    newtonMark = thermalNewton_;
+    krylovMark = thermalKrylov_;
+    subMark = thermalSubsteps_;
+    if (meltPool_)
+      out += " | pool " + fixed(1e6 * meltNow_.length, 0) + " x " + fixed(1e6 * meltNow_.width, 0) + " x " +
+             fixed(1e6 * meltNow_.depth, 0) + " um";
+    return out;
+  };
   const auto finished = [&] { return adaptive_ ? (t >= finalTime_ || step >= maxSteps_) : step >= plannedSteps; };
   while (!finished()) {
     // Fixed steps: t_n = n dt, not a running sum (no drift); the last step ends exactly at Final Time. Adaptive:
@@ -950,6 +1018,7 @@ RunSummary Simulation::runLoop() {
       PhaseTimer::Scope scope(timer_, "thermal step");
       thermalStep(step, t, dt);
     }
+    if (meltPool_) meltNow_ = meltPool_->update(disc_, mpPhase_.data(), *comm_);
     auto g = globalQuantities(t, dt, step);
     if (step % historyEvery == 0) runOnRoot(*comm_, [&] { history.row(g); });
     std::vector<bool> due(outputs_.size(), false);
@@ -975,9 +1044,10 @@ RunSummary Simulation::runLoop() {
                 " s  dt = " + sci(dt, 2) + " s  wall " + fixed(wall) + " s  ETA " + fixed(eta) + " s  | LME " +
                 fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, Newton " +
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " mean " + std::to_string(lastDiag_.maxIterations) +
-                " max");
+                " max" + thermalStatus(g));
     }
   }
+  if (meltPool_) writeMeltPoolSummary();
   if (step >= maxSteps_ && t < finalTime_)
     log_.line("stopped at Maximum Steps = " + std::to_string(maxSteps_) + " before Final Time");
   for (auto& o : outputs_) o.second->close();

@@ -16,6 +16,7 @@
 #include "boundary/Hotm_SurfaceState.hpp"
 #include "core/Hotm_PluginLoader.hpp"
 #include "io/Hotm_RunLog.hpp"
+#include "analysis/Hotm_MeltPool.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 
@@ -29,6 +30,7 @@ class Output;
 class NodalFields;
 class MeshfreeConnectivity;
 class ThermalSolver;
+class MeltPoolAnalysis;
 
 struct RunSummary {
   long long steps = 0;
@@ -87,6 +89,11 @@ class Simulation {
   std::unique_ptr<Motion> motion_;
   std::unique_ptr<MeshfreeConnectivity> connectivity_;
   std::unique_ptr<ThermalSolver> thermal_;
+  std::unique_ptr<MeltPoolAnalysis> meltPool_;
+  MeltPoolSize meltNow_;
+  double maxTemperature() const;  // collective: the largest nodal temperature (K)
+  double moltenVolume() const;    // collective: volume of the liquid material points (m^3)
+  void writeMeltPoolSummary();    // collective: log lines and melt_pool_track.csv
   long long thermalNewton_ = 0, thermalKrylov_ = 0, thermalSubsteps_ = 0, thermalRejected_ = 0;
   double thermalTimes_[4] = {0, 0, 0, 0};  // pattern, assembly, solve, residual (s, rank 0)
   bool probeWarned_ = false, adaptive_ = false, prescribedT_ = false, pointSources_ = false;
