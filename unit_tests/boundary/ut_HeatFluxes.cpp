@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <Teuchos_Array.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultComm.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -636,3 +638,78 @@ TEST(HeatFluxes, StepAveragedLoadsDepositTheStepsEnergy) {
 }
 
 }  // namespace
+
+namespace {
+// A plane (2 um cells over +-150 um, normal +z) and a sphere of radius 20 um whose bottom is 5 um above it
+// (Fibonacci points, equal areas, radial normals): the sphere's shadow on the plane is a disc of 20 um. On
+// several ranks the nodes are dealt out round-robin, so that shadows fall across ranks.
+struct SphereOverPlane {
+  Surface g;
+  std::vector<char> mine;
+  std::size_t planeNodes = 0;
+  SphereOverPlane(int rank, int size) {
+    Surface all = plane(150, 150e-6, 150, 150e-6, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+    planeNodes = all.area.size();
+    const int ns = 4000;
+    const double R = 20e-6, zc = 25e-6, golden = kPi * (3.0 - std::sqrt(5.0));
+    for (int k = 0; k < ns; ++k) {
+      const double z = 1.0 - (2.0 * k + 1.0) / ns, r = std::sqrt(1.0 - z * z), phi = golden * k;
+      const double nx = r * std::cos(phi), ny = r * std::sin(phi);
+      for (double c : {R * nx, R * ny, zc + R * z}) all.x.push_back(c);
+      for (double c : {nx, ny, z}) all.n.push_back(c);
+      all.area.push_back(4 * kPi * R * R / ns);
+    }
+    for (std::size_t i = 0; i < all.area.size(); ++i) {
+      mine.push_back(static_cast<int>(i % static_cast<std::size_t>(size)) == rank);
+      if (!mine.back()) continue;
+      for (int c = 0; c < 3; ++c) {
+        g.x.push_back(all.x[3 * i + c]);
+        g.n.push_back(all.n[3 * i + c]);
+      }
+      g.area.push_back(all.area[i]);
+    }
+  }
+};
+}  // namespace
+
+TEST(HeatFluxes, LaserShadows) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double AP = 40.0;
+  SphereOverPlane sp(comm->getRank(), comm->getSize());
+  const auto total = [&](HeatFlux& f, bool shadows) {
+    if (shadows) f.updateGeometry(sp.g.state(), *comm);
+    double local = sp.g.apply(f), global = 0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+    return global;
+  };
+  // Every facing node lit: the plane's A P (the truncation at 150 um = 3 w loses 1.5e-8) plus what the sphere
+  // intercepts, the beam's power inside r = R: A P (1 - exp(-2 R^2 / w^2)) = 10.95 W.
+  Teuchos::ParameterList p = laser();
+  auto f = make(p);
+  const double unshadowed = total(*f, false);
+  EXPECT_NEAR(unshadowed / (AP * (2.0 - std::exp(-2.0 * 0.16))), 1.0, 0.01);
+  // With the shadows: what crosses the plane z = const above everything, A P, to the resolution of the
+  // silhouettes (1%).
+  const double shadowed = total(*f, true);
+  EXPECT_NEAR(shadowed / AP, 1.0, 0.01) << "unshadowed " << unshadowed;
+  // Under the sphere the plane is dark, outside its shadow lit; the sphere's upper half lit, its lower half not
+  // facing the beam.
+  const std::vector<double> lit = sp.g.heat;
+  Teuchos::ParameterList q = laser();
+  q.set("Shadowing", false);
+  auto g = make(q);
+  EXPECT_DOUBLE_EQ(total(*g, true), unshadowed);  // Shadowing false: updateGeometry changes nothing
+  for (std::size_t i = 0; i < lit.size(); ++i) {
+    const double* x = &sp.g.x[3 * i];
+    const double r = std::hypot(x[0], x[1]);
+    if (x[2] == 0 && r < 17e-6) EXPECT_EQ(lit[i], 0.0) << "plane node at r = " << r;
+    if (x[2] == 0 && r > 25e-6) EXPECT_EQ(lit[i], sp.g.heat[i]) << "plane node at r = " << r;
+    if (x[2] > 27e-6 && sp.g.n[3 * i + 2] > 0.3) EXPECT_EQ(lit[i], sp.g.heat[i]) << "sphere node at z = " << x[2];
+  }
+  // A plane alone: every node is lit, the same bits as without shadows.
+  Surface flat = flatGrid(150e-6);
+  auto h = make(laser());
+  const double before = flat.apply(*h);
+  h->updateGeometry(flat.state(), *Teuchos::DefaultComm<int>::getComm());
+  EXPECT_EQ(flat.apply(*h), before);
+}

@@ -18,6 +18,7 @@ class GaussianLaserFlux : public HeatFlux {
   GaussianLaserFlux(const Teuchos::ParameterList& p, const InputContext& ctx)
       : beam_(p, ctx.inputDirectory()), peak_(2.0 * beam_.absorbedPower() / (std::acos(-1.0) * beam_.radius() * beam_.radius())) {}
 
+  void updateGeometry(const SurfaceState& s, const Teuchos::Comm<int>& comm) override { beam_.updateShadows(s, comm); }
   void addNodalHeat(const SurfaceState& s, double* heat, double* /*dHeatdT: independent of T*/) const override {
     beam_.addHeat(s, peak_, [](double rw2) { return std::exp(-2.0 * rw2); }, heat);
   }

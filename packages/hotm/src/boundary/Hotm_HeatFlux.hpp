@@ -6,6 +6,8 @@
 //  - add volumetric heat at material points (W per point: power density times the point's volume);
 //  - prescribe the temperature of surface nodes (a Dirichlet condition: exact on the faces of the convex hull,
 //    where the LME field is the interpolation of the face nodes alone).
+#include <Teuchos_Comm.hpp>
+
 #include <cstddef>
 #include <limits>
 
@@ -34,6 +36,9 @@ class HeatFlux {
   // whether this module prescribes temperatures at all (so that the solver can skip the constraint machinery).
   virtual bool prescribesTemperature() const { return false; }
   virtual void prescribeTemperature(const SurfaceState& /*s*/, double* /*fixedT*/) const {}
+  // Called on every rank together, before the first step and whenever the surface nodes have moved, with the
+  // positions of the step's end (s.time): for modules that need the whole surface, such as a laser's shadows.
+  virtual void updateGeometry(const SurfaceState& /*s*/, const Teuchos::Comm<int>& /*comm*/) {}
 };
 
 template <>

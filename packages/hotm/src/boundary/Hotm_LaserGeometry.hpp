@@ -5,10 +5,19 @@
 // r is the distance of a node from the beam axis (the line through the current beam centre along the beam
 // direction d). A node facing the beam (n . -d > 0) receives q(r) times its area projected onto the plane normal
 // to the beam, A_i (n_i . -d): the power through that plane is what a surface intercepts, so a flat surface
-// absorbs A P at any tilt. No shadowing: every facing node is lit, also one behind another surface.
+// absorbs A P at any tilt.
+//
+// Shadows (on by default): a node behind another surface (a particle above the substrate) gets no light. The
+// beam is a parallel bundle, so what is lit depends on its direction only, not on where its centre is; it is
+// found whenever the surface moves, over all ranks, with a depth buffer in the plane normal to the beam: each
+// facing node covers a disc of its projected area, every cell keeps the smallest depth along the beam of the
+// discs over it, and a node's lit fraction is the share of its disc's cells where it is within its own depth
+// spread of that first surface (docs/thermal.md, "Shadows").
+#include <Teuchos_Comm.hpp>
 #include <Teuchos_ParameterList.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "boundary/Hotm_ScanPath.hpp"
 #include "boundary/Hotm_SurfaceState.hpp"
@@ -26,6 +35,10 @@ class LaserBeam {
   double radius() const { return radius_; }                         // w, the 1/e^2 radius (m)
   const Vec3& direction() const { return direction_; }              // unit propagation direction
   const ScanPath& path() const { return path_; }
+  // Collective: the lit fraction of every surface node of `s` (positions at the step's end).
+  void updateShadows(const SurfaceState& s, const Teuchos::Comm<int>& comm);
+  // Per surface node of the last updateShadows; empty (all lit) with Shadowing false or before the first call.
+  const std::vector<double>& litFraction() const { return lit_; }
 
   // heat[i] += peak * shape(r_i^2 / w^2) * A_i (n_i . -d) for the nodes facing the beam within the truncation
   // radius, averaged over the step [s.stepStart, s.time]: the step is cut into pieces along which the beam moves
@@ -66,17 +79,22 @@ class LaserBeam {
       const double* av = s.areaVector ? s.areaVector + 3 * i : n + 3 * i;
       const double facing = -(av[0] * d0 + av[1] * d1 + av[2] * d2) * (s.areaVector ? 1.0 : s.area[i]);
       if (facing <= 0) continue;
+      const double lit = lit_.size() == s.count ? lit_[i] : 1.0;
+      if (lit == 0) continue;
       const double v0 = x[3 * i] - c0, v1 = x[3 * i + 1] - c1, v2 = x[3 * i + 2] - c2;
       // The part of v normal to the axis, formed explicitly: |v|^2 - (v.d)^2 cancels badly far along the axis.
       const double along = v0 * d0 + v1 * d1 + v2 * d2;
       const double p0 = v0 - along * d0, p1 = v1 - along * d1, p2 = v2 - along * d2;
       const double r2 = p0 * p0 + p1 * p1 + p2 * p2;
       if (r2 > rt2) continue;
-      heat[i] += peak * shape(r2 * invW2) * facing;
+      heat[i] += peak * shape(r2 * invW2) * facing * lit;
     }
   }
 
   double power_, absorptivity_, radius_, truncation_;
+  bool shadowing_ = true;
+  double shadowCell_ = 0;  // m; 0 = automatic
+  std::vector<double> lit_;
   Vec3 direction_;
   ScanPath path_;
 };

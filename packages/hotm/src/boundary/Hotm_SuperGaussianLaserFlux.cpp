@@ -23,6 +23,7 @@ class SuperGaussianLaserFlux : public HeatFlux {
         peak_(beam_.absorbedPower() * 2.0 * halfOrder_ * std::pow(2.0, 1.0 / halfOrder_) /
               (2.0 * std::acos(-1.0) * beam_.radius() * beam_.radius() * std::tgamma(1.0 / halfOrder_))) {}
 
+  void updateGeometry(const SurfaceState& s, const Teuchos::Comm<int>& comm) override { beam_.updateShadows(s, comm); }
   void addNodalHeat(const SurfaceState& s, double* heat, double* /*dHeatdT: independent of T*/) const override {
     const double m = halfOrder_;  // (r/w)^p = (r^2/w^2)^(p/2)
     beam_.addHeat(s, peak_, [m](double rw2) { return std::exp(-2.0 * std::pow(rw2, m)); }, heat);

@@ -385,6 +385,7 @@ void Simulation::setup() {
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
   reconnect(0, true);
+  updateLoadGeometry(0);
   if (meltPool_) meltPool_->setup(disc_, *comm_);
 
   const DistributionStats st = distributionStats(disc_);
@@ -738,6 +739,14 @@ void Simulation::updateMaterialPoints(long long step) {
                          " <= 0: the motion inverted its neighbourhood (last good output kept)"
                    : std::string());
   reconnect(step, false);
+  updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
+}
+
+void Simulation::updateLoadGeometry(double t) {
+  if (heatFluxes_.empty()) return;
+  std::vector<double> xs;
+  const SurfaceState ss = surfaceState(t, xs, t);
+  for (const auto& f : heatFluxes_) f->updateGeometry(ss, *comm_);
 }
 
 void Simulation::advanceTo(double t) {

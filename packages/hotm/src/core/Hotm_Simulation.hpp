@@ -62,6 +62,7 @@ class Simulation {
   void reconnect(long long step, bool forceGhostRebuild);
   void updatePointTemperatures();
   void gatherOverlapPositions();
+  void updateLoadGeometry(double t);  // collective: the heat fluxes' view of the moved surface (shadows)
   // Advances the temperature from t to t + dt on the current geometry (in sub-steps when Adaptive rejects).
   void thermalStep(long long step, double t, double dt);
   void thermalLoads(double t, double tStart, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap);
