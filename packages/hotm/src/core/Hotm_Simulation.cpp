@@ -1051,9 +1051,9 @@ RunSummary Simulation::runLoop() {
       const double pts = std::max<double>(1.0, double(lastDiag_.points));
       log_.line("step " + std::to_string(step) + (adaptive_ ? std::string() : "/" + std::to_string(plannedSteps)) + "  t = " + sci(t) +
                 " s  dt = " + sci(dt, 2) + " s  wall " + fixed(wall) + " s  ETA " + fixed(eta) + " s  | LME " +
-                fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, Newton " +
-                fixed(double(lastDiag_.newtonIterations) / pts, 2) + " mean " + std::to_string(lastDiag_.maxIterations) +
-                " max" + thermalStatus(g));
+                fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, " +
+                fixed(double(lastDiag_.newtonIterations) / pts, 2) + " its/pt (max " +
+                std::to_string(lastDiag_.maxIterations) + ")" + thermalStatus(g));
     }
   }
   if (meltPool_) writeMeltPoolSummary();
