@@ -4,7 +4,7 @@
      ratio). Heat conduction only: the particles do not move or flow yet (mechanics comes in a later release), and
      they touch the substrate thermally through the LME supports that reach across the 1 um gap.
      Process: 100 W at 1 m/s, absorptivity 0.2 and beam radius 50 um (the paper's Table 1 and sec. 4.2).
-     Material: xml_inputs/materials/Ti-6Al-4V.xml, copied here (sources and choices are documented there).
+     Material: read from xml_inputs/materials/Ti-6Al-4V.xml (its sources and choices are documented there).
      Evaporation: latent heat of vaporization 8.88e6 J/kg = 425 kJ/mol / 47.867 g/mol, the enthalpy of vaporization
      of pure titanium at its boiling point (CRC Handbook of Chemistry and Physics) [value from memory, not
      checked against the handbook]; molar mass 0.0459 kg/mol, that of 90 Ti / 6 Al / 4 V by mass; boiling
@@ -51,23 +51,7 @@
   </ParameterList>
   <ParameterList name="Materials">
     <ParameterList name="Ti-6Al-4V">
-      <Parameter name="Type" type="string" value="Temperature Dependent"/>
-      <Parameter name="Density" type="double" value="4430"/>
-      <Parameter name="Latent Heat" type="double" value="360000"/>
-      <Parameter name="Melting Temperature" type="double" value="1883"/>
-      <Parameter name="Melting Smoothing Width" type="double" value="12.5"/>
-      <Parameter name="Boiling Temperature" type="double" value="3315"/>
-      <Parameter name="Specific Heat Temperatures" type="Array(double)"
-                 value="{300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1253, 1283, 1300, 1400, 1500, 1600, 1700, 1800, 1900}"/>
-      <Parameter name="Specific Heat Values" type="Array(double)"
-                 value="{543.1, 568.2, 592.5, 616.0, 638.6, 660.5, 681.5, 701.6, 721.0, 739.5, 749.0, 643.5, 646.6, 664.5, 682.4, 700.4, 718.3, 736.2, 754.1}"/>
-      <Parameter name="Liquid Specific Heat" type="double" value="930"/>
-      <Parameter name="Thermal Conductivity Temperatures" type="Array(double)"
-                 value="{300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1253, 1283, 1300, 1400, 1500, 1600, 1700, 1800, 1900}"/>
-      <Parameter name="Thermal Conductivity Values" type="Array(double)"
-                 value="{7.16, 7.99, 8.99, 10.16, 11.50, 13.02, 14.71, 16.57, 18.60, 20.81, 22.05, 19.66, 19.93, 21.42, 22.79, 24.03, 25.15, 26.15, 27.02}"/>
-      <Parameter name="Liquid Thermal Conductivity Temperatures" type="Array(double)" value="{1950, 2700}"/>
-      <Parameter name="Liquid Thermal Conductivity Values" type="Array(double)" value="{29.03, 42.75}"/>
+      <Parameter name="File" type="string" value="../materials/Ti-6Al-4V.xml"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">

@@ -1,5 +1,5 @@
-<!-- Aluminium alloy 6061 for the "Materials" list (Type "Temperature Dependent"): copy this sublist into
-     "Materials", or give its name to a region. Units SI: K, kg/m^3, J/kg, J/(kg K), W/(m K).
+<!-- Aluminium alloy 6061 for the "Materials" list (Type "Temperature Dependent"): name this file in a material's
+     "File" parameter, or copy the sublist into "Materials". Units SI: K, kg/m^3, J/kg, J/(kg K), W/(m K).
 
      Sources
      [P]  The HOTM paper (shared/paper/hotm_pbf_ijnme2020.txt), Table 2: values as printed. Its Figure 12B takes the

@@ -1,5 +1,6 @@
-<!-- Ti-6Al-4V for the "Materials" list (Type "Temperature Dependent"): copy this sublist into "Materials", or
-     give its name to a region. Units SI: K, kg/m^3, J/kg, J/(kg K), W/(m K).
+<!-- Ti-6Al-4V for the "Materials" list (Type "Temperature Dependent"): name this file in a material's "File"
+     parameter (<ParameterList name="Ti-6Al-4V"><Parameter name="File" type="string" value=".../Ti-6Al-4V.xml"/>),
+     or copy the sublist into "Materials". Units SI: K, kg/m^3, J/kg, J/(kg K), W/(m K).
 
      Sources
      [P]  The HOTM paper (shared/paper/hotm_pbf_ijnme2020.txt), Table 1: values as printed.

@@ -26,6 +26,7 @@
 #include "parallel/Hotm_GhostLayer.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
 #include "analysis/Hotm_MeltPool.hpp"
+#include "io/Hotm_InputReader.hpp"
 #include "analysis/Hotm_Probes.hpp"
 #include "parallel/Hotm_NodalFields.hpp"
 #include "parallel/Hotm_Partitioner.hpp"
@@ -67,7 +68,9 @@ std::shared_ptr<ParameterSchema> makeSchema() {
   top->addSublist("Geometry", geometry, true);
 
   auto materials = std::make_shared<ParameterSchema>("Materials, referenced by name from \"Regions\".");
-  materials->allowNamedSublists("one per material, named as \"Regions\" refer to it; each has a \"Type\" from the Material registry");
+  materials->allowNamedSublists("one per material, named as \"Regions\" refer to it; each has a \"Type\" from the Material registry, "
+                                "or only a string \"File\": the path (relative to the input file's directory) of an XML file whose "
+                                "<ParameterList> holds the material's parameters, such as xml_inputs/materials/Ti-6Al-4V.xml");
   top->addSublist("Materials", materials, true);
 
   auto regions = std::make_shared<ParameterSchema>("Maps each mesh region (a generated body's sublist name, or a Gmsh physical volume) to a material and initial state.");
@@ -214,6 +217,38 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   Teuchos::ParameterList& mats = top.sublist("Materials");
   for (auto it = mats.begin(); it != mats.end(); ++it) {
     const std::string name = mats.name(it);
+    // A material given by "File" alone is read from that file (a <ParameterList> with the material's
+    // parameters, such as xml_inputs/materials/Ti-6Al-4V.xml).
+    if (mats.entry(it).isList() && mats.sublist(name).isParameter("File")) {
+      Teuchos::ParameterList& ml = mats.sublist(name);
+      const InputContext mc = ctx("Materials").child(name);
+      if (!ml.isType<std::string>("File"))
+        throw InputError(mc, "File", "is not a string", "the path of a material XML file");
+      if (ml.numParams() != 1)
+        throw InputError(mc, "File", "is given together with other parameters",
+                         "either \"File\" alone (the material's parameters are read from it) or the parameters themselves");
+      const std::string path = mc.resolve(ml.get<std::string>("File"));
+      Teuchos::RCP<Teuchos::ParameterList> loaded;
+      try {
+        loaded = readInputFile(path, *comm_);
+      } catch (const Error& e) {
+        // Keep the reader's "problem:" line; the rest repeats the file's name.
+        std::string why = e.what();
+        const std::size_t k = why.find("problem:");
+        if (k != std::string::npos) {
+          why = why.substr(k + 8, why.find('\n', k) == std::string::npos ? std::string::npos : why.find('\n', k) - k - 8);
+          why = why.substr(std::min(why.size(), why.find_first_not_of(' ')));
+        }
+        throw InputError(mc, "File", "'" + path + "' cannot be read: " + why,
+                         "the path of a material XML file, absolute or relative to the input file's directory");
+      }
+      if (loaded->isParameter("File"))
+        throw InputError(InputContext{path, {loaded->name()}}, "File", "a material file may not point to another file",
+                         "the material's parameters");
+      ml.remove("File");
+      ml.setParameters(*loaded);
+      materialFiles_.push_back("material '" + name + "' read from " + path);
+    }
     materialNames_.push_back(name);
     materials_.push_back(Registry<Material>::instance().create(mats.sublist(name), ctx("Materials").child(name)));
   }
@@ -395,6 +430,7 @@ void Simulation::setup() {
     for (const auto& s : pl.types) t += (t.empty() ? "" : ", ") + s;
     log_.line("  plugin " + pl.path + ": " + t);
   }
+  for (const auto& m : materialFiles_) log_.line("  " + m);
   log_.line("  mesh: " + std::to_string(disc_.numGlobalNodes) + " nodes, " + std::to_string(disc_.numGlobalPoints) +
             " material points, " + std::to_string(disc_.numBodies) + " bodies, " +
             std::to_string(disc_.regionNames.size()) + " regions");
