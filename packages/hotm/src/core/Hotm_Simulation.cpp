@@ -694,6 +694,19 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       h = hNew;
       continue;
     }
+    {
+      // A converged solve can still hold a non-finite value (a load that overflowed): stop, naming the node.
+      long long bad = -1, firstBad = -1;
+      auto Tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (LO i = 0; i < disc_.numOwnedNodes && bad < 0; ++i)
+        if (!std::isfinite(Tv(i, 0))) bad = static_cast<long long>(disc_.nodeGid[i]);
+      long long key = bad < 0 ? std::numeric_limits<long long>::max() : bad;
+      Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, key, Teuchos::outArg(firstBad));
+      if (firstBad != std::numeric_limits<long long>::max())
+        throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + " (t = " + sci(tEnd) +
+                                            " s): the temperature of node " + std::to_string(firstBad) +
+                                            " is not a finite number (last good output kept)");
+    }
     double heatIn = 0;
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, r.heatInput, Teuchos::outArg(heatIn));
     heatInputIntegral_ += hh * heatIn;

@@ -203,6 +203,12 @@ ParameterSchema ThermalSolver::schema() {
               "dt times the heat input at the end of the step) or 'BDF2' (second order, variable step; the first "
               "step and the first after a rejected one are backward Euler; energy is conserved to second order).")
       .oneOf({"Backward Euler", "BDF2"});
+  s.addBool("Enthalpy Update", true,
+            "Apply each Newton update to the nodal enthalpy rather than to the temperature (Nedjar 2002): the new "
+            "temperature of node a solves H_a(T) = H_a(T_k) + C_a(T_k) dT_a, with H_a the node's lumped enthalpy "
+            "and C_a its derivative. An update that crosses the latent-heat peak then stops inside it instead of "
+            "overshooting. The converged solution is the same; melting and solidifying take fewer Newton "
+            "iterations (docs/thermal.md).");
   auto ls = std::make_shared<ParameterSchema>("The linear solver of each Newton iteration.");
   ls->addString("Solver Type", "CG", "A Belos solver name: 'CG' (the system is symmetric positive definite), 'GMRES', "
                                      "'BICGSTAB', 'MINRES', ... (any name Belos' SolverFactory knows).").nonEmpty();
@@ -227,7 +233,8 @@ ParameterSchema ThermalSolver::schema() {
 ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
     : tolerance_(p.get<double>("Newton Tolerance")),
       maxIterations_(p.get<int>("Maximum Newton Iterations")),
-      integrator_(p.get<std::string>("Time Integrator")) {
+      integrator_(p.get<std::string>("Time Integrator")),
+      enthalpyUpdate_(p.get<bool>("Enthalpy Update")) {
   // A benchmark hook (bench/run_thermal_bench.sh): one line per step on stderr with the matrix size and times.
   const char* rep = std::getenv("HOTM_THERMAL_REPORT");
   report_ = rep && *rep && std::string(rep) != "0";
@@ -717,6 +724,59 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   for (std::size_t p = 0; p < np; ++p)
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
       lumped[static_cast<std::size_t>(nodes[e]) * nm + pointMat[p]] += N[e] * d.mpMass[p];
+  // For the enthalpy update: the whole lumped mass per owned node and material (all ranks' points summed).
+  std::vector<double>& ownedLumped = sc.ownedLumped;
+  if (enthalpyUpdate_) {
+    mv_t mOv(d.overlapNodeMap, nm), mOwn(d.ownedNodeMap, nm);
+    {
+      auto v = mOv.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < nl; ++a)
+        for (std::size_t m = 0; m < nm; ++m) v(a, m) = lumped[static_cast<std::size_t>(a) * nm + m];
+    }
+    mOwn.putScalar(0.0);
+    mOwn.doExport(mOv, *d.nodeImporter, Tpetra::ADD);
+    auto v = mOwn.getLocalViewHost(Tpetra::Access::ReadOnly);
+    ownedLumped.assign(static_cast<std::size_t>(no) * nm, 0.0);
+    for (LO a = 0; a < no; ++a)
+      for (std::size_t m = 0; m < nm; ++m) ownedLumped[static_cast<std::size_t>(a) * nm + m] = v(a, m);
+  }
+  // T_a with H_a(T_a) = H_a(T0_a) + alpha C_a(T0_a) dT_a (H_a = sum_m M_am e_m, increasing): bracketed,
+  // safeguarded Newton. Where C is constant it returns T0 + alpha dT (to round-off).
+  const auto enthalpyStep = [&](LO a, double T0a, double step) {
+    const double* M = &ownedLumped[static_cast<std::size_t>(a) * nm];
+    const auto H = [&](double t) {
+      double h = 0;
+      for (std::size_t m = 0; m < nm; ++m)
+        if (M[m] != 0) h += M[m] * mats[m]->enthalpy(t);
+      return h;
+    };
+    const auto C = [&](double t) {
+      double c = 0;
+      for (std::size_t m = 0; m < nm; ++m)
+        if (M[m] != 0) c += M[m] * mats[m]->apparentHeatCapacity(t);
+      return c;
+    };
+    const double target = H(T0a) + C(T0a) * step;
+    double lo = std::min(T0a, T0a + step), hi = std::max(T0a, T0a + step);
+    double width = std::max(std::abs(step), 1e-3);
+    for (int k = 0; k < 60 && H(lo) > target; ++k, width *= 2) lo -= width;
+    for (int k = 0; k < 60 && H(hi) < target; ++k, width *= 2) hi += width;
+    double t = std::min(hi, std::max(lo, T0a + step));
+    for (int k = 0; k < 100; ++k) {
+      const double g = H(t) - target;
+      if (g > 0) hi = t;
+      else lo = t;
+      const double c = C(t);
+      double next = c > 0 ? t - g / c : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::abs(next - t) <= 1e-13 * std::max(1.0, std::abs(t)) || hi - lo <= 1e-13 * std::max(1.0, std::abs(t))) {
+        t = next;
+        break;
+      }
+      t = next;
+    }
+    return t;
+  };
   // The old levels' enthalpy part, constant over the Newton iterations: c1 H(T^n) + c2 H(T^n-1) per overlap node.
   std::vector<double>& oldH = sc.oldH;
   oldH.assign(static_cast<std::size_t>(nl), 0.0);
@@ -912,7 +972,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     double alpha = 1.0;
     for (int ls = 0;; ++ls) {
       T.assign(T0);
-      T.update(alpha, dT, 1.0);
+      if (enthalpyUpdate_) {
+        auto tv = T.getLocalViewHost(Tpetra::Access::ReadWrite);
+        auto t0 = T0.getLocalViewHost(Tpetra::Access::ReadOnly);
+        auto dv = dT.getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (LO i = 0; i < no; ++i)
+          if (dv(i, 0) != 0.0 && !isFixed(i)) tv(i, 0) = enthalpyStep(i, t0(i, 0), alpha * dv(i, 0));
+      } else {
+        T.update(alpha, dT, 1.0);
+      }
       const double rTrial = residual(T);
       if (rTrial <= (1.0 - 1e-4 * alpha) * rNorm || ls == 6) {
         rNorm = rTrial;
@@ -922,8 +990,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     }
     // Update small against the temperature scale: converged.
     Teuchos::Array<double> dn(1), tn(1);
-    dT.normInf(dn());
-    dn[0] *= alpha;
+    T0.update(1.0, T, -1.0);  // the change taken (with the enthalpy update, not alpha dT)
+    T0.normInf(dn());
     T.normInf(tn());
     if (dn[0] <= tolerance_ * std::max(1.0, tn[0])) {
       res.newtonIterations = it + 1;

@@ -97,6 +97,7 @@ class ThermalSolver {
   double tolerance_;
   int maxIterations_;
   std::string integrator_;
+  bool enthalpyUpdate_ = true;
   Teuchos::RCP<mv_t> previous_;  // T^n-1 (owned) for BDF2
   double previousDt_ = 0;
   std::string solverType_, precType_;
@@ -139,7 +140,7 @@ class ThermalSolver {
   GO globalRows_ = 0, globalEntries_ = 0, globalSupport_ = 0;
   struct Scratch {  // step()'s arrays, kept between calls
     std::vector<int> pointMat;
-    std::vector<double> lumped, oldH, Tp, kp, gradT, heat, dheat, wp, capOv, ownedT;
+    std::vector<double> lumped, ownedLumped, oldH, Tp, kp, gradT, heat, dheat, wp, capOv, ownedT;
   } scratch_;
   Teuchos::RCP<crs_t> matrix_;
   Teuchos::RCP<Ifpack2::Preconditioner<SC, LO, GO, NT>> prec_;
