@@ -6,6 +6,7 @@
 // diagonal) and the material points are the tetrahedron barycentres (6 n^3 points; n = 26 gives 105456).
 //
 // Usage: hotm_bench_lme [--gamma G] [--cells n] [--perturbation P] [--motion M] [--tol0 T] [--seed S]
+//                       [--kernel auto|baseline|avx2]
 // Times are core-microseconds per material point (thread CPU time, best of 3 repetitions; ranks = 1, no MPI).
 #include "discretization/Hotm_LmeShapeFunctions.hpp"
 #include "discretization/Hotm_NeighborSearch.hpp"
@@ -36,13 +37,14 @@ struct Options {
   double motion = 1e-3;
   double tol0 = 1e-6;
   unsigned seed = 12345;
+  hotm::LmeKernelVariant kernel = hotm::LmeKernelVariant::Auto;
 };
 
 void usage(const char* exe) {
   std::fprintf(stderr,
                "usage: %s [--gamma G (1.8)] [--cells n (26, 6 n^3 material points)] [--perturbation P (0.1)]\n"
                "          [--motion M (1e-3, random displacement before the 2nd warm start, units of h)]\n"
-               "          [--tol0 T (1e-6)] [--seed S]\n",
+               "          [--tol0 T (1e-6)] [--seed S] [--kernel auto|baseline|avx2 (auto: AVX2 if the CPU has it)]\n",
                exe);
 }
 
@@ -62,6 +64,13 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--motion" && value(v) && v >= 0) o.motion = v;
     else if (a == "--tol0" && value(v) && v > 0 && v < 1) o.tol0 = v;
     else if (a == "--seed" && value(v)) o.seed = static_cast<unsigned>(v);
+    else if (a == "--kernel" && i + 1 < argc) {
+      const std::string k = argv[++i];
+      if (k == "auto") o.kernel = hotm::LmeKernelVariant::Auto;
+      else if (k == "baseline") o.kernel = hotm::LmeKernelVariant::Baseline;
+      else if (k == "avx2") o.kernel = hotm::LmeKernelVariant::Avx2;
+      else return false;
+    }
     else return false;
   }
   return true;
@@ -138,6 +147,10 @@ int main(int argc, char** argv) {
     usage(argv[0]);
     return 1;
   }
+  if (!hotm::selectLmeKernel(opt.kernel)) {
+    std::fprintf(stderr, "LME kernel '%s' is not available on this machine\n", hotm::toString(opt.kernel));
+    return 1;
+  }
   const int n = opt.cells;
   const int nn = n + 1;
   std::mt19937_64 rng(opt.seed);
@@ -188,7 +201,9 @@ int main(int argc, char** argv) {
   params.supportTolerance = opt.tol0;
 
   std::printf("HOTM LME benchmark (serial)\n");
-  std::printf("  ranks=1  SIMD lanes of the LME kernel: %d\n", hotm::lmeVectorLanes());
+  std::printf("  ranks=1  LME kernel: %s (%d SIMD lanes; AVX2 kernel available: %s)\n",
+              hotm::toString(hotm::selectedLmeKernel()), hotm::lmeVectorLanes(),
+              hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2) ? "yes" : "no");
   std::printf("  nodes=%zu  material points=%zu (%d^3 cubes x 6 tets, perturbation %.3g h, inverted tets %zu)\n",
               numNodes, numPoints, n, opt.perturbation, inverted);
   std::printf("  gamma=%.3g  Tol0=%.1e  Newton tolerance=%.1e\n", params.gamma, params.supportTolerance,

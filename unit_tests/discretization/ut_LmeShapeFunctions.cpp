@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "discretization/Hotm_LmeKernel.hpp"
 #include "discretization/Hotm_LmeShapeFunctions.hpp"
 #include "discretization/Hotm_NeighborSearch.hpp"
 
@@ -427,4 +428,226 @@ TEST(LmeShapeFunctions, SpacingIsTheLatticeSpacing) {
   EXPECT_NEAR(h[0], 0.25, 1e-12);   // interior: the 6 nearest nodes of each node are at one spacing
   EXPECT_GT(h[1], 0.25 * 1.01);     // corner: nodes with fewer than 6 neighbours at one spacing
   EXPECT_LT(h[1], 0.25 * 1.3);
+}
+
+namespace {
+
+// Selects a kernel variant for the scope of a test and restores the automatic choice afterwards.
+class KernelScope {
+ public:
+  explicit KernelScope(hotm::LmeKernelVariant v) : ok_(hotm::selectLmeKernel(v)) {}
+  ~KernelScope() { hotm::selectLmeKernel(hotm::LmeKernelVariant::Auto); }
+  bool ok() const { return ok_; }
+
+ private:
+  bool ok_;
+};
+
+std::vector<hotm::LmeKernelVariant> availableKernels() {
+  std::vector<hotm::LmeKernelVariant> v = {hotm::LmeKernelVariant::Baseline};
+  if (hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2)) v.push_back(hotm::LmeKernelVariant::Avx2);
+  return v;
+}
+
+// A batch over tet-like points of a perturbed lattice: support lists from the cell grid.
+struct BatchCase {
+  std::vector<double> nodes, points, h;
+  hotm::NeighborLists lists;
+};
+
+BatchCase makeBatchCase(const LmeParameters& p, std::size_t numPoints, unsigned seed) {
+  BatchCase c;
+  c.nodes = perturbedLattice(9, 0.12, seed);
+  std::mt19937 rng(seed + 1);
+  std::uniform_real_distribution<double> u(2.8, 5.2);   // interior: inside the hull of every support
+  for (std::size_t q = 0; q < 3 * numPoints; ++q) c.points.push_back(u(rng));
+  c.h.resize(numPoints);
+  hotm::computeLmeSpacing(c.points.data(), numPoints, c.nodes.data(), c.nodes.size() / 3, c.h.data());
+  std::vector<double> radii(numPoints);
+  for (std::size_t q = 0; q < numPoints; ++q) radii[q] = hotm::cutoffRadius(c.h[q], p);
+  c.lists = hotm::findNeighborsWithinRadius(hotm::NeighborSearchMethod::CellGrid, c.points.data(), numPoints,
+                                            radii.data(), c.nodes.data(), c.nodes.size() / 3);
+  return c;
+}
+
+}  // namespace
+
+TEST(LmeShapeFunctions, KernelSelection) {
+  EXPECT_TRUE(hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Baseline));
+  EXPECT_TRUE(hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Auto));
+  const hotm::LmeKernelVariant automatic = hotm::selectedLmeKernel();
+  EXPECT_NE(automatic, hotm::LmeKernelVariant::Auto);
+  std::printf("[ LME      ] kernel in use: %s (%d lanes); AVX2 kernel available: %s\n", hotm::toString(automatic),
+              hotm::lmeVectorLanes(), hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2) ? "yes" : "no");
+  {
+    KernelScope scope(hotm::LmeKernelVariant::Baseline);
+    ASSERT_TRUE(scope.ok());
+    EXPECT_EQ(hotm::selectedLmeKernel(), hotm::LmeKernelVariant::Baseline);
+  }
+  if (hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2)) {
+    KernelScope scope(hotm::LmeKernelVariant::Avx2);
+    ASSERT_TRUE(scope.ok());
+    EXPECT_EQ(hotm::selectedLmeKernel(), hotm::LmeKernelVariant::Avx2);
+    EXPECT_EQ(hotm::lmeVectorLanes(), 4);
+  } else {
+    EXPECT_FALSE(hotm::selectLmeKernel(hotm::LmeKernelVariant::Avx2));
+  }
+  EXPECT_EQ(hotm::selectedLmeKernel(), automatic);   // the scope restored the automatic choice
+}
+
+// Every compiled kernel: consistency identities and central-difference gradients (the other tests run the
+// automatically chosen one only).
+TEST(LmeShapeFunctions, EveryKernelVariantIsConsistentAndAccurate) {
+  const std::array<double, 3> offset = {100.0, -50.0, 20.0};
+  const std::vector<double> nodes = perturbedLattice(9, 0.15, 7, offset);
+  for (hotm::LmeKernelVariant v : availableKernels()) {
+    KernelScope scope(v);
+    ASSERT_TRUE(scope.ok());
+    SCOPED_TRACE(std::string("kernel ") + hotm::toString(v));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(2.5, 5.5);
+    for (double gamma : {0.8, 1.8, 4.0}) {
+      LmeParameters p;
+      p.gamma = gamma;
+      for (int k = 0; k < 10; ++k) {
+        const std::array<double, 3> x = {offset[0] + u(rng), offset[1] + u(rng), offset[2] + u(rng)};
+        const Evaluation e = evaluate(x, 1.0, nodes, p);
+        expectConsistent(e, x, nodes);
+        // Central differences of p_a (each from a cold start, converged to 1e-12).
+        const double step = 1e-5;
+        for (int i = 0; i < 3; ++i) {
+          std::array<double, 3> xp = x, xm = x;
+          xp[i] += step;
+          xm[i] -= step;
+          const Evaluation ep = evaluate(xp, 1.0, nodes, p), em = evaluate(xm, 1.0, nodes, p);
+          ASSERT_EQ(ep.result.status, LmeStatus::Converged);
+          ASSERT_EQ(em.result.status, LmeStatus::Converged);
+          for (std::size_t a = 0; a < e.shape.size(); ++a)
+            EXPECT_NEAR(e.gradient[3 * a + i], (ep.shape[a] - em.shape[a]) / (2 * step), 1e-6);
+        }
+      }
+    }
+  }
+}
+
+// The vectorised exp of the kernels against std::exp: from the returned lambda, p_a = exp(-beta |d_a|^2 +
+// lambda . d_a) / Z recomputed with std::exp must agree to a few ulp, including points close to a face of the
+// hull, where |lambda| is large and the exponents cover a wide range.
+TEST(LmeShapeFunctions, ShapeFunctionsMatchStdExp) {
+  const std::vector<double> nodes = perturbedLattice(8, 0.1, 3);
+  const int n = static_cast<int>(nodes.size() / 3);
+  LmeParameters p;
+  p.supportTolerance = 0.0;   // every node: exponents down to about -90 and beyond
+  const std::vector<std::array<double, 3>> xs = {{3.3, 3.7, 3.4}, {0.4, 3.5, 3.5}, {0.12, 0.2, 3.1}, {6.8, 6.7, 6.9}};
+  for (hotm::LmeKernelVariant v : availableKernels()) {
+    KernelScope scope(v);
+    ASSERT_TRUE(scope.ok());
+    for (const auto& x : xs) {
+      SCOPED_TRACE(std::string("kernel ") + hotm::toString(v) + " x " + std::to_string(x[0]));
+      const Evaluation e = evaluate(x, 1.0, nodes, p);
+      ASSERT_EQ(e.result.status, LmeStatus::Converged);
+      std::vector<double> f(n);
+      double fmax = -1e300;
+      for (int a = 0; a < n; ++a) {
+        double d2 = 0.0, ld = 0.0;
+        for (int i = 0; i < 3; ++i) {
+          const double d = x[i] - nodes[3 * a + i];
+          d2 += d * d;
+          ld += e.lambda[i] * d;
+        }
+        f[a] = -p.gamma * d2 + ld;
+        fmax = std::max(fmax, f[a]);
+      }
+      double z = 0.0;
+      for (int a = 0; a < n; ++a) z += std::exp(f[a] - fmax);
+      double worst = 0.0;
+      for (int a = 0; a < n; ++a) {
+        const double ref = std::exp(f[a] - fmax) / z;
+        if (ref > 1e-300) worst = std::max(worst, std::abs(e.shape[a] - ref) / ref);
+      }
+      // The exponents themselves carry round-off of about 1e-16 |f|, |f| up to ~100 here.
+      std::printf("[ LME      ] %s kernel, x = (%.2f, %.2f, %.2f): max relative difference to std::exp %.1e\n",
+                  hotm::toString(v), x[0], x[1], x[2], worst);
+      EXPECT_LT(worst, 5e-13);
+    }
+  }
+}
+
+// The variants agree to round-off on a batch: same statuses and iteration counts, shape functions and gradients
+// within 1e-13 (they differ only by fused multiply-adds and the order of the partial sums).
+TEST(LmeShapeFunctions, KernelVariantsAgree) {
+  if (!hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2)) GTEST_SKIP() << "no AVX2 kernel on this machine";
+  LmeParameters p;
+  const std::size_t numPoints = 300;
+  const BatchCase c = makeBatchCase(p, numPoints, 17);
+  const std::size_t entries = c.lists.indices.size();
+  struct Out {
+    std::vector<double> lambda, shape, gradient;
+    std::vector<int> iterations;
+    std::vector<LmeStatus> status;
+  };
+  Out out[2];
+  const hotm::LmeKernelVariant variants[2] = {hotm::LmeKernelVariant::Baseline, hotm::LmeKernelVariant::Avx2};
+  for (int k = 0; k < 2; ++k) {
+    KernelScope scope(variants[k]);
+    ASSERT_TRUE(scope.ok());
+    Out& o = out[k];
+    o.lambda.assign(3 * numPoints, 0.0);
+    o.shape.assign(entries, 0.0);
+    o.gradient.assign(3 * entries, 0.0);
+    o.iterations.assign(numPoints, -1);
+    o.status.assign(numPoints, LmeStatus::InvalidInput);
+    const hotm::LmeBatchStatistics s = hotm::evaluateLmeBatch(
+        p, numPoints, c.points.data(), c.h.data(), c.nodes.data(), c.lists.offsets.data(), c.lists.indices.data(),
+        o.lambda.data(), o.shape.data(), o.gradient.data(), o.iterations.data(), o.status.data());
+    EXPECT_TRUE(s.allConverged());
+  }
+  double dShape = 0.0, dGrad = 0.0;
+  for (std::size_t q = 0; q < numPoints; ++q) {
+    EXPECT_EQ(out[0].status[q], out[1].status[q]);
+    EXPECT_EQ(out[0].iterations[q], out[1].iterations[q]);
+  }
+  for (std::size_t e = 0; e < entries; ++e) {
+    dShape = std::max(dShape, std::abs(out[0].shape[e] - out[1].shape[e]));
+    for (int i = 0; i < 3; ++i)
+      dGrad = std::max(dGrad, std::abs(out[0].gradient[3 * e + i] - out[1].gradient[3 * e + i]));
+  }
+  std::printf("[ LME      ] baseline vs AVX2 kernel: max |dp| %.1e, max |d grad p| %.1e\n", dShape, dGrad);
+  EXPECT_LT(dShape, 1e-13);
+  EXPECT_LT(dGrad, 1e-12);
+}
+
+// The kernels' vectorised exp against std::exp: relative error below 1e-15 (documented: < 6e-16) over the whole
+// range the kernel uses, exactly 0 below -708.
+TEST(LmeShapeFunctions, VectorisedExpMatchesStdExp) {
+  std::mt19937 rng(3);
+  std::vector<double> x;
+  std::uniform_real_distribution<double> wide(-707.0, 709.0), narrow(-30.0, 5.0), tiny(-1e-3, 1e-3);
+  for (int i = 0; i < 20000; ++i) x.push_back(wide(rng));
+  for (int i = 0; i < 20000; ++i) x.push_back(narrow(rng));
+  for (int i = 0; i < 2000; ++i) x.push_back(tiny(rng));
+  for (double v : {0.0, -0.0, 1.0, -1.0, 0.5 * std::log(2.0), -0.5 * std::log(2.0), std::log(2.0), -13.815510557964274,
+                   -707.9, 708.5})
+    x.push_back(v);
+  x.push_back(-708.5);   // below the flush limit
+  x.push_back(-1e300);   // a masked node's exponent
+  using Fn = void (*)(const double*, double*, std::size_t);
+  std::vector<std::pair<const char*, Fn>> kernels = {{"baseline", &hotm::lme_baseline::expForTesting}};
+  if (hotm::lmeKernelAvailable(hotm::LmeKernelVariant::Avx2))
+    kernels.push_back({"avx2", &hotm::lme_avx2::expForTesting});
+  for (const auto& k : kernels) {
+    std::vector<double> y(x.size(), -1.0);
+    k.second(x.data(), y.data(), x.size() - 1);   // odd length: the tail path too
+    k.second(x.data() + x.size() - 1, y.data() + x.size() - 1, 1);
+    double worst = 0.0;
+    for (std::size_t i = 0; i + 2 < x.size(); ++i) {
+      const double ref = std::exp(x[i]);
+      worst = std::max(worst, std::abs(y[i] - ref) / ref);
+    }
+    std::printf("[ LME      ] %s exp: max relative error %.2e over %zu arguments in [-708, 709]\n", k.first, worst,
+                x.size() - 2);
+    EXPECT_LT(worst, 1e-15) << k.first;
+    EXPECT_EQ(y[x.size() - 2], 0.0) << k.first;
+    EXPECT_EQ(y[x.size() - 1], 0.0) << k.first;
+  }
 }

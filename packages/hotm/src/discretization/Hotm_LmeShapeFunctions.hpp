@@ -22,7 +22,8 @@
 //
 // Implementation. Newton works in units of h (d/h, lambda h), so tolerances and the Hessian are O(1). Each Newton
 // pass costs one exp() per neighbour, which dominates; the passes run over padded structure-of-arrays buffers with
-// a vectorised exp (2 doubles per SSE2 register, 4 with AVX), and once the step is small (|dlambda . d| <= 1/32 for
+// a vectorised exp (2 doubles per SSE2 register, 4 with AVX; an AVX2 + FMA copy of the kernel is chosen at run
+// time, see LmeKernelVariant), and once the step is small (|dlambda . d| <= 1/32 for
 // every node) the weights are updated multiplicatively, p_a <- p_a exp(dlambda . d_a), with a short Taylor series
 // that is exact to round-off. Far from the solution the step is damped by a backtracking (Armijo) line search on
 // log Z; if J is numerically singular it is regularised to J + |r| I. A point outside the convex hull of its nodes
@@ -30,8 +31,9 @@
 // |lambda| growing without bound, and reported, never returned as NaN.
 //
 // Cost (drivers/hotm_bench_lme: tet-barycentre material points, ~86 nodes each at gamma = 1.8, one core of a noisy
-// VM): 0.8-1.0 us per point for a warm start at unchanged positions (one pass), 1.2-1.5 us after a 1e-3 h motion
-// (two Newton steps), 1.6-2.2 us cold; about 1.6x faster when built with AVX2 (-march=x86-64-v3).
+// VM; docs/meshfree.md, Measured cost): baseline kernel 0.8 us per point for a warm start at unchanged positions
+// (one pass), 1.2-1.3 us after a 1e-3 h motion (two Newton steps), 1.6-1.9 us cold; the AVX2 + FMA kernel about
+// 1.6 times less.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -58,7 +60,21 @@ enum class LmeStatus : std::uint8_t {
 };
 const char* toString(LmeStatus status);
 
-// Doubles per SIMD register in the compiled kernel: 2 (SSE2, default x86-64), 4 (AVX builds), 1 (fallback).
+// The point kernel is compiled twice: for the project's target (baseline: SSE2 at the default x86-64, AVX if the
+// project is built for it) and, with GCC on x86-64, for AVX2 + FMA (Hotm_LmeKernelAvx2.cpp). The AVX2 one is used
+// if the CPU supports it, unless the environment variable HOTM_LME_KERNEL=baseline says otherwise (read once, at
+// the first evaluation). Both give the same shape functions to round-off (the FMA one rounds differently).
+enum class LmeKernelVariant : std::uint8_t { Auto = 0, Baseline, Avx2 };
+const char* toString(LmeKernelVariant variant);
+// Auto and Baseline are always available; Avx2 if compiled and supported by this CPU.
+bool lmeKernelAvailable(LmeKernelVariant variant);
+// Selects the kernel for all later evaluations (tests, benchmarks; not while another thread evaluates). Auto
+// restores the default choice. Returns false, changing nothing, if the variant is not available.
+bool selectLmeKernel(LmeKernelVariant variant);
+LmeKernelVariant selectedLmeKernel();   // Baseline or Avx2
+
+// Doubles per SIMD register in the selected kernel: 2 (SSE2, default x86-64), 4 (AVX2 kernel or AVX builds), 1
+// (fallback).
 int lmeVectorLanes();
 
 // beta = gamma / h^2.
