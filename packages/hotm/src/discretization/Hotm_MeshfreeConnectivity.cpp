@@ -75,7 +75,6 @@ ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, cons
     }
     const auto t0 = std::chrono::steady_clock::now();
     findNeighborsWithinRadius(kDefaultNeighborSearch, points, np, radii_.data(), sortedNodes_.data(), nn, lists_);
-    const auto t1 = std::chrono::steady_clock::now();
     const std::size_t ne = lists_.indices.size();
     // Grow with headroom: the support sizes drift from step to step, and a reallocation of these arrays (2.8 kB
     // per point) would page-fault the whole new block in during the LME pass.
@@ -85,10 +84,13 @@ ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, cons
     }
     shape_.resize(ne);
     gradient_.resize(3 * ne);
+    // The output storage (its first touch is page faults, on the first call about 2.8 kB per point) counts with
+    // the search, so that the LME figure is the shape-function evaluation alone.
+    const auto t2 = std::chrono::steady_clock::now();
     evaluateLmeBatch(params_.lme, np, points, effSpacing_.data(), sortedNodes_.data(), lists_.offsets.data(), lists_.indices.data(),
                      lambda_.data(), shape_.data(), gradient_.data(), iterations.data(), status.data());
-    diag.searchSeconds += std::chrono::duration<double>(t1 - t0).count();
-    diag.lmeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    diag.searchSeconds += std::chrono::duration<double>(t2 - t0).count();
+    diag.lmeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
     bool anyBad = false;
     for (std::size_t p = 0; p < np; ++p) {
       // Newton that did not converge is treated as a bad support too: its gradients cannot be trusted (seen with
