@@ -2,16 +2,18 @@
 # Thermal-step benchmark (docs/thermal.md, "Benchmark"): the cost per node of one implicit thermal step at
 # gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
 #  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
-#     Gauss-Seidel) and the matrix-free one (Jacobi, the default): nodes, material points, mean support size,
+#     Gauss-Seidel) and the matrix-free one (Jacobi, the default) with its gradients compressed (32-bit fixed
+#     point, the default) and in double: nodes, material points, mean support size,
 #     matrix entries per row, per step the pattern / assembly / solve / residual time per node (core-us = rank 0
-#     wall time x ranks / nodes), Newton and Krylov iterations, and the peak resident memory of each rank.
+#     wall time x ranks / nodes), the time in the matrix-free products, Newton and Krylov iterations, the final
+#     relative Newton residual, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
 #     preconditioner the solver offers, to show how the iteration count grows as h shrinks at fixed dt.
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
 # "temperature-dependent"), PARTS ("1 2"), KEEP=1 keeps the run directories (printed at the end).
-# Part 1 takes about 20 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
+# Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
 BUILD=$(cd "${BUILD:-$HERE/../build}" && pwd)
@@ -27,10 +29,11 @@ if [ "${KEEP:-0}" = 1 ]; then trap 'echo "runs kept in $WORK"' EXIT; else trap '
 TIME=""
 if [ -x /usr/bin/time ]; then TIME="/usr/bin/time -v"; fi
 
-# run <name> <ranks> <element size> <operator> <preconditioner>: writes $WORK/<name>.{xml,log,err}
+# run <name> <ranks> <element size> <operator> <preconditioner> [<matrix-free gradients>]: writes
+# $WORK/<name>.{xml,log,err}
 run() {
   sed -e "s/@ELEMENT_SIZE@/$3/" -e "s/@MATERIAL@/$MATERIAL/" -e "s/@OPERATOR@/$4/" -e "s/@PRECONDITIONER@/$5/" \
-      -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
+      -e "s/@GRADIENTS@/${6:-Compressed}/" -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
   cut -d' ' -f1-3 /proc/loadavg > "$WORK/$1.load"
   (cd "$WORK" && mpirun --oversubscribe -np "$2" $TIME "$BUILD/drivers/hotm" "$1.xml" > "$1.log" 2> "$1.err") ||
     { echo "run $1 failed:"; tail -5 "$WORK/$1.err"; return 1; }
@@ -60,18 +63,21 @@ if mode == "big":
         r = parse(name)
         s0 = r["steps"][0]
         us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
-        op, pc = name.split("_")[1], name.split("_")[2]
+        op, pc, grad = name.split("_")[1:4]
         entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
-        print(f"-- {r['np']} rank(s), {op}, {pc}: {r['nodes']} nodes, {r['points']} material points, "
+        print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}: {r['nodes']} nodes, {r['points']} material points, "
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
               f"load average {r['load']}")
-        print("   step | pattern | assembly |  solve |  p+a+s | residual | Newton | Krylov | core-us per node; p+a+s from "
-              "the CPU time of rank 0")
+        print("   step | pattern | assembly |  solve |  p+a+s | residual | products | Newton | Krylov | Newton residual | "
+              "core-us per node; p+a+s from the CPU time of rank 0")
         for i, s in enumerate(r["steps"]):
             tot = us(s["pattern_s"] + s["assembly_s"] + s["solve_s"])
             cpu = us(s["pattern_cpu"] + s["assembly_cpu"] + s["solve_cpu"])
             print(f"   {i + 1:4d} | {us(s['pattern_s']):7.2f} | {us(s['assembly_s']):8.2f} | {us(s['solve_s']):6.2f} | "
-                  f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {int(s['newton']):6d} | {int(s['krylov']):6d} | {cpu:.2f}")
+                  f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {us(s.get('apply_s', 0)):8.2f} | {int(s['newton']):6d} | "
+                  f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f}")
+        if s0.get("operator_copy_bytes"):
+            print(f"   compressed gradients (rank 0): {s0['operator_copy_bytes'] / 1024 ** 3:.2f} GiB")
         if r["rss"]:
             print(f"   peak resident memory per rank: {', '.join(f'{x:.2f}' for x in r['rss'])} GiB "
                   f"({1024 ** 3 * sum(r['rss']) / r['nodes'] / 1024:.1f} KiB per node in all)")
@@ -98,10 +104,10 @@ case " $PARTS " in *" 1 "*)
   echo "== 1. large case, element size $H"
   names=""
   for np in $RANKS; do
-    for cfg in "Assembled RELAXATION" "Matrix-Free DIAGONAL"; do
+    for cfg in "Assembled RELAXATION Compressed" "Matrix-Free DIAGONAL Compressed" "Matrix-Free DIAGONAL Double"; do
       set -- $cfg
-      name="big_$1_$2_np$np"
-      run "$name" "$np" "$H" "$1" "$2"
+      name="big_$1_$2_$3_np$np"
+      run "$name" "$np" "$H" "$1" "$2" "$3"
       names="$names $name"
     done
   done

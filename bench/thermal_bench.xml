@@ -1,5 +1,5 @@
 <!-- Template of the thermal-step benchmark, run by bench/run_thermal_bench.sh, which replaces @ELEMENT_SIZE@,
-     @MATERIAL@, @OPERATOR@, @PRECONDITIONER@ and @RUN_DIRECTORY@ (this file is not a valid input as it stands).
+     @MATERIAL@, @OPERATOR@, @PRECONDITIONER@, @GRADIENTS@ and @RUN_DIRECTORY@ (this file is not a valid input as it stands).
      A Gmsh box of 200 x 100 x 100 um with a uniform flux of 2e8 W/m^2 on its top face, gamma 1.8, two backward
      Euler steps of 2 us (sqrt(alpha dt) is about one element at the benchmark size). Two materials: Ti-6Al-4V-like
      with constant properties (the step is linear: one Newton iteration, as in laplacianFoam) or with
@@ -55,6 +55,7 @@
     <ParameterList name="Linear Solver">
       <Parameter name="Operator" type="string" value="@OPERATOR@"/>
       <Parameter name="Preconditioner Type" type="string" value="@PRECONDITIONER@"/>
+      <Parameter name="Matrix-Free Gradients" type="string" value="@GRADIENTS@"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Time">

@@ -13,16 +13,19 @@
 #include <cstdlib>
 #include <ctime>
 #include <iterator>
+#include <type_traits>
 
 #include <sys/mman.h>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "materials/Hotm_Material.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_ConductionKernels.hpp"
 
 namespace hotm {
 
 using op_t = Tpetra::Operator<SC, LO, GO, NT>;
+static_assert(std::is_same<LO, int>::value, "the conduction kernels take int node indices");
 
 namespace {
 // Message tags of the ghost-row exchange.
@@ -60,37 +63,47 @@ void reserveHuge(std::vector<T>& v, std::size_t n) {
 // The Jacobian applied without a matrix (the "Matrix-Free" operator):
 //   J x = sum_p w_p grad N(x_p)^T (grad N(x_p) . x) + (C / dt - dQ/dT) x,   w_p = V_p k_p,
 // with the rows and columns of prescribed nodes those of the identity, as in the assembled matrix. One product
-// reads each support once: the point's gradients are gathered against x and, still in L1, scattered back. The
-// ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse diagonal (Jacobi) is
-// the preconditioner.
+// reads each support once (thermal/Hotm_ConductionKernels): the point's gradients are gathered against x and,
+// still in L1, scattered back. With "Matrix-Free Gradients" = "Compressed" (the default) it reads a 32-bit
+// fixed-point copy of the gradients made once per step (16 instead of 28 bytes per support entry: the product
+// is bound by memory bandwidth); Newton's residual stays in double, so the converged temperatures meet the same
+// Newton tolerance. The ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse
+// diagonal (Jacobi) is the preconditioner.
 class MatrixFreeJacobian : public op_t {
  public:
-  explicit MatrixFreeJacobian(const LocalDiscretization& d)
+  MatrixFreeJacobian(const LocalDiscretization& d, bool compressed)
       : owned_(d.ownedNodeMap), overlap_(d.overlapNodeMap), importer_(d.nodeImporter), xOv_(d.overlapNodeMap, 1),
         yOv_(d.overlapNodeMap, 2), y_(d.ownedNodeMap, 2), shift_(d.ownedNodeMap, 1),
-        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))) {}
+        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))), compressed_(compressed) {}
   bool sameMaps(const LocalDiscretization& d) const {
     return owned_.get() == d.ownedNodeMap.get() && overlap_.get() == d.overlapNodeMap.get() &&
            importer_.get() == d.nodeImporter.get();
   }
+  // The connectivity of this step (its gradients are copied in fixed point, if compressed).
+  void setConnectivity(const MeshfreeConnectivity& c) {
+    c_ = &c;
+    copyPending_ = compressed_;  // made by the next update(), with the diagonal
+  }
+  std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
   // w: V_p k_p per point; capacity: C_a / dt per overlap node (this rank's points only); dheat: dQ/dT per owned
   // node; fixedT: prescribed temperature per overlap node (NaN = free) or null.
-  void update(const MeshfreeConnectivity& c, const double* w, const double* capacity, const double* dheat,
-              const double* fixedT) {
-    c_ = &c;
+  void update(const double* w, const double* capacity, const double* dheat, const double* fixedT) {
     w_ = w;
     fixedT_ = fixedT;
     const LO nl = static_cast<LO>(overlap_->getNodeNumElements()), no = static_cast<LO>(owned_->getNodeNumElements());
-    const auto& off = c.offsets();
-    const auto& nodes = c.nodes();
-    const double* G = c.gradient().data();
     {
       // Column 0: capacity, column 1: capacity + conduction diagonal, then summed into the owners.
       auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
-      for (std::size_t p = 0; p + 1 < off.size(); ++p)
-        for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
-          y(nodes[e], 1) += w[p] * (G[3 * e] * G[3 * e] + G[3 * e + 1] * G[3 * e + 1] + G[3 * e + 2] * G[3 * e + 2]);
+      double* d1 = y.data() + y.stride(1);
+      if (copyPending_) {
+        for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
+        copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(), c_->nodes().data(), w, d1);
+        copyPending_ = false;
+      } else if (compressed_)
+        conductionDiagonal(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w, d1);
+      else
+        conductionDiagonal(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w, d1);
     }
     y_.putScalar(0.0);
     y_.doExport(yOv_, *importer_, Tpetra::ADD);
@@ -109,10 +122,8 @@ class MatrixFreeJacobian : public op_t {
   // Y = alpha J X + beta Y.
   void apply(const mv_t& X, mv_t& Y, Teuchos::ETransp = Teuchos::NO_TRANS, SC alpha = 1, SC beta = 0) const override {
     const LO nl = static_cast<LO>(overlap_->getNodeNumElements()), no = static_cast<LO>(owned_->getNodeNumElements());
-    const auto& off = c_->offsets();
-    const LO* nodes = c_->nodes().data();
-    const double* G = c_->gradient().data();
     const auto isFixed = [&](LO a) { return fixedT_ && !std::isnan(fixedT_[a]); };
+    const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t j = 0; j < X.getNumVectors(); ++j) {
       auto Xj = X.getVector(j);
       auto Yj = Y.getVectorNonConst(j);
@@ -124,33 +135,11 @@ class MatrixFreeJacobian : public op_t {
           if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
           y(a, 0) = 0.0;
         }
-        const double* xv = x.data();
-        double* yv = y.data();
-        for (std::size_t p = 0; p + 1 < off.size(); ++p) {
-          // grad(x) at the point, with four partial sums per component: one sum would be bound by the
-          // latency of the additions.
-          const std::int64_t b = off[p], e1 = off[p + 1];
-          double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0};
-          std::int64_t e = b;
-          for (; e + 4 <= e1; e += 4)
-            for (int u = 0; u < 4; ++u) {
-              const double xa = xv[nodes[e + u]];
-              const double* g = G + 3 * (e + u);
-              s0[u] += g[0] * xa;
-              s1[u] += g[1] * xa;
-              s2[u] += g[2] * xa;
-            }
-          for (; e < e1; ++e) {
-            const double xa = xv[nodes[e]];
-            s0[0] += G[3 * e] * xa;
-            s1[0] += G[3 * e + 1] * xa;
-            s2[0] += G[3 * e + 2] * xa;
-          }
-          const double g0 = w_[p] * ((s0[0] + s0[1]) + (s0[2] + s0[3]));
-          const double g1 = w_[p] * ((s1[0] + s1[1]) + (s1[2] + s1[3]));
-          const double g2 = w_[p] * ((s2[0] + s2[1]) + (s2[2] + s2[3]));
-          for (std::int64_t e = b; e < e1; ++e) yv[nodes[e]] += G[3 * e] * g0 + G[3 * e + 1] * g1 + G[3 * e + 2] * g2;
-        }
+        if (compressed_)
+          conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w_, x.data(), y.data());
+        else
+          conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
+                          x.data(), y.data());
       }
       auto k = y_.getVectorNonConst(0);
       k->putScalar(0.0);
@@ -164,6 +153,13 @@ class MatrixFreeJacobian : public op_t {
         yv(a, 0) = beta == 0.0 ? alpha * jx : alpha * jx + beta * yv(a, 0);
       }
     }
+    applySeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  // Wall time spent in apply() since the last call (s).
+  double takeApplySeconds() {
+    const double t = applySeconds_;
+    applySeconds_ = 0;
+    return t;
   }
 
  private:
@@ -187,6 +183,10 @@ class MatrixFreeJacobian : public op_t {
   mutable mv_t xOv_, yOv_, y_;
   mv_t shift_;
   Teuchos::RCP<Diagonal> inverseDiagonal_;
+  bool compressed_;  // reads the compressed copy copy_
+  bool copyPending_ = false;
+  mutable double applySeconds_ = 0;
+  CompressedGradients copy_;  // kept between steps: fresh memory is first touched page by page, which is slow
   const MeshfreeConnectivity* c_ = nullptr;
   const double* w_ = nullptr;
   const double* fixedT_ = nullptr;
@@ -218,7 +218,18 @@ ParameterSchema ThermalSolver::schema() {
                 "With the assembled Jacobian, an Ifpack2 preconditioner (default 'RELAXATION', symmetric Gauss-Seidel); "
                 "with the matrix-free one, 'DIAGONAL' (Jacobi, the default) only.")
       .oneOf({"RELAXATION", "RILUK", "ILUT", "CHEBYSHEV", "DIAGONAL", "SCHWARZ"});
-  ls->addPassThroughSublist("Solver Parameters", "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\")");
+  ls->addString("Matrix-Free Gradients", "Compressed",
+                "The gradients the matrix-free operator reads inside the Krylov solver: 'Compressed' (a copy in 32-bit "
+                "fixed point, made once per step, summed in double: 16 instead of 28 bytes per support entry, which "
+                "is what bounds the product, and 12 bytes per entry more memory; entries exact to 2^-31 of their "
+                "point's largest) or 'Double' (the connectivity's own). The residual and Newton's convergence test "
+                "are in double either way, so the result meets the same Newton tolerance.")
+      .oneOf({"Compressed", "Double"});
+  ls->addPassThroughSublist("Solver Parameters",
+                            "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\"). "
+                            "Without \"Convergence Tolerance\", each Newton iteration solves to the relative "
+                            "tolerance 0.1 Newton Tolerance |R_0| / |R| (|R_0| the step's first residual, |R| the "
+                            "current one), within [1e-10, 0.1]: just what the Newton test needs.");
   ls->addPassThroughSublist("Preconditioner Parameters", "passed to Ifpack2 (e.g. \"relaxation: type\" = \"Symmetric Gauss-Seidel\")");
   s.addSublist("Linear Solver", ls);
   return s;
@@ -237,12 +248,14 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
   matrixFree_ = op == "Matrix-Free" || (op == "Automatic" && (precType_.empty() || precType_ == "DIAGONAL"));
   if (precType_.empty()) precType_ = matrixFree_ ? "DIAGONAL" : "RELAXATION";
+  compressed_ = ls.get<std::string>("Matrix-Free Gradients") == "Compressed";
   if (matrixFree_ && precType_ != "DIAGONAL")
     throw std::invalid_argument("'Operator' 'Matrix-Free' has no matrix for the Ifpack2 preconditioner '" + precType_ +
                                 "'; set 'Preconditioner Type' to 'DIAGONAL' (Jacobi), or use 'Operator' 'Assembled'");
   if (ls.isSublist("Solver Parameters")) solverParams_ = ls.sublist("Solver Parameters");
   if (ls.isSublist("Preconditioner Parameters")) precParams_ = ls.sublist("Preconditioner Parameters");
-  if (!solverParams_.isParameter("Convergence Tolerance")) solverParams_.set("Convergence Tolerance", 1e-10);
+  adaptiveTolerance_ = !solverParams_.isParameter("Convergence Tolerance");
+  if (adaptiveTolerance_) solverParams_.set("Convergence Tolerance", 1e-10);
   if (!solverParams_.isParameter("Maximum Iterations")) solverParams_.set("Maximum Iterations", 2000);
   if (precType_ == "RELAXATION" && !precParams_.isParameter("relaxation: type"))
     precParams_.set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
@@ -647,7 +660,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   if (matrixFree_) {  // nothing to build; the operator follows the overlap map
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
-    if (mfJacobian_.is_null() || !mfJacobian_->sameMaps(d)) mfJacobian_ = Teuchos::rcp(new MatrixFreeJacobian(d));
+    if (mfJacobian_.is_null() || !mfJacobian_->sameMaps(d)) mfJacobian_ = Teuchos::rcp(new MatrixFreeJacobian(d, compressed_));
     res.patternSeconds = since(t0);
     res.cpuSeconds[0] = cpuNow() - cpu0;
     GO local[3] = {static_cast<GO>(c.nodes().size()), 0, 0}, global[3] = {0, 0, 0};
@@ -750,19 +763,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const double cpu0 = cpuNow();
     Tov.doImport(Tcur, *d.nodeImporter, Tpetra::INSERT);
     auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    // Point temperatures, gradients and conductivities.
-    for (std::size_t p = 0; p < np; ++p) {
-      double t = 0, g[3] = {0, 0, 0};
-      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-        const double Ta = tv(nodes[e], 0);
-        t += N[e] * Ta;
-        for (int k = 0; k < 3; ++k) g[k] += G[3 * e + k] * Ta;
-      }
-      Tp[p] = t;
-      kp[p] = mat[p]->conductivity(t);
-      for (int k = 0; k < 3; ++k) gradT[3 * p + k] = g[k];
-    }
-    // Residual on the overlap copy (partial sums), then into the owners.
+    // Residual on the overlap copy (partial sums), then into the owners: the capacity term, then per point its
+    // temperature, gradient and conductivity and, while the support is in cache, its conduction and source terms.
     {
       auto r = rOv.getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (LO a = 0; a < nl; ++a) {
@@ -774,12 +776,21 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         r(a, 0) = (c0 * H + oldH[a]) / dt;
       }
       for (std::size_t p = 0; p < np; ++p) {
+        double t = 0, g[3] = {0, 0, 0};
+        for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+          const double Ta = tv(nodes[e], 0);
+          t += N[e] * Ta;
+          for (int k = 0; k < 3; ++k) g[k] += G[3 * e + k] * Ta;
+        }
+        Tp[p] = t;
+        kp[p] = mat[p]->conductivity(t);
+        for (int k = 0; k < 3; ++k) gradT[3 * p + k] = g[k];
         const double Vk = d.mpVolume[p] * kp[p];
         const double qp = loads.pointHeat ? loads.pointHeat[p] : 0.0;
-        const double gx = Vk * gradT[3 * p], gy = Vk * gradT[3 * p + 1], gz = Vk * gradT[3 * p + 2];
+        const double gx = Vk * g[0], gy = Vk * g[1], gz = Vk * g[2];
         for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-          const double* g = &G[3 * e];
-          r(nodes[e], 0) += g[0] * gx + g[1] * gy + g[2] * gz - N[e] * qp;
+          const double* ge = &G[3 * e];
+          r(nodes[e], 0) += ge[0] * gx + ge[1] * gy + ge[2] * gz - N[e] * qp;
         }
       }
     }
@@ -826,11 +837,13 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       std::fprintf(stderr,
                    "hotm thermal report: rows %lld entries %lld support_entries %lld pattern_built %d newton %d "
                    "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f pattern_cpu %.6f "
-                   "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f\n",
+                   "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f apply_s %.6f operator_copy_bytes %lld relative_residual %.3e\n",
                    static_cast<long long>(res.matrixRows), static_cast<long long>(res.matrixEntries),
                    static_cast<long long>(res.supportEntries), res.patternBuilt ? 1 : 0, res.newtonIterations,
                    res.linearIterations, ok ? 1 : 0, res.patternSeconds, res.assemblySeconds, res.solveSeconds,
-                   res.residualSeconds, res.cpuSeconds[0], res.cpuSeconds[1], res.cpuSeconds[2], res.cpuSeconds[3]);
+                   res.residualSeconds, res.cpuSeconds[0], res.cpuSeconds[1], res.cpuSeconds[2], res.cpuSeconds[3],
+                   mfJacobian_.is_null() ? 0.0 : mfJacobian_->takeApplySeconds(),
+                   static_cast<long long>(mfJacobian_.is_null() ? 0 : mfJacobian_->copyBytes()), res.residual);
     return res;
   };
   double r0 = -1, rNorm = residual(T);
@@ -857,8 +870,9 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         return cap;
       };
       if (matrixFree_) {
+        if (it == 0) mfJacobian_->setConnectivity(c);  // the connectivity is that of this step
         for (LO a = 0; a < nl; ++a) capOv[a] = capacity(a);
-        mfJacobian_->update(c, wp.data(), capOv.data(), dheat.data(), fixedT);
+        mfJacobian_->update(wp.data(), capOv.data(), dheat.data(), fixedT);
         A = mfJacobian_;
         prec = mfJacobian_->inverseDiagonal();
       } else {  // the terms added to the conduction diagonal one by one, as before (the same bits)
@@ -895,6 +909,11 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     }
     Belos::SolverFactory<SC, mv_t, op_t> factory;
     auto sp = Teuchos::rcp(new Teuchos::ParameterList(solverParams_));
+    // Inexact Newton: the linear residual need only be small against what the Newton test asks for, |R| <=
+    // tolerance_ |R_0|; the margin 0.1 leaves room for the compressed operator's error (docs/thermal.md). The
+    // Newton test itself is on the double residual.
+    if (adaptiveTolerance_)
+      sp->set("Convergence Tolerance", std::min(0.1, std::max(1e-10, 0.1 * tolerance_ * r0 / rNorm)));
     auto solver = factory.create(solverType_, sp);
     solver->setProblem(problem);
     const Belos::ReturnType rt = solver->solve();

@@ -102,6 +102,8 @@ class ThermalSolver {
   std::string solverType_, precType_;
   Teuchos::ParameterList solverParams_, precParams_;
   bool matrixFree_ = false;  // the "Operator" chosen is matrix-free: Belos applies the Jacobian through the supports
+  bool compressed_ = true;         // the matrix-free operator reads a fixed-point copy of the gradients
+  bool adaptiveTolerance_ = true;  // no "Convergence Tolerance" given: set per Newton iteration (inexact Newton)
   Teuchos::RCP<MatrixFreeJacobian> mfJacobian_;
   bool report_ = false;  // HOTM_THERMAL_REPORT set: rank 0 prints the size and phase times of every step
   // Connectivity the pattern was built for.

@@ -1,0 +1,244 @@
+#include "thermal/Hotm_ConductionKernels.hpp"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hotm {
+
+namespace {
+// Nearest integer (ties to even), |x| < 2^31; one instruction on x86-64 (std::lround is a library call).
+inline std::int32_t roundToInt(double x) {
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+  return _mm_cvtsd_si32(_mm_set_sd(x));
+#else
+  return static_cast<std::int32_t>(std::nearbyint(x));
+#endif
+}
+}  // namespace
+
+void CompressedGradients::assign(const std::int64_t* off, std::size_t np, const double* G, const int* nodes,
+                                 const double* w, double* diag) {
+  const std::size_t n = np ? static_cast<std::size_t>(off[np]) : 0;
+  for (auto& v : q) v.resize(n);
+  scale.resize(3 * np);
+  std::int32_t* qk[3] = {q[0].data(), q[1].data(), q[2].data()};
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    if (b == e1) {
+      for (int k = 0; k < 3; ++k) scale[3 * p + k] = 0;
+      continue;
+    }
+    // The largest |component| and its entry: its mantissa (+-2^30) takes the closure.
+    double mx[3] = {0, 0, 0};
+    std::int64_t big[3] = {b, b, b};
+    for (std::int64_t e = b; e < e1; ++e)
+      for (int k = 0; k < 3; ++k) {
+        const double a = std::abs(G[3 * e + k]);
+        big[k] = a > mx[k] ? e : big[k];
+        mx[k] = std::max(mx[k], a);
+      }
+    double inv[3];
+    for (int k = 0; k < 3; ++k) {
+      double sk = std::ldexp(mx[k], -30);  // |q| <= 2^30: room for the closure
+      if (!(sk >= std::numeric_limits<double>::min())) sk = 0;  // zero (or below 1e-298: dropped)
+      scale[3 * p + k] = sk;
+      inv[k] = sk > 0 ? 1.0 / sk : 0.0;
+    }
+    std::int64_t sum[3] = {0, 0, 0};
+    for (std::int64_t e = b; e < e1; ++e)
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t v = roundToInt(G[3 * e + k] * inv[k]);
+        qk[k][e] = v;
+        sum[k] += v;
+      }
+    for (int k = 0; k < 3; ++k) qk[k][big[k]] = static_cast<std::int32_t>(qk[k][big[k]] - sum[k]);  // the mantissas sum to zero
+    if (diag) {  // while the point is in cache: as conductionDiagonal
+      const double* sc = scale.data() + 3 * p;
+      for (std::int64_t e = b; e < e1; ++e) {
+        const double x = qk[0][e] * sc[0], y = qk[1][e] * sc[1], z = qk[2][e] * sc[2];
+        diag[nodes[e]] += w[p] * (x * x + y * y + z * z);
+      }
+    }
+  }
+}
+
+void conductionApply(const std::int64_t* off, std::size_t np, const int* nodes, const double* G, const double* w,
+                     const double* xv, double* yv) {
+  for (std::size_t p = 0; p < np; ++p) {
+    // grad(x) at the point, with four partial sums per component: one sum would be bound by the latency of the
+    // additions.
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0};
+    std::int64_t e = b;
+    for (; e + 4 <= e1; e += 4)
+      for (int u = 0; u < 4; ++u) {
+        const double xa = xv[nodes[e + u]];
+        const double* g = G + 3 * (e + u);
+        s0[u] += g[0] * xa;
+        s1[u] += g[1] * xa;
+        s2[u] += g[2] * xa;
+      }
+    for (; e < e1; ++e) {
+      const double xa = xv[nodes[e]];
+      s0[0] += G[3 * e] * xa;
+      s1[0] += G[3 * e + 1] * xa;
+      s2[0] += G[3 * e + 2] * xa;
+    }
+    const double g0 = w[p] * ((s0[0] + s0[1]) + (s0[2] + s0[3]));
+    const double g1 = w[p] * ((s1[0] + s1[1]) + (s1[2] + s1[3]));
+    const double g2 = w[p] * ((s2[0] + s2[1]) + (s2[2] + s2[3]));
+    for (std::int64_t e = b; e < e1; ++e) yv[nodes[e]] += G[3 * e] * g0 + G[3 * e + 1] * g1 + G[3 * e + 2] * g2;
+  }
+}
+
+void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* nodes, const double* G, const double* w,
+                        double* diag) {
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+      diag[nodes[e]] += w[p] * (G[3 * e] * G[3 * e] + G[3 * e + 1] * G[3 * e + 1] + G[3 * e + 2] * G[3 * e + 2]);
+}
+
+void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
+                        const double* w, double* diag) {
+  const std::int32_t *qx = g.q[0].data(), *qy = g.q[1].data(), *qz = g.q[2].data();
+  for (std::size_t p = 0; p < np; ++p) {
+    const double* s = g.scale.data() + 3 * p;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double x = qx[e] * s[0], y = qy[e] * s[1], z = qz[e] * s[2];
+      diag[nodes[e]] += w[p] * (x * x + y * y + z * z);
+    }
+  }
+}
+
+namespace {
+
+bool forcePortable = false;
+
+void applyCompressedPortable(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
+                             const std::int32_t* qy, const std::int32_t* qz, const double* scale, const double* w,
+                             const double* xv, double* yv) {
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0};
+    std::int64_t e = b;
+    for (; e + 4 <= e1; e += 4)
+      for (int u = 0; u < 4; ++u) {
+        const double xa = xv[nodes[e + u]];
+        s0[u] += static_cast<double>(qx[e + u]) * xa;
+        s1[u] += static_cast<double>(qy[e + u]) * xa;
+        s2[u] += static_cast<double>(qz[e + u]) * xa;
+      }
+    for (; e < e1; ++e) {
+      const double xa = xv[nodes[e]];
+      s0[0] += static_cast<double>(qx[e]) * xa;
+      s1[0] += static_cast<double>(qy[e]) * xa;
+      s2[0] += static_cast<double>(qz[e]) * xa;
+    }
+    // grad(x) = scale * sum q x; the scatter's factor is scale * w grad(x).
+    const double* sc = scale + 3 * p;
+    const double h0 = sc[0] * (w[p] * (sc[0] * ((s0[0] + s0[1]) + (s0[2] + s0[3]))));
+    const double h1 = sc[1] * (w[p] * (sc[1] * ((s1[0] + s1[1]) + (s1[2] + s1[3]))));
+    const double h2 = sc[2] * (w[p] * (sc[2] * ((s2[0] + s2[1]) + (s2[2] + s2[3]))));
+    for (std::int64_t e = b; e < e1; ++e)
+      yv[nodes[e]] += static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
+  }
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define HOTM_HAVE_AVX2_KERNEL 1
+// The same sums as applyCompressedPortable: lane u of the accumulators holds the entries e = b + u (mod 4) of the
+// point, the remainder goes to lane 0, and the scatter adds the entries in order.
+__attribute__((target("avx2,fma"))) void applyCompressedAvx2(const std::int64_t* off, std::size_t np,
+                                                             const int* nodes, const std::int32_t* qx,
+                                                             const std::int32_t* qy, const std::int32_t* qz,
+                                                             const double* scale, const double* w, const double* xv,
+                                                             double* yv) {
+#define HOTM_LOAD4(q) _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q)))
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    if (p + 1 < np) {  // the next point's streams start at new cache lines
+      const std::int64_t n = off[p + 1];
+      __builtin_prefetch(nodes + n + 16);
+      __builtin_prefetch(qx + n + 16);
+      __builtin_prefetch(qy + n + 16);
+      __builtin_prefetch(qz + n + 16);
+    }
+    __m256d a0 = _mm256_setzero_pd(), a1 = _mm256_setzero_pd(), a2 = _mm256_setzero_pd();
+    std::int64_t e = b;
+    for (; e + 4 <= e1; e += 4) {
+      // Four scalar loads: faster here than vgatherdpd.
+      const __m256d x = _mm256_set_pd(xv[nodes[e + 3]], xv[nodes[e + 2]], xv[nodes[e + 1]], xv[nodes[e]]);
+      a0 = _mm256_fmadd_pd(HOTM_LOAD4(qx + e), x, a0);
+      a1 = _mm256_fmadd_pd(HOTM_LOAD4(qy + e), x, a1);
+      a2 = _mm256_fmadd_pd(HOTM_LOAD4(qz + e), x, a2);
+    }
+    alignas(32) double s0[4], s1[4], s2[4];
+    _mm256_store_pd(s0, a0);
+    _mm256_store_pd(s1, a1);
+    _mm256_store_pd(s2, a2);
+    for (; e < e1; ++e) {
+      const double xa = xv[nodes[e]];
+      s0[0] = __builtin_fma(static_cast<double>(qx[e]), xa, s0[0]);
+      s1[0] = __builtin_fma(static_cast<double>(qy[e]), xa, s1[0]);
+      s2[0] = __builtin_fma(static_cast<double>(qz[e]), xa, s2[0]);
+    }
+    const double* sc = scale + 3 * p;
+    const double h0 = sc[0] * (w[p] * (sc[0] * ((s0[0] + s0[1]) + (s0[2] + s0[3]))));
+    const double h1 = sc[1] * (w[p] * (sc[1] * ((s1[0] + s1[1]) + (s1[2] + s1[3]))));
+    const double h2 = sc[2] * (w[p] * (sc[2] * ((s2[0] + s2[1]) + (s2[2] + s2[3]))));
+    const __m256d H0 = _mm256_set1_pd(h0), H1 = _mm256_set1_pd(h1), H2 = _mm256_set1_pd(h2);
+    for (e = b; e + 4 <= e1; e += 4) {
+      __m256d t = _mm256_mul_pd(HOTM_LOAD4(qx + e), H0);
+      t = _mm256_fmadd_pd(HOTM_LOAD4(qy + e), H1, t);
+      t = _mm256_fmadd_pd(HOTM_LOAD4(qz + e), H2, t);
+      alignas(32) double v[4];
+      _mm256_store_pd(v, t);
+      yv[nodes[e]] += v[0];
+      yv[nodes[e + 1]] += v[1];
+      yv[nodes[e + 2]] += v[2];
+      yv[nodes[e + 3]] += v[3];
+    }
+    for (; e < e1; ++e)
+      yv[nodes[e]] += __builtin_fma(static_cast<double>(qz[e]), h2,
+                                    __builtin_fma(static_cast<double>(qy[e]), h1, static_cast<double>(qx[e]) * h0));
+  }
+#undef HOTM_LOAD4
+}
+
+bool haveAvx2() {
+  static const bool have = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
+  return have;
+}
+#endif
+
+}  // namespace
+
+void conductionApply(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
+                     const double* w, const double* x, double* y) {
+#ifdef HOTM_HAVE_AVX2_KERNEL
+  if (!forcePortable && haveAvx2()) {
+    applyCompressedAvx2(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(), w, x, y);
+    return;
+  }
+#endif
+  applyCompressedPortable(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(), w, x, y);
+}
+
+const char* conductionKernelName() {
+#ifdef HOTM_HAVE_AVX2_KERNEL
+  if (!forcePortable && haveAvx2()) return "avx2";
+#endif
+  return "portable";
+}
+
+void conductionKernelForcePortable(bool portable) { forcePortable = portable; }
+
+}  // namespace hotm

@@ -1,0 +1,141 @@
+// The matrix-free conduction kernels (thermal/Hotm_ConductionKernels): on synthetic supports (points in a grid of
+// nodes, ~90 support nodes each, random gradients that sum to zero per point like the LME ones), the compressed
+// (32-bit fixed point) operator agrees with the double one to 1e-8 of its scale, maps a constant field to zero,
+// is symmetric, has the diagonal of the double one (also when made with the copy), and its AVX2 and portable kernels agree. Serial: every rank
+// runs it alone.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "thermal/Hotm_ConductionKernels.hpp"
+
+namespace {
+
+struct Supports {
+  int numNodes = 0;
+  std::vector<std::int64_t> off{0};
+  std::vector<int> nodes;
+  std::vector<double> G, w;
+};
+
+// n^3 nodes at the integer points, 3 points per cell, support radius 2.8, gradients of size ~1e3 (1/m at h ~ 1 mm).
+Supports makeSupports(int n) {
+  Supports s;
+  s.numNodes = n * n * n;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double rc = 2.8;
+  for (int c = 0; c < (n - 1) * (n - 1) * (n - 1); ++c)
+    for (int k = 0; k < 3; ++k) {
+      const double x[3] = {c / ((n - 1) * (n - 1)) + U(rng), (c / (n - 1)) % (n - 1) + U(rng), c % (n - 1) + U(rng)};
+      const std::size_t first = s.nodes.size();
+      double sum[3] = {0, 0, 0};
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          for (int l = 0; l < n; ++l) {
+            const double d2 = (i - x[0]) * (i - x[0]) + (j - x[1]) * (j - x[1]) + (l - x[2]) * (l - x[2]);
+            if (d2 >= rc * rc) continue;
+            s.nodes.push_back((i * n + j) * n + l);
+            for (int q = 0; q < 3; ++q) {
+              // LME-like magnitudes: large near the point, tiny in the tail.
+              const double g = 1e3 * (U(rng) - 0.5) * std::exp(-1.8 * d2);
+              s.G.push_back(g);
+              sum[q] += g;
+            }
+          }
+      const std::size_t m = s.nodes.size() - first;
+      for (std::size_t e = first; e < s.nodes.size(); ++e)
+        for (int q = 0; q < 3; ++q) s.G[3 * e + q] -= sum[q] / static_cast<double>(m);
+      s.off.push_back(static_cast<std::int64_t>(s.nodes.size()));
+      s.w.push_back(1e-9 * (1 + U(rng)));
+    }
+  return s;
+}
+
+std::vector<double> apply(const Supports& s, const hotm::CompressedGradients* c, const std::vector<double>& x) {
+  std::vector<double> y(s.numNodes, 0.0);
+  const std::size_t np = s.off.size() - 1;
+  if (c)
+    hotm::conductionApply(s.off.data(), np, s.nodes.data(), *c, s.w.data(), x.data(), y.data());
+  else
+    hotm::conductionApply(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), x.data(), y.data());
+  return y;
+}
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double a : v) m = std::max(m, std::abs(a));
+  return m;
+}
+
+TEST(ConductionKernels, CompressedMatchesDouble) {
+  const Supports s = makeSupports(9);
+  EXPECT_GT(s.nodes.size(), 60 * (s.off.size() - 1));  // supports of realistic size
+  hotm::CompressedGradients c;
+  c.assign(s.off.data(), s.off.size() - 1, s.G.data());
+  // Each point's mantissas sum to zero exactly.
+  for (std::size_t p = 0; p + 1 < s.off.size(); ++p)
+    for (int k = 0; k < 3; ++k) {
+      std::int64_t sum = 0;
+      for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) sum += c.q[k][e];
+      ASSERT_EQ(sum, 0) << "point " << p << " component " << k;
+    }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(300, 1300);
+  std::vector<double> x(s.numNodes), u(s.numNodes), ones(s.numNodes, 1000.0);
+  for (auto& v : x) v = U(rng);
+  for (auto& v : u) v = U(rng) - 800;
+  const auto yd = apply(s, nullptr, x), yc = apply(s, &c, x);
+  const double scale = maxAbs(yd);
+  double diff = 0;
+  for (int a = 0; a < s.numNodes; ++a) diff = std::max(diff, std::abs(yc[a] - yd[a]));
+  EXPECT_LT(diff, 1e-8 * scale);
+  EXPECT_GT(diff, 0.0);  // it is a different operator
+  // A constant field has no gradient: zero to the round-off of the double sums.
+  EXPECT_LT(maxAbs(apply(s, &c, ones)), 1e-13 * scale * 1000.0 / maxAbs(x));
+  // Symmetric: u . K x = x . K u.
+  const auto yu = apply(s, &c, u);
+  double a = 0, b = 0, m = 0;
+  for (int i = 0; i < s.numNodes; ++i) {
+    a += u[i] * yc[i];
+    b += x[i] * yu[i];
+    m += std::abs(u[i] * yc[i]);
+  }
+  EXPECT_LT(std::abs(a - b), 1e-13 * m);
+  // The diagonals.
+  std::vector<double> dd(s.numNodes, 0.0), dc(s.numNodes, 0.0);
+  hotm::conductionDiagonal(s.off.data(), s.off.size() - 1, s.nodes.data(), s.G.data(), s.w.data(), dd.data());
+  hotm::conductionDiagonal(s.off.data(), s.off.size() - 1, s.nodes.data(), c, s.w.data(), dc.data());
+  for (int i = 0; i < s.numNodes; ++i) EXPECT_NEAR(dc[i], dd[i], 1e-8 * dd[i]);
+  // The copy made with the diagonal: the same copy and the same diagonal, to the bit.
+  hotm::CompressedGradients c2;
+  std::vector<double> d2(s.numNodes, 0.0);
+  c2.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data(), s.w.data(), d2.data());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(c2.q[k], c.q[k]);
+  EXPECT_EQ(c2.scale, c.scale);
+  EXPECT_EQ(d2, dc);
+}
+
+TEST(ConductionKernels, PortableAndVectorKernelsAgree) {
+  const Supports s = makeSupports(8);
+  hotm::CompressedGradients c;
+  c.assign(s.off.data(), s.off.size() - 1, s.G.data());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> x(s.numNodes);
+  for (auto& v : x) v = U(rng);
+  const auto y1 = apply(s, &c, x);
+  hotm::conductionKernelForcePortable(true);
+  EXPECT_STREQ(hotm::conductionKernelName(), "portable");
+  const auto y2 = apply(s, &c, x);
+  hotm::conductionKernelForcePortable(false);
+  const double scale = maxAbs(y1);
+  // The same sums in the same order; only the rounding of fused multiply-adds differs.
+  for (int a = 0; a < s.numNodes; ++a) EXPECT_NEAR(y1[a], y2[a], 1e-12 * scale);
+}
+
+}  // namespace
