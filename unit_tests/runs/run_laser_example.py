@@ -9,6 +9,10 @@ example, hotm, mpiexec, flags = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[
 text = open(example).read()
 text, n = re.subn(r'(<Parameter name="Final Time" type="double" value=")[^"]*', r'\g<1>4e-5', text)
 assert n == 1, "the example has no Final Time to shorten"
+# The copy runs elsewhere: relative file names (the material file) are resolved against the example's directory.
+here = os.path.dirname(os.path.abspath(example))
+text = re.sub(r'(<Parameter name="File" type="string" value=")([^"/][^"]*)',
+              lambda m: m.group(1) + os.path.normpath(os.path.join(here, m.group(2))), text)
 failures = []
 
 
