@@ -24,7 +24,8 @@ HOTM_LME_KERNEL_DECLARE(lme_baseline)
 HOTM_LME_KERNEL_DECLARE(lme_avx2)
 #undef HOTM_LME_KERNEL_DECLARE
 
-// True if Hotm_LmeKernelAvx2.cpp was compiled with the AVX2 kernel (GCC on x86-64); else lme_avx2 is a stub.
+// True if Hotm_LmeKernelAvx2.cpp was compiled for AVX2 + FMA (GCC on x86-64); else lme_avx2 is the baseline code
+// compiled a second time.
 bool lmeAvx2KernelCompiled();
 
 }  // namespace hotm

@@ -35,18 +35,16 @@ namespace hotm {
 bool lmeAvx2KernelCompiled() { return true; }
 }  // namespace hotm
 
-#else   // other compilers / targets: no AVX2 variant; the dispatcher never calls these
+#else  // other compilers / targets: the same kernel without the AVX2 target (lmeAvx2KernelCompiled() is false,
+       // so the dispatcher keeps the baseline; a forced "avx2" still computes correctly)
 
 namespace hotm {
-bool lmeAvx2KernelCompiled() { return false; }
 namespace lme_avx2 {
-int kernelLanes() { return 0; }
-void expForTesting(const double*, double*, std::size_t) {}
-LmeResult evaluatePointKernel(const double*, double, int, const double*, const std::int32_t*, const LmeParameters&,
-                              double, double*, double*, double*, double*, std::size_t) {
-  return LmeResult{};
-}
+#define HOTM_LME_KERNEL_NS lme_avx2
+#include "discretization/Hotm_LmeKernel.inl"
+#undef HOTM_LME_KERNEL_NS
 }  // namespace lme_avx2
+bool lmeAvx2KernelCompiled() { return false; }
 }  // namespace hotm
 
 #endif
