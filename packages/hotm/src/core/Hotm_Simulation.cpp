@@ -877,8 +877,9 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   if (thermal_) {
     row.insert(row.end(), moduleHeatIntegral_.begin(), moduleHeatIntegral_.end());
     if (prescribedT_) row.push_back(constraintHeatIntegral_);
-    row.push_back(maxTemperature());
-    row.push_back(moltenVolume());
+    lastMaxTemperature_ = maxTemperature();
+    row.push_back(lastMaxTemperature_);
+    row.push_back(meltPool_ ? meltNow_.volume : moltenVolume());  // the melt pool has summed it already
     if (meltPool_) row.insert(row.end(), {meltNow_.length, meltNow_.width, meltNow_.depth});
   }
   return row;
@@ -1036,12 +1037,11 @@ RunSummary Simulation::runLoop() {
   // The thermal part of a status line: since the last status line, Newton iterations per (sub-)step and Krylov
   // iterations per Newton iteration; the hottest node; the melt pool now.
   long long newtonMark = 0, krylovMark = 0, subMark = 0;
-  const auto thermalStatus = [&](const std::vector<double>& row) -> std::string {
+  const auto thermalStatus = [&]() -> std::string {
     if (!thermal_) return "";
-    const std::size_t iT = 16 + moduleHeatIntegral_.size() + (prescribedT_ ? 1 : 0);
     const double subs = double(std::max<long long>(1, thermalSubsteps_ - subMark));
     const double newt = double(thermalNewton_ - newtonMark);
-    std::string out = " | T max " + fixed(row[iT], 0) + " K, Newton " + fixed(newt / subs, 1) + "/step, Krylov " +
+    std::string out = " | T max " + fixed(lastMaxTemperature_, 0) + " K, Newton " + fixed(newt / subs, 1) + "/step, Krylov " +
                       fixed(double(thermalKrylov_ - krylovMark) / std::max(1.0, newt), 1) + "/Newton";
     newtonMark = thermalNewton_;
     krylovMark = thermalKrylov_;
@@ -1102,7 +1102,7 @@ RunSummary Simulation::runLoop() {
                 " s  dt = " + sci(dt, 2) + " s  wall " + fixed(wall) + " s  ETA " + fixed(eta) + " s  | LME " +
                 fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, " +
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " its/pt (max " +
-                std::to_string(lastDiag_.maxIterations) + ")" + thermalStatus(g));
+                std::to_string(lastDiag_.maxIterations) + ")" + thermalStatus());
     }
   }
   if (meltPool_) writeMeltPoolSummary();

@@ -93,6 +93,7 @@ class Simulation {
   std::unique_ptr<ThermalSolver> thermal_;
   std::unique_ptr<MeltPoolAnalysis> meltPool_;
   MeltPoolSize meltNow_;
+  double lastMaxTemperature_ = 0;  // K, of the last time-history row
   double maxTemperature() const;  // collective: the largest nodal temperature (K)
   double moltenVolume() const;    // collective: volume of the liquid material points (m^3)
   void writeMeltPoolSummary();    // collective: log lines and melt_pool_track.csv
