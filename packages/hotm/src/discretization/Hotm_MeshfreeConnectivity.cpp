@@ -43,6 +43,7 @@ MeshfreeParameters MeshfreeParameters::fromList(const Teuchos::ParameterList& p)
 ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, const double* spacing, const GO* pointGid,
                                                       std::size_t np, const double* nodes, const GO* nodeGid,
                                                       std::size_t nn) {
+  ++generation_;
   ConnectivityDiagnostics diag;
   diag.points = static_cast<long long>(np);
   if (lambda_.size() != 3 * np) lambda_.assign(3 * np, 0.0);

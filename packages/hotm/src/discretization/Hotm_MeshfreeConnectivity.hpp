@@ -59,6 +59,8 @@ class MeshfreeConnectivity {
   // Largest support radius used (m), after enlargements, for the ghost layer.
   double maxRadius() const { return maxRadius_; }
   const MeshfreeParameters& parameters() const { return params_; }
+  // Incremented by every rebuild(): what depends on the shape functions knows when to recompute.
+  std::uint64_t generation() const { return generation_; }
 
  private:
   MeshfreeParameters params_;
@@ -66,6 +68,7 @@ class MeshfreeConnectivity {
   std::vector<LO> nodes_;
   std::vector<double> shape_, gradient_, lambda_, radiusFactor_;
   double maxRadius_ = 0;
+  std::uint64_t generation_ = 0;
   // Scratch, kept to avoid reallocation every step.
   std::vector<std::size_t> order_;
   std::vector<double> sortedNodes_, radii_, effSpacing_;

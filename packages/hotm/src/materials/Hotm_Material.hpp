@@ -14,6 +14,12 @@ class Material {
   // Specific heat capacity (J/(kg K)) and thermal conductivity (W/(m K)) at temperature T (K).
   virtual double specificHeat(double T) const = 0;
   virtual double conductivity(double T) const = 0;
+  // dk/dT (W/(m K^2)), for Newton's Jacobian. The default is a central difference over +-0.01 K: exact for a
+  // constant or piecewise-linear k away from the table's knots. Override it where the derivative is known.
+  virtual double conductivityDerivative(double T) const {
+    constexpr double dT = 0.01;
+    return (conductivity(T + dT) - conductivity(T - dT)) / (2 * dT);
+  }
   // Melting (liquidus) temperature (K) that sets the phase field; 0 = the material does not melt.
   virtual double meltingTemperature() const { return 0.0; }
   // Specific enthalpy e(T) = integral of the apparent heat capacity from a fixed reference temperature (J/kg),

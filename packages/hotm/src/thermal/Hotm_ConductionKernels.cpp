@@ -241,4 +241,49 @@ const char* conductionKernelName() {
 
 void conductionKernelForcePortable(bool portable) { forcePortable = portable; }
 
+void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
+                            const double* w, const JacobianExtras& ex, const double* x, double* y) {
+  const bool corr = ex.xi && ex.xibar;
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    double g[3] = {0, 0, 0}, s = 0;
+    for (std::int64_t e = b; e < e1; ++e) {
+      const double xa = x[nodes[e]];
+      g[0] += G[3 * e] * xa;
+      g[1] += G[3 * e + 1] * xa;
+      g[2] += G[3 * e + 2] * xa;
+      if (ex.sigma) s += ex.N[e] * xa;
+    }
+    double v[3];
+    for (int k = 0; k < 3; ++k) v[k] = w[p] * g[k] + (ex.sigma ? s * ex.sigma[3 * p + k] : 0.0);
+    const double xbv = corr ? ex.xibar[3 * p] * v[0] + ex.xibar[3 * p + 1] * v[1] + ex.xibar[3 * p + 2] * v[2] : 0.0;
+    for (std::int64_t e = b; e < e1; ++e) {
+      const int a = nodes[e];
+      double t = G[3 * e] * v[0] + G[3 * e + 1] * v[1] + G[3 * e + 2] * v[2];
+      if (corr) {
+        const double* xa = ex.xi + 3 * static_cast<std::size_t>(a);
+        t += ex.N[e] * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
+      }
+      y[a] += t;
+    }
+  }
+}
+
+void conductionDiagonalGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
+                               const double* w, const JacobianExtras& ex, double* diag) {
+  const bool corr = ex.xi && ex.xibar;
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const int a = nodes[e];
+      double u[3], t = 0;
+      for (int k = 0; k < 3; ++k) u[k] = w[p] * G[3 * e + k] + (ex.sigma ? ex.N[e] * ex.sigma[3 * p + k] : 0.0);
+      for (int k = 0; k < 3; ++k) {
+        double gt = G[3 * e + k];
+        if (corr) gt += ex.N[e] * (ex.xi[3 * static_cast<std::size_t>(a) + k] - ex.xibar[3 * p + k]);
+        t += gt * u[k];
+      }
+      diag[a] += t;
+    }
+}
+
 }  // namespace hotm

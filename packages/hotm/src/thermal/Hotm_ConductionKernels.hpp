@@ -45,6 +45,24 @@ void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* node
                         double* diag);
 void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
                         const double* w, double* diag);
+// The non-symmetric Jacobian (portable kernel, double gradients): the integration correction's test gradients
+// (thermal/Hotm_IntegrationCorrection) and/or the k'(T) term,
+//   y_a += sum_p grad~N_a(x_p) . v_p,   v_p = w_p G_p x + sigma_p sum_b N_b(x_p) x_b,
+//   grad~N_a(x_p) = grad N_a(x_p) + N_a(x_p) (xi_a - xibar_p),
+// sigma_p = V_p k'(T_p) grad T_p (3 per point). xi (3 per overlap node) and xibar (3 per point) both null: no
+// correction; sigma null: no k'(T) term.
+struct JacobianExtras {
+  const double* N = nullptr;      // shape functions, one per support entry
+  const double* xi = nullptr;
+  const double* xibar = nullptr;
+  const double* sigma = nullptr;
+};
+void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
+                            const double* w, const JacobianExtras& ex, const double* x, double* y);
+// diag[a] += sum_p grad~N_a(x_p) . (w_p grad N_a(x_p) + sigma_p N_a(x_p)).
+void conductionDiagonalGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
+                               const double* w, const JacobianExtras& ex, double* diag);
+
 // The compressed kernel in use, "avx2" or "portable"; conductionKernelForcePortable(true) selects the portable one
 // (tests).
 const char* conductionKernelName();

@@ -21,6 +21,7 @@
 #include "materials/Hotm_Material.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
+#include "thermal/Hotm_IntegrationCorrection.hpp"
 
 namespace hotm {
 
@@ -82,9 +83,17 @@ class MatrixFreeJacobian : public op_t {
   // The connectivity of this step (its gradients are copied in fixed point, if compressed).
   void setConnectivity(const MeshfreeConnectivity& c) {
     c_ = &c;
-    copyPending_ = compressed_;  // made by the next update(), with the diagonal
+    copyPending_ = compressed_ && !general_;  // made by the next update(), with the diagonal
   }
-  std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
+  std::size_t copyBytes() const { return compressed_ && !general_ ? copy_.bytes() : 0; }
+  // The integration correction and/or the k'(T) term: the non-symmetric (portable, double) kernels. Call before
+  // setConnectivity.
+  void setExtras(const JacobianExtras& ex) {
+    ex_ = ex;
+    const bool g = ex.sigma || (ex.xi && ex.xibar);
+    if (general_ && !g) copyPending_ = compressed_;  // back to the symmetric kernel: its copy may be stale
+    general_ = g;
+  }
   // w: V_p k_p per point; capacity: C_a / dt per overlap node (this rank's points only); dheat: dQ/dT per owned
   // node; fixedT: prescribed temperature per overlap node (NaN = free) or null.
   void update(const double* w, const double* capacity, const double* dheat, const double* fixedT) {
@@ -96,7 +105,10 @@ class MatrixFreeJacobian : public op_t {
       auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
       double* d1 = y.data() + y.stride(1);
-      if (copyPending_) {
+      if (general_)
+        conductionDiagonalGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w,
+                                  ex_, d1);
+      else if (copyPending_) {
         for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
         copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(), c_->nodes().data(), w, d1);
         copyPending_ = false;
@@ -135,7 +147,10 @@ class MatrixFreeJacobian : public op_t {
           if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
           y(a, 0) = 0.0;
         }
-        if (compressed_)
+        if (general_)
+          conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
+                                 ex_, x.data(), y.data());
+        else if (compressed_)
           conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w_, x.data(), y.data());
         else
           conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
@@ -185,6 +200,8 @@ class MatrixFreeJacobian : public op_t {
   Teuchos::RCP<Diagonal> inverseDiagonal_;
   bool compressed_;  // reads the compressed copy copy_
   bool copyPending_ = false;
+  bool general_ = false;  // non-symmetric kernels with ex_
+  JacobianExtras ex_;
   mutable double applySeconds_ = 0;
   CompressedGradients copy_;  // kept between steps: fresh memory is first touched page by page, which is slow
   const MeshfreeConnectivity* c_ = nullptr;
@@ -209,9 +226,24 @@ ParameterSchema ThermalSolver::schema() {
             "and C_a its derivative. An update that crosses the latent-heat peak then stops inside it instead of "
             "overshooting. The converged solution is the same; melting and solidifying take fewer Newton "
             "iterations (docs/thermal.md).");
+  s.addString("Integration Correction", "Variationally Consistent",
+              "'Variationally Consistent': the conduction term's test-function gradients are corrected so that the "
+              "one-point quadrature at the material points satisfies the discrete divergence theorem sum_p V_p "
+              "grad N_a(x_p) = b_a (b_a the node's outward area vector), which makes the scheme exact for linear "
+              "temperatures and restores second-order convergence at boundaries (Chen, Hillman & Rueter 2013; "
+              "docs/thermal.md). Energy stays exactly conserved; the Jacobian becomes non-symmetric (GMRES) and "
+              "needs 'Operator' 'Matrix-Free'. 'None': the plain one-point quadrature (symmetric; CG).")
+      .oneOf({"Variationally Consistent", "None"});
+  s.addBool("Conductivity Derivative", true,
+            "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
+            "Newton, quadratic convergence where k depends on T. It makes the Jacobian non-symmetric (GMRES) and needs "
+            "'Operator' 'Matrix-Free'. false: the term is left out (a quasi-Newton iteration converging to the same "
+            "solution). For a constant conductivity the term is zero and the setting changes nothing.");
   auto ls = std::make_shared<ParameterSchema>("The linear solver of each Newton iteration.");
-  ls->addString("Solver Type", "CG", "A Belos solver name: 'CG' (the system is symmetric positive definite), 'GMRES', "
-                                     "'BICGSTAB', 'MINRES', ... (any name Belos' SolverFactory knows).").nonEmpty();
+  ls->addString("Solver Type", "Automatic",
+                "A Belos solver name: 'CG' (for a symmetric Jacobian: 'Integration Correction' 'None' and no k'(T) "
+                "term), 'GMRES', 'BICGSTAB', 'MINRES', ... (any name Belos' SolverFactory knows), or 'Automatic': CG "
+                "when the Jacobian is symmetric, GMRES otherwise.").nonEmpty();
   ls->addString("Operator", "Automatic",
                 "How the Jacobian reaches Belos. 'Matrix-Free': applied through the material points' supports (no "
                 "pattern, no matrix), preconditioned by its diagonal (Jacobi); 'Assembled': assembled into a Tpetra "
@@ -251,6 +283,8 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   report_ = rep && *rep && std::string(rep) != "0";
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
+  correction_ = p.get<std::string>("Integration Correction") == "Variationally Consistent";
+  conductivityDerivative_ = p.get<bool>("Conductivity Derivative");
   const std::string op = ls.get<std::string>("Operator");
   precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
   matrixFree_ = op == "Matrix-Free" || (op == "Automatic" && (precType_.empty() || precType_ == "DIAGONAL"));
@@ -259,6 +293,20 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   if (matrixFree_ && precType_ != "DIAGONAL")
     throw std::invalid_argument("'Operator' 'Matrix-Free' has no matrix for the Ifpack2 preconditioner '" + precType_ +
                                 "'; set 'Preconditioner Type' to 'DIAGONAL' (Jacobi), or use 'Operator' 'Assembled'");
+  if (!matrixFree_ && correction_)
+    throw std::invalid_argument("'Integration Correction' 'Variationally Consistent' needs 'Operator' 'Matrix-Free' "
+                                "(the assembled Jacobian is symmetric only); set 'Integration Correction' to 'None' to use "
+                                "the Ifpack2 preconditioner '" + precType_ + "'");
+  if (!matrixFree_) conductivityDerivative_ = false;  // the assembled Jacobian has no k'(T) term (documented)
+  const bool symmetric = !correction_ && !conductivityDerivative_;
+  if (solverType_ == "Automatic") automaticSolver_ = true;
+  else if (!symmetric && (solverType_ == "CG" || solverType_ == "MINRES" || solverType_ == "PSEUDOBLOCK CG" ||
+                          solverType_ == "BLOCK CG"))
+    throw std::invalid_argument("'Solver Type' '" + solverType_ + "' needs a symmetric Jacobian, and this one is not (" +
+                                std::string(correction_ ? "'Integration Correction' 'Variationally Consistent'" : "") +
+                                (correction_ && conductivityDerivative_ ? " and " : "") +
+                                (conductivityDerivative_ ? "'Conductivity Derivative' true" : "") +
+                                "); use 'GMRES' (or 'Automatic'), or turn those off");
   if (ls.isSublist("Solver Parameters")) solverParams_ = ls.sublist("Solver Parameters");
   if (ls.isSublist("Preconditioner Parameters")) precParams_ = ls.sublist("Preconditioner Parameters");
   adaptiveTolerance_ = !solverParams_.isParameter("Convergence Tolerance");
@@ -267,7 +315,7 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   if (precType_ == "RELAXATION" && !precParams_.isParameter("relaxation: type"))
     precParams_.set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
   Belos::SolverFactory<SC, mv_t, op_t> factory;
-  if (!factory.isSupported(solverType_)) {
+  if (!automaticSolver_ && !factory.isSupported(solverType_)) {
     std::string names;
     for (const auto& n : factory.supportedSolverNames()) names += (names.empty() ? "'" : ", '") + n + "'";
     throw std::invalid_argument("'Solver Type' '" + solverType_ + "' is not a Belos solver; Belos knows " + names);
@@ -690,6 +738,30 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     res.patternSeconds = since(t0);
     res.cpuSeconds[0] = cpuNow() - cpu0;
   }
+  // The integration correction, once per connectivity (its cost counts with the pattern).
+  const double* xi = nullptr;
+  const double* xibar = nullptr;
+  if (correction_) {
+    const auto t0 = clock::now();
+    const double cpu0 = cpuNow();
+    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(1e-10, 5000);
+    if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
+      const IntegrationCorrectionStats st = vci_->compute(d, c);
+      vciGeneration_ = c.generation();
+      vciDisc_ = &d;
+      res.correctionIterations = st.iterations;
+      res.correctionResidual = st.finalResidual;
+      // Any xi keeps the energy balance exact; an unconverged one only satisfies the constraint less well.
+      if (!st.converged && d.ownedNodeMap->getComm()->getRank() == 0)
+        std::fprintf(stderr, "hotm: warning: the integration correction reached a relative residual of %.2e in %d CG "
+                             "iterations (asked 1e-10); the linear patch test then holds to about that level\n",
+                     st.finalResidual, st.iterations);
+    }
+    xi = vci_->xi().data();
+    xibar = vci_->xibar().data();
+    res.patternSeconds += since(t0);
+    res.cpuSeconds[0] += cpuNow() - cpu0;
+  }
   const LO nl = d.numOverlapNodes(), no = d.numOwnedNodes;
   const std::size_t np = c.numPoints();
   const auto& off = c.offsets();
@@ -848,9 +920,19 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         const double Vk = d.mpVolume[p] * kp[p];
         const double qp = loads.pointHeat ? loads.pointHeat[p] : 0.0;
         const double gx = Vk * g[0], gy = Vk * g[1], gz = Vk * g[2];
-        for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-          const double* ge = &G[3 * e];
-          r(nodes[e], 0) += ge[0] * gx + ge[1] * gy + ge[2] * gz - N[e] * qp;
+        if (xi) {  // test gradients grad N_a + N_a (xi_a - xibar_p)
+          const double xbv = xibar[3 * p] * gx + xibar[3 * p + 1] * gy + xibar[3 * p + 2] * gz;
+          for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+            const double* ge = &G[3 * e];
+            const double* xa = &xi[3 * static_cast<std::size_t>(nodes[e])];
+            r(nodes[e], 0) += ge[0] * gx + ge[1] * gy + ge[2] * gz +
+                              N[e] * (xa[0] * gx + xa[1] * gy + xa[2] * gz - xbv - qp);
+          }
+        } else {
+          for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+            const double* ge = &G[3 * e];
+            r(nodes[e], 0) += ge[0] * gx + ge[1] * gy + ge[2] * gz - N[e] * qp;
+          }
         }
       }
     }
@@ -917,10 +999,25 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     auto ta = clock::now();
     double cpu0 = cpuNow();
     Teuchos::RCP<const op_t> A, prec;  // the operator and preconditioner Belos gets
+    bool symmetricNow = true;
     {
       // Host view of the iterate: released before the line search imports into Tov again.
       auto tv = Tov.getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t p = 0; p < np; ++p) wp[p] = d.mpVolume[p] * kp[p];
+      // sigma_p = V_p k'(T_p) grad T_p, the k'(T) term; all zero (constant k) leaves it out.
+      bool anySigma = false;
+      if (conductivityDerivative_) {
+        sc.sigma.assign(3 * np, 0.0);
+        for (std::size_t p = 0; p < np; ++p) {
+          const double dk = mat[p]->conductivityDerivative(Tp[p]);
+          if (dk == 0.0) continue;
+          anySigma = true;
+          for (int k = 0; k < 3; ++k) sc.sigma[3 * p + k] = d.mpVolume[p] * dk * gradT[3 * p + k];
+        }
+      }
+      int localSigma = anySigma ? 1 : 0, globalSigma = 0;
+      Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, localSigma, Teuchos::outArg(globalSigma));
+      symmetricNow = !xi && globalSigma == 0;
       const auto capacity = [&](LO a) {  // C_a / dt from this rank's points
         double cap = 0;
         for (std::size_t m = 0; m < nm; ++m) {
@@ -930,7 +1027,20 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         return cap;
       };
       if (matrixFree_) {
-        if (it == 0) mfJacobian_->setConnectivity(c);  // the connectivity is that of this step
+        JacobianExtras ex;
+        ex.N = N.data();
+        ex.xi = xi;
+        ex.xibar = xibar;
+        ex.sigma = anySigma ? sc.sigma.data() : nullptr;
+        // The kernel (symmetric or not) is fixed per step: a rank whose points all have k' = 0 still passes sigma
+        // when another rank's do not (the same sums on any partition).
+        if (globalSigma && !anySigma) ex.sigma = sc.sigma.data();
+        if (it == 0) {
+          mfJacobian_->setExtras(ex);
+          mfJacobian_->setConnectivity(c);  // the connectivity is that of this step
+        } else {
+          mfJacobian_->setExtras(ex);
+        }
         for (LO a = 0; a < nl; ++a) capOv[a] = capacity(a);
         mfJacobian_->update(wp.data(), capOv.data(), dheat.data(), fixedT);
         A = mfJacobian_;
@@ -974,14 +1084,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     // Newton test itself is on the double residual.
     if (adaptiveTolerance_)
       sp->set("Convergence Tolerance", std::min(0.1, std::max(1e-10, 0.1 * tolerance_ * r0 / rNorm)));
-    auto solver = factory.create(solverType_, sp);
+    const std::string solverType = automaticSolver_ ? (symmetricNow ? "CG" : "GMRES") : solverType_;
+    auto solver = factory.create(solverType, sp);
     solver->setProblem(problem);
     const Belos::ReturnType rt = solver->solve();
     res.linearIterations += solver->getNumIters();
     res.solveSeconds += since(ts);
     res.cpuSeconds[2] += cpuNow() - cpu0;
     if (rt != Belos::Converged) {
-      res.failure = "the linear solver (" + solverType_ + ") did not converge in " + std::to_string(solver->getNumIters()) +
+      res.failure = "the linear solver (" + solverType + ") did not converge in " + std::to_string(solver->getNumIters()) +
                     " iterations (achieved tolerance " + std::to_string(solver->achievedTol()) + ")";
       return finish(false);
     }

@@ -34,6 +34,7 @@ class Preconditioner;
 namespace hotm {
 
 class MatrixFreeJacobian;
+class IntegrationCorrection;
 struct LocalDiscretization;
 class MeshfreeConnectivity;
 class Material;
@@ -54,6 +55,10 @@ struct ThermalStepResult {
   // Wall time of this call by phase (s): pattern build, matrix assembly, preconditioner + Krylov, residuals.
   double patternSeconds = 0, assemblySeconds = 0, solveSeconds = 0, residualSeconds = 0;
   double cpuSeconds[4] = {0, 0, 0, 0};  // the same phases in thread CPU time (s)
+  // The integration correction, when it was (re)computed in this call: CG iterations (-1: not computed) and its
+  // final relative residual; its wall time is part of patternSeconds.
+  int correctionIterations = -1;
+  double correctionResidual = 0;
 };
 
 class ThermalSolver {
@@ -98,9 +103,15 @@ class ThermalSolver {
   int maxIterations_;
   std::string integrator_;
   bool enthalpyUpdate_ = true;
+  bool correction_ = true;              // variationally consistent integration (thermal/Hotm_IntegrationCorrection)
+  bool conductivityDerivative_ = true;  // the k'(T) term in the Jacobian
+  std::unique_ptr<IntegrationCorrection> vci_;
+  std::uint64_t vciGeneration_ = 0;
+  const LocalDiscretization* vciDisc_ = nullptr;
   Teuchos::RCP<mv_t> previous_;  // T^n-1 (owned) for BDF2
   double previousDt_ = 0;
   std::string solverType_, precType_;
+  bool automaticSolver_ = false;  // "Automatic": CG for a symmetric Jacobian, GMRES otherwise (decided per step)
   Teuchos::ParameterList solverParams_, precParams_;
   bool matrixFree_ = false;  // the "Operator" chosen is matrix-free: Belos applies the Jacobian through the supports
   bool compressed_ = true;         // the matrix-free operator reads a fixed-point copy of the gradients
@@ -142,7 +153,7 @@ class ThermalSolver {
   GO globalRows_ = 0, globalEntries_ = 0, globalSupport_ = 0;
   struct Scratch {  // step()'s arrays, kept between calls
     std::vector<int> pointMat;
-    std::vector<double> lumped, ownedLumped, oldH, Tp, kp, gradT, heat, dheat, wp, capOv, ownedT;
+    std::vector<double> lumped, ownedLumped, oldH, Tp, kp, gradT, heat, dheat, wp, capOv, ownedT, sigma;
   } scratch_;
   Teuchos::RCP<crs_t> matrix_;
   Teuchos::RCP<Ifpack2::Preconditioner<SC, LO, GO, NT>> prec_;

@@ -1,0 +1,163 @@
+#include "thermal/Hotm_IntegrationCorrection.hpp"
+
+#include <Teuchos_Array.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "parallel/Hotm_Distribution.hpp"
+
+namespace hotm {
+
+namespace {
+
+// Y = (M_L - M_C) X on the owned map, three columns: per point, y_a += V_p N_a (x_a - xbar_p).
+void applyLaplacian(const LocalDiscretization& d, const MeshfreeConnectivity& c, const mv_t& X, mv_t& Xov, mv_t& Yov,
+                    mv_t& Y) {
+  Xov.doImport(X, *d.nodeImporter, Tpetra::INSERT);
+  {
+    auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const std::size_t nl = y.extent(0);
+    for (std::size_t a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) y(a, k) = 0.0;
+    const auto& off = c.offsets();
+    const LO* nodes = c.nodes().data();
+    const double* N = c.shape().data();
+    for (std::size_t p = 0; p < c.numPoints(); ++p) {
+      double xb[3] = {0, 0, 0};
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+        for (int k = 0; k < 3; ++k) xb[k] += N[e] * x(nodes[e], k);
+      const double V = d.mpVolume[p];
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+        const double s = V * N[e];
+        for (int k = 0; k < 3; ++k) y(nodes[e], k) += s * (x(nodes[e], k) - xb[k]);
+      }
+    }
+  }
+  Y.putScalar(0.0);
+  Y.doExport(Yov, *d.nodeImporter, Tpetra::ADD);
+}
+
+}  // namespace
+
+IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
+  const LO no = d.numOwnedNodes, nl = d.numOverlapNodes();
+  const std::size_t np = c.numPoints();
+  const auto& off = c.offsets();
+  const LO* nodes = c.nodes().data();
+  const double* N = c.shape().data();
+  const double* G = c.gradient().data();
+  mv_t rhs(d.ownedNodeMap, 3), X(d.ownedNodeMap, 3), R(d.ownedNodeMap, 3), Z(d.ownedNodeMap, 3), P(d.ownedNodeMap, 3),
+      AP(d.ownedNodeMap, 3), invDiag(d.ownedNodeMap, 1);
+  mv_t ov(d.overlapNodeMap, 3), ov2(d.overlapNodeMap, 3), dOv(d.overlapNodeMap, 1);
+  // r = b - sum_p V_p grad N_a(x_p), and the diagonal sum_p V_p N_a (1 - N_a).
+  {
+    auto r = ov.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto dg = dOv.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO a = 0; a < nl; ++a) {
+      dg(a, 0) = 0.0;
+      for (int k = 0; k < 3; ++k) r(a, k) = 0.0;
+    }
+    for (std::size_t p = 0; p < np; ++p) {
+      const double V = d.mpVolume[p];
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+        for (int k = 0; k < 3; ++k) r(nodes[e], k) -= V * G[3 * e + k];
+        dg(nodes[e], 0) += V * N[e] * (1.0 - N[e]);
+      }
+    }
+  }
+  rhs.putScalar(0.0);
+  rhs.doExport(ov, *d.nodeImporter, Tpetra::ADD);
+  invDiag.putScalar(0.0);
+  invDiag.doExport(dOv, *d.nodeImporter, Tpetra::ADD);
+  {
+    auto b = rhs.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
+      for (int k = 0; k < 3; ++k) b(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
+    auto di = invDiag.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (LO a = 0; a < no; ++a) di(a, 0) = di(a, 0) > 0 ? 1.0 / di(a, 0) : 0.0;  // a node no point sees: left alone
+  }
+  // Warm start from the last solution when the owned nodes are the same.
+  X.putScalar(0.0);
+  const bool same = lastOwnedGid_.size() == static_cast<std::size_t>(no) &&
+                    std::equal(lastOwnedGid_.begin(), lastOwnedGid_.end(), d.nodeGid.begin());
+  if (same) {
+    auto x = X.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO a = 0; a < no; ++a)
+      for (int k = 0; k < 3; ++k) x(a, k) = lastOwnedXi_[3 * static_cast<std::size_t>(a) + k];
+  }
+  Teuchos::Array<double> bn(3), rn(3), rz(3), rzNew(3), pAp(3);
+  rhs.norm2(bn());
+  stats_ = IntegrationCorrectionStats();
+  stats_.initialDefect = std::max({bn[0], bn[1], bn[2]});
+  applyLaplacian(d, c, X, ov, ov2, AP);
+  R.update(1.0, rhs, -1.0, AP, 0.0);
+  const auto precondition = [&]() {
+    for (int k = 0; k < 3; ++k) Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *R.getVector(k), 0.0);
+  };
+  const auto relative = [&]() {
+    R.norm2(rn());
+    double worst = 0;
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, bn[k] > 0 ? rn[k] / bn[k] : 0.0);
+    return worst;
+  };
+  double rel = relative();
+  precondition();
+  P.assign(Z);
+  R.dot(Z, rz());
+  int it = 0;
+  for (; it < maxIterations_ && rel > tolerance_; ++it) {
+    applyLaplacian(d, c, P, ov, ov2, AP);
+    P.dot(AP, pAp());
+    for (int k = 0; k < 3; ++k) {
+      // A column already solved (rz = 0) or on the null space (pAp = 0) takes no step.
+      const double alpha = pAp[k] > 0 && rz[k] > 0 ? rz[k] / pAp[k] : 0.0;
+      X.getVectorNonConst(k)->update(alpha, *P.getVector(k), 1.0);
+      R.getVectorNonConst(k)->update(-alpha, *AP.getVector(k), 1.0);
+    }
+    rel = relative();
+    precondition();
+    R.dot(Z, rzNew());
+    for (int k = 0; k < 3; ++k) {
+      const double beta = rz[k] > 0 ? rzNew[k] / rz[k] : 0.0;
+      P.getVectorNonConst(k)->update(1.0, *Z.getVector(k), beta);
+      rz[k] = rzNew[k];
+    }
+  }
+  stats_.iterations = it;
+  stats_.finalResidual = rel;
+  stats_.converged = rel <= tolerance_;
+  {
+    auto x = X.getLocalViewHost(Tpetra::Access::ReadOnly);
+    lastOwnedGid_.assign(d.nodeGid.begin(), d.nodeGid.begin() + no);
+    lastOwnedXi_.resize(3 * static_cast<std::size_t>(no));
+    for (LO a = 0; a < no; ++a)
+      for (int k = 0; k < 3; ++k) lastOwnedXi_[3 * static_cast<std::size_t>(a) + k] = x(a, k);
+  }
+  ov.doImport(X, *d.nodeImporter, Tpetra::INSERT);
+  {
+    auto x = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    xi_.resize(3 * static_cast<std::size_t>(nl));
+    for (LO a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) xi_[3 * static_cast<std::size_t>(a) + k] = x(a, k);
+  }
+  xibar_.assign(3 * np, 0.0);
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+      for (int k = 0; k < 3; ++k) xibar_[3 * p + k] += N[e] * xi_[3 * static_cast<std::size_t>(nodes[e]) + k];
+  return stats_;
+}
+
+void correctedGradients(const std::int64_t* off, std::size_t np, const LO* nodes, const double* N, const double* G,
+                        const double* xi, const double* xibar, double* out) {
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+      for (int k = 0; k < 3; ++k)
+        out[3 * e + k] = G[3 * e + k] + N[e] * (xi[3 * static_cast<std::size_t>(nodes[e]) + k] - xibar[3 * p + k]);
+}
+
+}  // namespace hotm
