@@ -29,11 +29,12 @@ if [ "${KEEP:-0}" = 1 ]; then trap 'echo "runs kept in $WORK"' EXIT; else trap '
 TIME=""
 if [ -x /usr/bin/time ]; then TIME="/usr/bin/time -v"; fi
 
-# run <name> <ranks> <element size> <operator> <preconditioner> [<matrix-free gradients>]: writes
+# run <name> <ranks> <element size> <operator> <preconditioner> [<matrix-free gradients> [<integration correction>,
+# '_' for ' ', default None: the symmetric Jacobian (CG)]]: writes
 # $WORK/<name>.{xml,log,err}
 run() {
   sed -e "s/@ELEMENT_SIZE@/$3/" -e "s/@MATERIAL@/$MATERIAL/" -e "s/@OPERATOR@/$4/" -e "s/@PRECONDITIONER@/$5/" \
-      -e "s/@GRADIENTS@/${6:-Compressed}/" -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
+      -e "s/@GRADIENTS@/${6:-Compressed}/" -e "s/@CORRECTION@/$(echo "${7:-None}" | tr _ ' ')/" -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
   cut -d' ' -f1-3 /proc/loadavg > "$WORK/$1.load"
   (cd "$WORK" && mpirun --oversubscribe -np "$2" $TIME "$BUILD/drivers/hotm" "$1.xml" > "$1.log" 2> "$1.err") ||
     { echo "run $1 failed:"; tail -5 "$WORK/$1.err"; return 1; }
@@ -104,10 +105,11 @@ case " $PARTS " in *" 1 "*)
   echo "== 1. large case, element size $H"
   names=""
   for np in $RANKS; do
-    for cfg in "Assembled RELAXATION Compressed" "Matrix-Free DIAGONAL Compressed" "Matrix-Free DIAGONAL Double"; do
+    for cfg in "Assembled RELAXATION Compressed None" "Matrix-Free DIAGONAL Compressed None" \
+               "Matrix-Free DIAGONAL Double None" "Matrix-Free DIAGONAL Double Variationally_Consistent"; do
       set -- $cfg
-      name="big_$1_$2_$3_np$np"
-      run "$name" "$np" "$H" "$1" "$2" "$3"
+      name="big_$1_$2_$3_$4_np$np"
+      run "$name" "$np" "$H" "$1" "$2" "$3" "$4"
       names="$names $name"
     done
   done

@@ -52,6 +52,7 @@
     </ParameterList>
   </ParameterList>
   <ParameterList name="Thermal Solver">
+    <Parameter name="Integration Correction" type="string" value="@CORRECTION@"/>
     <ParameterList name="Linear Solver">
       <Parameter name="Operator" type="string" value="@OPERATOR@"/>
       <Parameter name="Preconditioner Type" type="string" value="@PRECONDITIONER@"/>

@@ -52,21 +52,18 @@ PARAMETERS = {
 
 JUSTIFICATION = """\
 Tolerance 1% for each quantity at the finest CI resolution h = 10 um (h / sqrt(alpha t) = 0.14, seven elements
-per diffusion length), where 0.52% (`rise_l2`), 0.30% (`rise_l2_interior`) and 0.14% (`surface_rise`) are
-measured: a second-order method leaves about 0.5% at this h/sqrt(alpha t) here, so 1% fails a wrong flux,
-capacity or conductivity (each is a percent-level error) but not the discretisation. The BDF2 time error is
-2.4e-4 at h = 20 um and 6.0e-5 at 10 um (L2, against dt/4): 2% of the spatial error, and of the same order h^2.
-Orders: the interior norm (depth >= 20 um) converges at 1.97 and 1.74 pairwise, 1.85 least squares, and is
-asserted at >= 1.8 (the smooth solution, second-order expectation). The norm over all points converges at
-only 1.40 (2.12, then 0.68) and is asserted at >= 1.3, NOT at 1.8: a layer about one element thick under the
-heated face carries a pointwise error that scatters from element to element by about 1% of the rise and shrinks
-only like h (its L2 contribution ~ h^1.5). Two HOTM properties cause it, see verification/README.md: the flux is
-applied as q times each surface node's tributary area, which is not the consistent load for LME shape
-functions (the top-face LME coefficients scatter by +-20% of the rise at h = 20 um), and the one-point
-quadrature at the tetrahedron barycentres does not pass the linear patch test (a steady linear profile is
-reproduced only to 0.3% in L2 at h = 10 um). At the long level the interior norm also falls below 1.8 (1.73 over
-20..5 um: 0.94 between 7.1 and 5 um), which the long run reports as a failure. No order is asserted for the
-top-layer mean: its error changes sign between 7.1 and 5 um (-0.14%, -0.005%, +0.045% at 10, 7.1, 5 um)."""
+per diffusion length), where 0.20% (`rise_l2`), 0.24% (`rise_l2_interior`) and 0.12% (`surface_rise`) are
+measured: a second-order method leaves a few tenths of a percent at this h/sqrt(alpha t), so 1% fails a wrong
+flux, capacity or conductivity (each is a percent-level error) but not the discretisation. The BDF2 time error is
+2.4e-4 at h = 20 um and 6.0e-5 at 10 um (L2, against dt/4; measured before the integration correction): of
+the same order h^2 and 3% of the spatial error.
+Orders (least squares over 20/14/10 um): 2.10 over all points, 2.07 over the interior (depth >= 20 um), 2.41 for
+the top-layer mean; the two norms are asserted at >= 1.8 (the smooth solution, second-order expectation). The
+top-layer mean's order is reported only: it is a mean over a layer whose thickness is h/2.
+Before the integration correction ("Integration Correction" "None") the norm over all points converged at only
+1.40 (0.52% at 10 um): the one-point quadrature does not satisfy the discrete divergence theorem, so a layer
+about one element thick under the heated face carried a pointwise error scattering by ~1% of the rise and
+shrinking like h (verification/README.md, case h)."""
 
 
 def resolutions(level):
@@ -111,7 +108,7 @@ def evaluate(run_dir, h):
         raise RuntimeError(f"only {int(top.sum())} material points in the top layer")
     return [
         dict(quantity="rise_l2", value=l2(sim), reference=l2(ref), rel_error=l2(sim - ref) / l2(ref),
-             tolerance=0.01, min_order=1.3, profile=profile),
+             tolerance=0.01, min_order=1.8, profile=profile),
         dict(quantity="rise_l2_interior", value=l2(sim, inner), reference=l2(ref, inner),
              rel_error=l2(sim - ref, inner) / l2(ref, inner), tolerance=0.01, min_order=1.8),
         dict(quantity="surface_rise", value=float(np.mean(sim[top])), reference=float(np.mean(ref[top])),

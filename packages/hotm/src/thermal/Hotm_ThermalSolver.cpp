@@ -979,13 +979,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       std::fprintf(stderr,
                    "hotm thermal report: rows %lld entries %lld support_entries %lld pattern_built %d newton %d "
                    "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f pattern_cpu %.6f "
-                   "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f apply_s %.6f operator_copy_bytes %lld relative_residual %.3e\n",
+                   "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f apply_s %.6f operator_copy_bytes %lld relative_residual %.3e "
+                   "correction_iterations %d correction_residual %.3e\n",
                    static_cast<long long>(res.matrixRows), static_cast<long long>(res.matrixEntries),
                    static_cast<long long>(res.supportEntries), res.patternBuilt ? 1 : 0, res.newtonIterations,
                    res.linearIterations, ok ? 1 : 0, res.patternSeconds, res.assemblySeconds, res.solveSeconds,
                    res.residualSeconds, res.cpuSeconds[0], res.cpuSeconds[1], res.cpuSeconds[2], res.cpuSeconds[3],
                    mfJacobian_.is_null() ? 0.0 : mfJacobian_->takeApplySeconds(),
-                   static_cast<long long>(mfJacobian_.is_null() ? 0 : mfJacobian_->copyBytes()), res.residual);
+                   static_cast<long long>(mfJacobian_.is_null() ? 0 : mfJacobian_->copyBytes()), res.residual,
+                   res.correctionIterations, res.correctionResidual);
     return res;
   };
   double r0 = -1, rNorm = residual(T);

@@ -8,10 +8,12 @@
 // heat included through the apparent heat capacity, eqs. 42-44), T_p = sum_b N_b(x_p) T_b, and Q_a the heat the
 // surface fluxes and volumetric sources bring to node a. Summing R_a over all nodes, the conduction term vanishes (sum_a grad N_a = 0),
 // so sum_a (H_a(T^n+1) - H_a(T^n)) = dt sum_a Q_a: energy is conserved exactly by each step (docs/thermal.md).
-// Newton's method with the Jacobian C_a/dt delta_ab + K_ab - dQ_a/dT_a delta_ab (the k'(T) term is left out: a
-// quasi-Newton step; it converges to the same solution) and each linear system solved by Belos, configured from
-// XML, with the Jacobian either applied matrix-free through the supports (Jacobi preconditioner; the default) or
-// assembled into a Tpetra matrix for an Ifpack2 preconditioner. Prescribed temperatures replace their nodes'
+// With the integration correction (the default; thermal/Hotm_IntegrationCorrection) the test gradients grad N_a in
+// the conduction term are the corrected ones, which keeps the energy balance exact and passes the linear patch test.
+// Newton's method with the Jacobian C_a/dt delta_ab + K_ab + K'_ab - dQ_a/dT_a delta_ab (K' the k'(T) term,
+// "Conductivity Derivative") and each linear system solved by Belos, configured from XML, with the Jacobian either
+// applied matrix-free through the supports (Jacobi preconditioner; the default; required by the correction and the
+// k'(T) term, which make it non-symmetric) or assembled into a Tpetra matrix for an Ifpack2 preconditioner. Prescribed temperatures replace their nodes'
 // equations by T_a = T_D (row and column eliminated, so the matrix stays symmetric); the heat they supply is the
 // residual of the eliminated equation, reported with the other heat inputs.
 #include <Teuchos_ParameterList.hpp>
