@@ -138,4 +138,82 @@ TEST(ConductionKernels, PortableAndVectorKernelsAgree) {
   for (int a = 0; a < s.numNodes; ++a) EXPECT_NEAR(y1[a], y2[a], 1e-12 * scale);
 }
 
+// The non-symmetric Jacobian (integration correction and k'(T) term): the compressed kernel agrees with the
+// double one, both kernels of the compressed one agree, a constant field still maps to zero (without the k'(T)
+// term), and the columns sum to zero (conservation: sum_a grad~N_a = 0 for any xi), on both versions.
+TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
+  const Supports s = makeSupports(8);
+  const std::size_t np = s.off.size() - 1;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  // Positive shape functions summing to one per point, a random xi per node and its point averages, and sigma.
+  std::vector<double> N(s.nodes.size()), xi(3 * static_cast<std::size_t>(s.numNodes)), xibar(3 * np, 0.0), sigma(3 * np);
+  for (std::size_t p = 0; p < np; ++p) {
+    double sum = 0;
+    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) sum += (N[e] = 0.05 + U(rng));
+    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) N[e] /= sum;
+  }
+  for (auto& v : xi) v = 1e3 * (U(rng) - 0.5);
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e)
+      for (int k = 0; k < 3; ++k) xibar[3 * p + k] += N[e] * xi[3 * static_cast<std::size_t>(s.nodes[e]) + k];
+  for (std::size_t p = 0; p < np; ++p)
+    for (int k = 0; k < 3; ++k) sigma[3 * p + k] = 1e-9 * (U(rng) - 0.5) * 1e3;
+  hotm::CompressedGradients c;
+  c.assign(s.off.data(), np, s.G.data());
+  c.assignShape(N.data(), N.size());
+  std::vector<double> x(s.numNodes), ones(s.numNodes, 1000.0);
+  for (auto& v : x) v = 300 + 1000 * U(rng);
+  for (int withSigma = 0; withSigma < 2; ++withSigma) {
+    hotm::JacobianExtras ex;
+    ex.N = N.data();
+    ex.xi = xi.data();
+    ex.xibar = xibar.data();
+    ex.sigma = withSigma ? sigma.data() : nullptr;
+    const auto run = [&](bool compressed, const std::vector<double>& in) {
+      std::vector<double> y(s.numNodes, 0.0);
+      if (compressed)
+        hotm::conductionApplyGeneral(s.off.data(), np, s.nodes.data(), c, s.w.data(), ex, in.data(), y.data());
+      else
+        hotm::conductionApplyGeneral(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), ex, in.data(), y.data());
+      return y;
+    };
+    const auto yd = run(false, x), yc = run(true, x);
+    const double scale = maxAbs(yd);
+    ASSERT_GT(scale, 0.0);
+    double diff = 0, sd = 0, sc = 0, ad = 0;
+    for (int a = 0; a < s.numNodes; ++a) {
+      diff = std::max(diff, std::abs(yc[a] - yd[a]));
+      sd += yd[a];
+      sc += yc[a];
+      ad += std::abs(yd[a]);
+    }
+    EXPECT_LT(diff, 1e-6 * scale) << "sigma " << withSigma;  // single-precision N: ~1e-7 relative
+    EXPECT_LT(std::abs(sd), 1e-12 * ad) << "sigma " << withSigma;  // the columns sum to zero
+    EXPECT_LT(std::abs(sc), 1e-6 * ad) << "sigma " << withSigma;
+    // Without the k'(T) term a constant field has no flux.
+    if (!withSigma) EXPECT_LT(maxAbs(run(false, ones)), 1e-12 * scale * 1000.0 / maxAbs(x));
+    // The correction changes the operator: compare with the plain one.
+    std::vector<double> yp(s.numNodes, 0.0);
+    hotm::conductionApply(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), x.data(), yp.data());
+    double dp = 0;
+    for (int a = 0; a < s.numNodes; ++a) dp = std::max(dp, std::abs(yp[a] - yd[a]));
+    EXPECT_GT(dp, 1e-3 * scale);
+    // Portable and vector kernels of the compressed version.
+    hotm::conductionKernelForcePortable(true);
+    const auto y2 = run(true, x);
+    hotm::conductionKernelForcePortable(false);
+    for (int a = 0; a < s.numNodes; ++a) EXPECT_NEAR(y2[a], yc[a], 1e-12 * scale);
+    // The double diagonal is the operator's: e_a . J e_a for a few nodes.
+    std::vector<double> dg(s.numNodes, 0.0);
+    hotm::conductionDiagonalGeneral(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), ex, dg.data());
+    for (int a : {0, s.numNodes / 3, s.numNodes / 2}) {
+      std::vector<double> ea(s.numNodes, 0.0);
+      ea[a] = 1.0;
+      const auto ya = run(false, ea);
+      EXPECT_NEAR(dg[a], ya[a], 1e-12 * std::abs(ya[a]) + 1e-300);
+    }
+  }
+}
+
 }  // namespace

@@ -149,6 +149,51 @@ void applyCompressedPortable(const std::int64_t* off, std::size_t np, const int*
   }
 }
 
+// The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given, the scatter
+// the correction n_e (xi_a . v - xibar_p . v) when xi is. One template for both instruction sets.
+template <bool Avx>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void applyGeneralCompressedBody(const std::int64_t* off, std::size_t np, const int* nodes,
+                                       const std::int32_t* qx, const std::int32_t* qy, const std::int32_t* qz,
+                                       const double* scale, const float* nf, const double* w, const double* xi,
+                                       const double* xibar, const double* sigma, const double* xv, double* yv) {
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    double s0 = 0, s1 = 0, s2 = 0, sn = 0;
+    for (std::int64_t e = b; e < e1; ++e) {
+      const double xa = xv[nodes[e]];
+      s0 += static_cast<double>(qx[e]) * xa;
+      s1 += static_cast<double>(qy[e]) * xa;
+      s2 += static_cast<double>(qz[e]) * xa;
+      if (sigma) sn += static_cast<double>(nf[e]) * xa;
+    }
+    const double* sc = scale + 3 * p;
+    double v[3] = {w[p] * sc[0] * s0, w[p] * sc[1] * s1, w[p] * sc[2] * s2};
+    if (sigma)
+      for (int k = 0; k < 3; ++k) v[k] += sn * sigma[3 * p + k];
+    const double h0 = sc[0] * v[0], h1 = sc[1] * v[1], h2 = sc[2] * v[2];
+    const double xbv = xi ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
+    for (std::int64_t e = b; e < e1; ++e) {
+      const int a = nodes[e];
+      double t = static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
+      if (xi) {
+        const double* xa = xi + 3 * static_cast<std::size_t>(a);
+        t += static_cast<double>(nf[e]) * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
+      }
+      yv[a] += t;
+    }
+  }
+}
+
+void applyGeneralCompressedPortable(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
+                                    const std::int32_t* qy, const std::int32_t* qz, const double* scale,
+                                    const float* nf, const double* w, const double* xi, const double* xibar,
+                                    const double* sigma, const double* xv, double* yv) {
+  applyGeneralCompressedBody<false>(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
+}
+
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define HOTM_HAVE_AVX2_KERNEL 1
 // The same sums as applyCompressedPortable: lane u of the accumulators holds the entries e = b + u (mod 4) of the
@@ -208,6 +253,13 @@ __attribute__((target("avx2,fma"))) void applyCompressedAvx2(const std::int64_t*
                                     __builtin_fma(static_cast<double>(qy[e]), h1, static_cast<double>(qx[e]) * h0));
   }
 #undef HOTM_LOAD4
+}
+
+__attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2(
+    const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx, const std::int32_t* qy,
+    const std::int32_t* qz, const double* scale, const float* nf, const double* w, const double* xi,
+    const double* xibar, const double* sigma, const double* xv, double* yv) {
+  applyGeneralCompressedBody<true>(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
 }
 
 bool haveAvx2() {
@@ -284,6 +336,25 @@ void conductionDiagonalGeneral(const std::int64_t* off, std::size_t np, const in
       }
       diag[a] += t;
     }
+}
+
+void CompressedGradients::assignShape(const double* N, std::size_t entries) {
+  n.resize(entries);
+  for (std::size_t e = 0; e < entries; ++e) n[e] = static_cast<float>(N[e]);
+}
+
+void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
+                            const double* w, const JacobianExtras& ex, const double* x, double* y) {
+  const double* xi = ex.xi && ex.xibar ? ex.xi : nullptr;
+#ifdef HOTM_HAVE_AVX2_KERNEL
+  if (!forcePortable && haveAvx2()) {
+    applyGeneralCompressedAvx2(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(), g.n.data(),
+                               w, xi, ex.xibar, ex.sigma, x, y);
+    return;
+  }
+#endif
+  applyGeneralCompressedPortable(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(),
+                                 g.n.data(), w, xi, ex.xibar, ex.sigma, x, y);
 }
 
 }  // namespace hotm

@@ -30,8 +30,12 @@ struct CompressedGradients {
   // adds the diagonal as conductionDiagonal(off, np, nodes, *this, w, diag) does (the same sums).
   void assign(const std::int64_t* off, std::size_t np, const double* G, const int* nodes = nullptr,
               const double* w = nullptr, double* diag = nullptr);
+  // The shape functions in single precision (for the non-symmetric kernel; empty otherwise).
+  std::vector<float> n;
+  void assignShape(const double* N, std::size_t entries);
   std::size_t bytes() const {
-    return (q[0].capacity() + q[1].capacity() + q[2].capacity()) * sizeof(std::int32_t) + scale.capacity() * sizeof(double);
+    return (q[0].capacity() + q[1].capacity() + q[2].capacity()) * sizeof(std::int32_t) + scale.capacity() * sizeof(double) +
+           n.capacity() * sizeof(float);
   }
 };
 
@@ -58,6 +62,10 @@ struct JacobianExtras {
   const double* sigma = nullptr;
 };
 void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
+                            const double* w, const JacobianExtras& ex, const double* x, double* y);
+// The same with the compressed gradients and their single-precision shape functions (g.n, from assignShape);
+// ex.N is not used. AVX2 kernel where available, like conductionApply.
+void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
                             const double* w, const JacobianExtras& ex, const double* x, double* y);
 // diag[a] += sum_p grad~N_a(x_p) . (w_p grad N_a(x_p) + sigma_p N_a(x_p)).
 void conductionDiagonalGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,

@@ -83,16 +83,15 @@ class MatrixFreeJacobian : public op_t {
   // The connectivity of this step (its gradients are copied in fixed point, if compressed).
   void setConnectivity(const MeshfreeConnectivity& c) {
     c_ = &c;
-    copyPending_ = compressed_ && !general_;  // made by the next update(), with the diagonal
+    copyPending_ = compressed_;  // made by the next update(), with the diagonal
+    shapeCopied_ = false;
   }
-  std::size_t copyBytes() const { return compressed_ && !general_ ? copy_.bytes() : 0; }
+  std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
   // The integration correction and/or the k'(T) term: the non-symmetric (portable, double) kernels. Call before
   // setConnectivity.
   void setExtras(const JacobianExtras& ex) {
     ex_ = ex;
-    const bool g = ex.sigma || (ex.xi && ex.xibar);
-    if (general_ && !g) copyPending_ = compressed_;  // back to the symmetric kernel: its copy may be stale
-    general_ = g;
+    general_ = ex.sigma || (ex.xi && ex.xibar);
   }
   // w: V_p k_p per point; capacity: C_a / dt per overlap node (this rank's points only); dheat: dQ/dT per owned
   // node; fixedT: prescribed temperature per overlap node (NaN = free) or null.
@@ -105,10 +104,19 @@ class MatrixFreeJacobian : public op_t {
       auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
       double* d1 = y.data() + y.stride(1);
-      if (general_)
+      if (general_) {
+        if (copyPending_) {  // the compressed copy without its (symmetric) diagonal
+          for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
+          copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data());
+          copyPending_ = false;
+        }
+        if (compressed_ && !shapeCopied_) {
+          copy_.assignShape(c_->shape().data(), c_->shape().size());
+          shapeCopied_ = true;
+        }
         conductionDiagonalGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w,
                                   ex_, d1);
-      else if (copyPending_) {
+      } else if (copyPending_) {
         for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
         copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(), c_->nodes().data(), w, d1);
         copyPending_ = false;
@@ -147,7 +155,10 @@ class MatrixFreeJacobian : public op_t {
           if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
           y(a, 0) = 0.0;
         }
-        if (general_)
+        if (general_ && compressed_)
+          conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w_, ex_, x.data(),
+                                 y.data());
+        else if (general_)
           conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
                                  ex_, x.data(), y.data());
         else if (compressed_)
@@ -201,6 +212,7 @@ class MatrixFreeJacobian : public op_t {
   bool compressed_;  // reads the compressed copy copy_
   bool copyPending_ = false;
   bool general_ = false;  // non-symmetric kernels with ex_
+  bool shapeCopied_ = false;  // copy_.n holds this connectivity's shape functions
   JacobianExtras ex_;
   mutable double applySeconds_ = 0;
   CompressedGradients copy_;  // kept between steps: fresh memory is first touched page by page, which is slow

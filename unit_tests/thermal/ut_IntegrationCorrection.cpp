@@ -1,0 +1,108 @@
+// The integration correction (thermal/Hotm_IntegrationCorrection) on LME shape functions of a Kuhn-triangulated
+// cube (perturbed nodes): the corrected test gradients satisfy the discrete divergence theorem
+// sum_p V_p grad~N_a(x_p) = b_a at every node to the solver tolerance (the plain LME gradients miss it by percents
+// of the largest b), and they still sum to zero at every point (conservation). Serial (each rank alone).
+#include <gtest/gtest.h>
+
+#include <Teuchos_DefaultSerialComm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "discretization/Hotm_GlobalDiscretization.hpp"
+#include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "mesh/Hotm_TetMesh.hpp"
+#include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_IntegrationCorrection.hpp"
+
+namespace {
+
+hotm::TetMesh kuhnCube(int n, double h, double jitter) {
+  hotm::TetMesh m;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1, 1);
+  auto id = [n](int i, int j, int k) { return static_cast<std::int64_t>((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const int c[3] = {i, j, k};
+        for (int d = 0; d < 3; ++d) {  // interior coordinates jittered, boundary ones kept on the faces
+          const bool face = c[d] == 0 || c[d] == n;
+          m.coords.push_back(h * (c[d] + (face ? 0.0 : jitter * U(rng))));
+        }
+      }
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& p : perms) {
+          int c[3] = {i, j, k};
+          std::int64_t v[4];
+          v[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            c[p[s]] += 1;
+            v[s + 1] = id(c[0], c[1], c[2]);
+          }
+          if (hotm::signedTetVolume(&m.coords[3 * v[0]], &m.coords[3 * v[1]], &m.coords[3 * v[2]], &m.coords[3 * v[3]]) < 0)
+            std::swap(v[2], v[3]);
+          m.tets.insert(m.tets.end(), v, v + 4);
+          m.tetRegion.push_back(0);
+        }
+  m.regionNames = {"Block"};
+  return m;
+}
+
+TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
+  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
+  hotm::GlobalDiscretization g = hotm::discretize(kuhnCube(6, 1e-5, 0.2));
+  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
+  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  const std::size_t np = static_cast<std::size_t>(d.numPoints());
+  const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
+  ASSERT_EQ(nn, static_cast<std::size_t>(d.numOwnedNodes));  // one rank: no ghosts
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c(mp);
+  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
+  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
+
+  hotm::IntegrationCorrection vci(1e-12, 5000);
+  const hotm::IntegrationCorrectionStats st = vci.compute(d, c);
+  EXPECT_TRUE(st.converged) << st.finalResidual;
+  EXPECT_GT(st.iterations, 0);
+
+  const auto& off = c.offsets();
+  std::vector<double> Gt(c.gradient().size());
+  hotm::correctedGradients(off.data(), np, c.nodes().data(), c.shape().data(), c.gradient().data(), vci.xi().data(),
+                           vci.xibar().data(), Gt.data());
+  std::vector<double> b(3 * nn, 0.0), plain(3 * nn, 0.0), corrected(3 * nn, 0.0);
+  for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
+    for (int k = 0; k < 3; ++k) b[3 * static_cast<std::size_t>(d.surfaceNode[s]) + k] = d.surfaceAreaVector[3 * s + k];
+  double bmax = 0;
+  for (double v : b) bmax = std::max(bmax, std::abs(v));
+  ASSERT_GT(bmax, 0.0);
+  for (std::size_t p = 0; p < np; ++p) {
+    double sum[3] = {0, 0, 0}, gmax = 0;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t a = static_cast<std::size_t>(c.nodes()[e]);
+        plain[3 * a + k] += d.mpVolume[p] * c.gradient()[3 * e + k];
+        corrected[3 * a + k] += d.mpVolume[p] * Gt[3 * e + k];
+        sum[k] += Gt[3 * e + k];
+        gmax = std::max(gmax, std::abs(Gt[3 * e + k]));
+      }
+    for (int k = 0; k < 3; ++k) ASSERT_LT(std::abs(sum[k]), 1e-12 * gmax) << "point " << p;  // partition of unity
+  }
+  double before = 0, after = 0;
+  for (std::size_t i = 0; i < 3 * nn; ++i) {
+    before = std::max(before, std::abs(plain[i] - b[i]));
+    after = std::max(after, std::abs(corrected[i] - b[i]));
+  }
+  EXPECT_GT(before, 1e-3 * bmax);  // what the one-point quadrature misses
+  EXPECT_LT(after, 1e-9 * bmax);
+  // A second compute on the same connectivity starts from the solution: (almost) no iterations.
+  const hotm::IntegrationCorrectionStats st2 = vci.compute(d, c);
+  EXPECT_LE(st2.iterations, 2);
+}
+
+}  // namespace
