@@ -12,7 +12,7 @@
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
-# "temperature-dependent"), PARTS ("1 2"), KEEP=1 keeps the run directories (printed at the end).
+# "temperature-dependent"), PARTS ("1 2"), CONFIGS (part 1's list, see below), KEEP=1 keeps the run directories.
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -22,6 +22,8 @@ SERIES=${SERIES:-"8e-6 5.66e-6 4e-6"}
 MATERIAL=${MATERIAL:-constant}
 PARTS=${PARTS:-"1 2"}
 RANKS=${1:-"1 2"}
+# Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
+CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
 WORK=$(mktemp -d)
@@ -65,8 +67,9 @@ if mode == "big":
         s0 = r["steps"][0]
         us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
         op, pc, grad = name.split("_")[1:4]
+        corr = ", integration correction" if "Variationally" in name else ""
         entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
-        print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}: {r['nodes']} nodes, {r['points']} material points, "
+        print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}{corr}: {r['nodes']} nodes, {r['points']} material points, "
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
               f"load average {r['load']}")
         print("   step | pattern | assembly |  solve |  p+a+s | residual | products | Newton | Krylov | Newton residual | "
@@ -77,6 +80,9 @@ if mode == "big":
             print(f"   {i + 1:4d} | {us(s['pattern_s']):7.2f} | {us(s['assembly_s']):8.2f} | {us(s['solve_s']):6.2f} | "
                   f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {us(s.get('apply_s', 0)):8.2f} | {int(s['newton']):6d} | "
                   f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f}")
+        if s0.get("correction_iterations", -1) >= 0:
+            print(f"   integration correction (in step 1's pattern time): {int(s0['correction_iterations'])} CG iterations, "
+                  f"relative residual {s0['correction_residual']:.1e}")
         if s0.get("operator_copy_bytes"):
             print(f"   compressed gradients (rank 0): {s0['operator_copy_bytes'] / 1024 ** 3:.2f} GiB")
         if r["rss"]:
@@ -105,8 +111,8 @@ case " $PARTS " in *" 1 "*)
   echo "== 1. large case, element size $H"
   names=""
   for np in $RANKS; do
-    for cfg in "Assembled RELAXATION Compressed None" "Matrix-Free DIAGONAL Compressed None" \
-               "Matrix-Free DIAGONAL Double None" "Matrix-Free DIAGONAL Double Variationally_Consistent"; do
+    for cfg in $CONFIGS; do
+      cfg=$(echo "$cfg" | tr : ' ')
       set -- $cfg
       name="big_$1_$2_$3_$4_np$np"
       run "$name" "$np" "$H" "$1" "$2" "$3" "$4"

@@ -149,36 +149,46 @@ void applyCompressedPortable(const std::int64_t* off, std::size_t np, const int*
   }
 }
 
-// The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given, the scatter
-// the correction n_e (xi_a . v - xibar_p . v) when xi is. One template for both instruction sets.
-template <bool Avx>
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-inline void applyGeneralCompressedBody(const std::int64_t* off, std::size_t np, const int* nodes,
-                                       const std::int32_t* qx, const std::int32_t* qy, const std::int32_t* qz,
-                                       const double* scale, const float* nf, const double* w, const double* xi,
-                                       const double* xibar, const double* sigma, const double* xv, double* yv) {
+// The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given (Sigma), the
+// scatter the correction n_e (xi_a . v - xibar_p . v) when xi is (Corr). Four partial sums per component, as in
+// the symmetric kernels (one sum would be bound by the latency of the additions).
+template <bool Sigma, bool Corr>
+void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
+                                     const std::int32_t* qy, const std::int32_t* qz, const double* scale,
+                                     const float* nf, const double* w, const double* xi, const double* xibar,
+                                     const double* sigma, const double* xv, double* yv) {
   for (std::size_t p = 0; p < np; ++p) {
     const std::int64_t b = off[p], e1 = off[p + 1];
-    double s0 = 0, s1 = 0, s2 = 0, sn = 0;
-    for (std::int64_t e = b; e < e1; ++e) {
+    double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0}, sn[4] = {0, 0, 0, 0};
+    std::int64_t e = b;
+    for (; e + 4 <= e1; e += 4)
+      for (int u = 0; u < 4; ++u) {
+        const double xa = xv[nodes[e + u]];
+        s0[u] += static_cast<double>(qx[e + u]) * xa;
+        s1[u] += static_cast<double>(qy[e + u]) * xa;
+        s2[u] += static_cast<double>(qz[e + u]) * xa;
+        if (Sigma) sn[u] += static_cast<double>(nf[e + u]) * xa;
+      }
+    for (; e < e1; ++e) {
       const double xa = xv[nodes[e]];
-      s0 += static_cast<double>(qx[e]) * xa;
-      s1 += static_cast<double>(qy[e]) * xa;
-      s2 += static_cast<double>(qz[e]) * xa;
-      if (sigma) sn += static_cast<double>(nf[e]) * xa;
+      s0[0] += static_cast<double>(qx[e]) * xa;
+      s1[0] += static_cast<double>(qy[e]) * xa;
+      s2[0] += static_cast<double>(qz[e]) * xa;
+      if (Sigma) sn[0] += static_cast<double>(nf[e]) * xa;
     }
     const double* sc = scale + 3 * p;
-    double v[3] = {w[p] * sc[0] * s0, w[p] * sc[1] * s1, w[p] * sc[2] * s2};
-    if (sigma)
-      for (int k = 0; k < 3; ++k) v[k] += sn * sigma[3 * p + k];
+    double v[3] = {w[p] * (sc[0] * ((s0[0] + s0[1]) + (s0[2] + s0[3]))), w[p] * (sc[1] * ((s1[0] + s1[1]) + (s1[2] + s1[3]))),
+                   w[p] * (sc[2] * ((s2[0] + s2[1]) + (s2[2] + s2[3])))};
+    if (Sigma) {
+      const double snp = (sn[0] + sn[1]) + (sn[2] + sn[3]);
+      for (int k = 0; k < 3; ++k) v[k] += snp * sigma[3 * p + k];
+    }
     const double h0 = sc[0] * v[0], h1 = sc[1] * v[1], h2 = sc[2] * v[2];
-    const double xbv = xi ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
-    for (std::int64_t e = b; e < e1; ++e) {
+    const double xbv = Corr ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
+    for (e = b; e < e1; ++e) {
       const int a = nodes[e];
       double t = static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
-      if (xi) {
+      if (Corr) {
         const double* xa = xi + 3 * static_cast<std::size_t>(a);
         t += static_cast<double>(nf[e]) * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
       }
@@ -187,11 +197,17 @@ inline void applyGeneralCompressedBody(const std::int64_t* off, std::size_t np, 
   }
 }
 
+using GeneralKernel = void (*)(const std::int64_t*, std::size_t, const int*, const std::int32_t*, const std::int32_t*,
+                               const std::int32_t*, const double*, const float*, const double*, const double*,
+                               const double*, const double*, const double*, double*);
+
 void applyGeneralCompressedPortable(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                     const std::int32_t* qy, const std::int32_t* qz, const double* scale,
                                     const float* nf, const double* w, const double* xi, const double* xibar,
                                     const double* sigma, const double* xv, double* yv) {
-  applyGeneralCompressedBody<false>(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
+  const GeneralKernel k = sigma ? (xi ? applyGeneralCompressedPortableT<true, true> : applyGeneralCompressedPortableT<true, false>)
+                                : (xi ? applyGeneralCompressedPortableT<false, true> : applyGeneralCompressedPortableT<false, false>);
+  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
 }
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -255,11 +271,97 @@ __attribute__((target("avx2,fma"))) void applyCompressedAvx2(const std::int64_t*
 #undef HOTM_LOAD4
 }
 
-__attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2(
+// The same sums as applyGeneralCompressedPortableT (lane u holds the entries e = b + u mod 4, the remainder lane 0).
+template <bool Sigma, bool Corr>
+__attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2T(
     const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx, const std::int32_t* qy,
     const std::int32_t* qz, const double* scale, const float* nf, const double* w, const double* xi,
     const double* xibar, const double* sigma, const double* xv, double* yv) {
-  applyGeneralCompressedBody<true>(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
+#define HOTM_LOAD4(q) _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q)))
+#define HOTM_LOAD4F(q) _mm256_cvtps_pd(_mm_loadu_ps(q))
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t b = off[p], e1 = off[p + 1];
+    if (p + 1 < np) {
+      const std::int64_t n = off[p + 1];
+      __builtin_prefetch(nodes + n + 16);
+      __builtin_prefetch(qx + n + 16);
+      __builtin_prefetch(qy + n + 16);
+      __builtin_prefetch(qz + n + 16);
+      __builtin_prefetch(nf + n + 16);
+    }
+    __m256d a0 = _mm256_setzero_pd(), a1 = _mm256_setzero_pd(), a2 = _mm256_setzero_pd(), an = _mm256_setzero_pd();
+    std::int64_t e = b;
+    for (; e + 4 <= e1; e += 4) {
+      const __m256d x = _mm256_set_pd(xv[nodes[e + 3]], xv[nodes[e + 2]], xv[nodes[e + 1]], xv[nodes[e]]);
+      a0 = _mm256_fmadd_pd(HOTM_LOAD4(qx + e), x, a0);
+      a1 = _mm256_fmadd_pd(HOTM_LOAD4(qy + e), x, a1);
+      a2 = _mm256_fmadd_pd(HOTM_LOAD4(qz + e), x, a2);
+      if (Sigma) an = _mm256_fmadd_pd(HOTM_LOAD4F(nf + e), x, an);
+    }
+    alignas(32) double s0[4], s1[4], s2[4], sn[4];
+    _mm256_store_pd(s0, a0);
+    _mm256_store_pd(s1, a1);
+    _mm256_store_pd(s2, a2);
+    _mm256_store_pd(sn, an);
+    for (; e < e1; ++e) {
+      const double xa = xv[nodes[e]];
+      s0[0] = __builtin_fma(static_cast<double>(qx[e]), xa, s0[0]);
+      s1[0] = __builtin_fma(static_cast<double>(qy[e]), xa, s1[0]);
+      s2[0] = __builtin_fma(static_cast<double>(qz[e]), xa, s2[0]);
+      if (Sigma) sn[0] = __builtin_fma(static_cast<double>(nf[e]), xa, sn[0]);
+    }
+    const double* sc = scale + 3 * p;
+    double v[3] = {w[p] * (sc[0] * ((s0[0] + s0[1]) + (s0[2] + s0[3]))), w[p] * (sc[1] * ((s1[0] + s1[1]) + (s1[2] + s1[3]))),
+                   w[p] * (sc[2] * ((s2[0] + s2[1]) + (s2[2] + s2[3])))};
+    if (Sigma) {
+      const double snp = (sn[0] + sn[1]) + (sn[2] + sn[3]);
+      for (int k = 0; k < 3; ++k) v[k] = __builtin_fma(snp, sigma[3 * p + k], v[k]);
+    }
+    const __m256d H0 = _mm256_set1_pd(sc[0] * v[0]), H1 = _mm256_set1_pd(sc[1] * v[1]), H2 = _mm256_set1_pd(sc[2] * v[2]);
+    const double xbv = Corr ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
+    const __m256d XB = _mm256_set1_pd(xbv);
+    for (e = b; e + 4 <= e1; e += 4) {
+      __m256d t = _mm256_mul_pd(HOTM_LOAD4(qx + e), H0);
+      t = _mm256_fmadd_pd(HOTM_LOAD4(qy + e), H1, t);
+      t = _mm256_fmadd_pd(HOTM_LOAD4(qz + e), H2, t);
+      if (Corr) {
+        double dv[4];
+        for (int u = 0; u < 4; ++u) {
+          const double* xa = xi + 3 * static_cast<std::size_t>(nodes[e + u]);
+          dv[u] = xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2];
+        }
+        const __m256d d = _mm256_sub_pd(_mm256_set_pd(dv[3], dv[2], dv[1], dv[0]), XB);
+        t = _mm256_fmadd_pd(HOTM_LOAD4F(nf + e), d, t);
+      }
+      alignas(32) double o[4];
+      _mm256_store_pd(o, t);
+      yv[nodes[e]] += o[0];
+      yv[nodes[e + 1]] += o[1];
+      yv[nodes[e + 2]] += o[2];
+      yv[nodes[e + 3]] += o[3];
+    }
+    for (; e < e1; ++e) {
+      const int a = nodes[e];
+      double t = static_cast<double>(qx[e]) * (sc[0] * v[0]) + static_cast<double>(qy[e]) * (sc[1] * v[1]) +
+                 static_cast<double>(qz[e]) * (sc[2] * v[2]);
+      if (Corr) {
+        const double* xa = xi + 3 * static_cast<std::size_t>(a);
+        t += static_cast<double>(nf[e]) * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
+      }
+      yv[a] += t;
+    }
+  }
+#undef HOTM_LOAD4
+#undef HOTM_LOAD4F
+}
+
+void applyGeneralCompressedAvx2(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
+                                const std::int32_t* qy, const std::int32_t* qz, const double* scale, const float* nf,
+                                const double* w, const double* xi, const double* xibar, const double* sigma,
+                                const double* xv, double* yv) {
+  const GeneralKernel k = sigma ? (xi ? applyGeneralCompressedAvx2T<true, true> : applyGeneralCompressedAvx2T<true, false>)
+                                : (xi ? applyGeneralCompressedAvx2T<false, true> : applyGeneralCompressedAvx2T<false, false>);
+  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
 }
 
 bool haveAvx2() {

@@ -14,29 +14,44 @@ namespace hotm {
 
 namespace {
 
-// Y = (M_L - M_C) X on the owned map, three columns: per point, y_a += V_p N_a (x_a - xbar_p).
+// Y = (M_L - M_C) X on the owned map, three columns: per point, y_a += V_p N_a (x_a - xbar_p). The point loop
+// runs on node-interleaved copies (x, y, z of a node in one cache line; the multivector keeps its columns apart).
 void applyLaplacian(const LocalDiscretization& d, const MeshfreeConnectivity& c, const mv_t& X, mv_t& Xov, mv_t& Yov,
-                    mv_t& Y) {
+                    mv_t& Y, std::vector<double>& xs, std::vector<double>& ys) {
   Xov.doImport(X, *d.nodeImporter, Tpetra::INSERT);
   {
     auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    const std::size_t nl = x.extent(0);
+    xs.resize(3 * nl);
+    ys.assign(3 * nl, 0.0);
+    for (std::size_t a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) xs[3 * a + k] = x(a, k);
+  }
+  const auto& off = c.offsets();
+  const LO* nodes = c.nodes().data();
+  const double* N = c.shape().data();
+  for (std::size_t p = 0; p < c.numPoints(); ++p) {
+    double xb0 = 0, xb1 = 0, xb2 = 0;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double* xa = &xs[3 * static_cast<std::size_t>(nodes[e])];
+      xb0 += N[e] * xa[0];
+      xb1 += N[e] * xa[1];
+      xb2 += N[e] * xa[2];
+    }
+    const double V = d.mpVolume[p];
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const std::size_t a = 3 * static_cast<std::size_t>(nodes[e]);
+      const double s = V * N[e];
+      ys[a] += s * (xs[a] - xb0);
+      ys[a + 1] += s * (xs[a + 1] - xb1);
+      ys[a + 2] += s * (xs[a + 2] - xb2);
+    }
+  }
+  {
     auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
     const std::size_t nl = y.extent(0);
     for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) y(a, k) = 0.0;
-    const auto& off = c.offsets();
-    const LO* nodes = c.nodes().data();
-    const double* N = c.shape().data();
-    for (std::size_t p = 0; p < c.numPoints(); ++p) {
-      double xb[3] = {0, 0, 0};
-      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
-        for (int k = 0; k < 3; ++k) xb[k] += N[e] * x(nodes[e], k);
-      const double V = d.mpVolume[p];
-      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-        const double s = V * N[e];
-        for (int k = 0; k < 3; ++k) y(nodes[e], k) += s * (x(nodes[e], k) - xb[k]);
-      }
-    }
+      for (int k = 0; k < 3; ++k) y(a, k) = ys[3 * a + k];
   }
   Y.putScalar(0.0);
   Y.doExport(Yov, *d.nodeImporter, Tpetra::ADD);
@@ -91,10 +106,11 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
       for (int k = 0; k < 3; ++k) x(a, k) = lastOwnedXi_[3 * static_cast<std::size_t>(a) + k];
   }
   Teuchos::Array<double> bn(3), rn(3), rz(3), rzNew(3), pAp(3);
+  std::vector<double> xs, ys;  // interleaved scratch of applyLaplacian
   rhs.norm2(bn());
   stats_ = IntegrationCorrectionStats();
   stats_.initialDefect = std::max({bn[0], bn[1], bn[2]});
-  applyLaplacian(d, c, X, ov, ov2, AP);
+  applyLaplacian(d, c, X, ov, ov2, AP, xs, ys);
   R.update(1.0, rhs, -1.0, AP, 0.0);
   const auto precondition = [&]() {
     for (int k = 0; k < 3; ++k) Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *R.getVector(k), 0.0);
@@ -111,7 +127,7 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
   R.dot(Z, rz());
   int it = 0;
   for (; it < maxIterations_ && rel > tolerance_; ++it) {
-    applyLaplacian(d, c, P, ov, ov2, AP);
+    applyLaplacian(d, c, P, ov, ov2, AP, xs, ys);
     P.dot(AP, pAp());
     for (int k = 0; k < 3; ++k) {
       // A column already solved (rz = 0) or on the null space (pAp = 0) takes no step.

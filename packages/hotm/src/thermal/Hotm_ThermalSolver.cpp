@@ -246,6 +246,12 @@ ParameterSchema ThermalSolver::schema() {
               "docs/thermal.md). Energy stays exactly conserved; the Jacobian becomes non-symmetric (GMRES) and "
               "needs 'Operator' 'Matrix-Free'. 'None': the plain one-point quadrature (symmetric; CG).")
       .oneOf({"Variationally Consistent", "None"});
+  s.addDouble("Integration Correction Tolerance", 1e-4,
+              "Relative residual at which the correction's CG stops. The linear patch test then holds to about this "
+              "times the uncorrected error (case h: 3e-6 of the rise at 1e-4, 2e-8 at 1e-6, 1e-12 at 1e-12); the "
+              "accuracy of smooth solutions is the same from 1e-2 on (case a), and every value conserves energy "
+              "exactly. Smaller values cost more CG iterations once per connectivity.", "-")
+      .positive().lessThan(1);
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
             "Newton, quadratic convergence where k depends on T. It makes the Jacobian non-symmetric (GMRES) and needs "
@@ -296,6 +302,7 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
   correction_ = p.get<std::string>("Integration Correction") == "Variationally Consistent";
+  correctionTolerance_ = p.get<double>("Integration Correction Tolerance");
   conductivityDerivative_ = p.get<bool>("Conductivity Derivative");
   const std::string op = ls.get<std::string>("Operator");
   precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
@@ -756,7 +763,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   if (correction_) {
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
-    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(1e-10, 5000);
+    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
       const IntegrationCorrectionStats st = vci_->compute(d, c);
       vciGeneration_ = c.generation();
@@ -766,8 +773,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
       // Any xi keeps the energy balance exact; an unconverged one only satisfies the constraint less well.
       if (!st.converged && d.ownedNodeMap->getComm()->getRank() == 0)
         std::fprintf(stderr, "hotm: warning: the integration correction reached a relative residual of %.2e in %d CG "
-                             "iterations (asked 1e-10); the linear patch test then holds to about that level\n",
-                     st.finalResidual, st.iterations);
+                             "iterations (asked %.1e); the linear patch test then holds to about that level\n",
+                     st.finalResidual, st.iterations, correctionTolerance_);
     }
     xi = vci_->xi().data();
     xibar = vci_->xibar().data();

@@ -107,6 +107,7 @@ class ThermalSolver {
   bool enthalpyUpdate_ = true;
   bool correction_ = true;              // variationally consistent integration (thermal/Hotm_IntegrationCorrection)
   bool conductivityDerivative_ = true;  // the k'(T) term in the Jacobian
+  double correctionTolerance_ = 1e-4;
   std::unique_ptr<IntegrationCorrection> vci_;
   std::uint64_t vciGeneration_ = 0;
   const LocalDiscretization* vciDisc_ = nullptr;
