@@ -8,6 +8,7 @@ import numpy as np
 
 import hotm_analytic as A
 from hotm_inputs import render_template, refinement_series
+from hotm_results import read_material_points
 
 NAME = "c_stationary_gaussian"
 
@@ -55,7 +56,13 @@ decrease monotonically (it changes sign between resolutions), so no order is ass
 orders are only reported. gamma = 4: at the default gamma = 1.8 the wider LME supports (cut-off 2.8 h) smear the
 peak of a source only 5 h wide: the measured centre errors at h = 10 um are -3.9%, -1.3%, -0.4% at 0.1, 0.3,
 1 ms with gamma = 1.8 against -0.6%, +0.6%, +0.8% with gamma = 4 (which also costs a fifth: fewer support
-nodes per point)."""
+nodes per point). (The figures above are without the integration correction.)
+With the integration correction (the default since 2026-12-16), measured at 0.2 / 0.5 / 1 ms: 0.16% / 1.17% / 1.42%
+at 20 um, 0.10% / 0.53% / 0.63% at 14 um, 0.008% / 0.42% / 0.47% at 10 um: the early times are much better, the
+late ones worse than before at every h (the probe reads high), still within 1%. `rise_l2_1ms`, the volume-weighted
+L2 error of the whole field at 1 ms (added with the correction), is 1.21%, 0.57%, 0.37% (pairwise orders 2.2 and
+1.2, least squares 1.71): asserted at 1%, its order reported, not asserted, as it does not reach 1.8 on these
+three meshes. Why the correction makes the late corner value worse is not understood yet."""
 
 
 def resolutions(level):
@@ -98,4 +105,14 @@ def evaluate(run_dir, h):
         if k == len(TIMES) - 1:
             q["profile"] = profile
         out.append(q)
+    # The field at the end: volume-weighted L2 norm of the rise over all material points.
+    mp = read_material_points(run_dir, -1, fields=["temperature", "volume"])
+    if abs(mp["time"] - T_END) > 1e-9 * T_END:
+        raise RuntimeError(f"last snapshot at t = {mp['time']} s, expected {T_END} s")
+    X, V = mp["position"], mp["volume"]
+    sim = mp["temperature"] - T0
+    ref = np.array([float(A.gaussian_stationary_box(x[0], x[1], x[2], T_END, P, A_1E, K, RHO, C, BOX)) for x in X])
+    l2 = lambda f: math.sqrt(float(np.sum(V * f * f)))
+    out.append(dict(quantity=f"rise_l2_{T_END * 1e3:g}ms", value=l2(sim), reference=l2(ref),
+                    rel_error=l2(sim - ref) / l2(ref), tolerance=0.01, min_order=None))
     return out

@@ -16,16 +16,16 @@ ALPHA = K / (RHO * C)
 P = 5.0                                   # W absorbed, the whole beam (the half box takes P / 2)
 SIGMA = 20.0e-6                           # m: q = P / (2 pi sigma^2) exp(-r^2 / (2 sigma^2)); w = 2 sigma
 W = 2.0 * SIGMA
-V, X_START = 0.4, 40.0e-6                 # m/s, m
-BOX = (0.0, 270.0e-6, 70.0e-6, 70.0e-6)  # x0, x1, Ly, Lz: [x0, x1] x [0, Ly] x [-Lz, 0]
+V, X_START = 0.4, 90.0e-6                 # m/s, m: 4.5 sigma from the face x = 0
+BOX = (0.0, 380.0e-6, 70.0e-6, 70.0e-6)  # x0, x1, Ly, Lz: [x0, x1] x [0, Ly] x [-Lz, 0]; x1 4.5 sigma ahead at T_END
 T0, DT_ISO = 300.0, 500.0                 # K: initial temperature, isotherm T0 + DT_ISO compared
-T_END = 0.5e-3                            # s: the beam is at X_START + V T_END = 240 um
+T_END = 0.5e-3                            # s: the beam is at X_START + V T_END = 290 um
 GAMMA = 4.0
 H_COARSE = 10.0e-6
 STEPS_COARSE = 100
 DX_LINE, DX_GRID, DY_GRID = 1.0e-6, 2.5e-6, 2.0e-6    # probe spacings (m)
-X_LINE = (100.0e-6, 265.0e-6)
-X_GRID, Y_GRID = (150.0e-6, 265.0e-6), 60.0e-6
+X_LINE = (150.0e-6, 315.0e-6)
+X_GRID, Y_GRID = (200.0e-6, 315.0e-6), 60.0e-6
 
 DESCRIPTION = f"""\
 A Gaussian beam (absorbed power P = {P:g} W, sigma = {SIGMA * 1e6:g} um, i.e. w = {W * 1e6:g} um) starts at x = {X_START * 1e6:g} um
@@ -56,7 +56,20 @@ centreline the isotherm is crossed at a shallow angle (dT/dx = 7 K/um), so a fie
 crossing by 0.7 um; the centreline is also an edge of the half body (the symmetry plane meets the top face),
 where the LME is one-dimensional; meshing the full width (the centreline inside the face) reduced the tail error
 at 10 um only from 3.0% to 2.2%. That is why the CI level goes down to 5 um. The width converges fast but not
-monotonically (unstructured meshes), so no order is asserted for either; gamma = 4 as in case c."""
+monotonically (unstructured meshes), so no order is asserted for either; gamma = 4 as in case c.
+(The figures above are from an earlier version of the case, see below.)
+What this case found, and is fixed (2026-12-16), through `surface_rise_rms`, the RMS error of the rise over all
+surface probes (centreline and grid): it was 7.7%, 6.1%, 5.1% at 10, 7.1, 5 um (order 0.6). Two causes:
+(1) the box then ended 30 um (1.5 sigma) ahead of the beam's final position and the beam started 2 sigma from the
+other end: 6.5% of the beam missed the body in HOTM, while the image-source reference reflects the part beyond an
+adiabatic face back into the box (at x = 265 um the reference read 1033 K of rise, 678 K for a long box, HOTM
+783 K). The box now reaches 4.5 sigma beyond both beam ends. (2) BDF2 steps took the loads averaged over
+[t_n, t_n+1], i.e. at t_n+1/2, an O(dt) lag of the moving source (the field too hot behind the beam); BDF2 steps
+now average over [t_n+1 - dt/2, t_n+1 + dt/2] (docs/thermal.md). Now (integration correction on, the default):
+surface RMS 3.2%, 1.26%, 0.69% at 10, 7.1, 5 um (least-squares order 2.23), asserted at 1% and order >= 1.8; width
+0.48%, 0.18%, 0.13%; tail 1.8%, 0.41%, 0.24%. The width and tail are still not order-asserted: they are
+interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 2.9/0.7 for the
+width, 4.3/1.5 for the tail)."""
 
 
 def resolutions(level):
@@ -143,4 +156,9 @@ def evaluate(run_dir, h):
                    label="HOTM probes (LME field)", label_ref="exact (half box, images)")
     return [dict(quantity="isotherm_width", value=width_s, reference=width_r, tolerance=0.01, min_order=None,
                  profile=profile),
-            dict(quantity="tail_length", value=tail_s, reference=tail_r, tolerance=0.01, min_order=None)]
+            dict(quantity="tail_length", value=tail_s, reference=tail_r, tolerance=0.01, min_order=None),
+            # The field itself: RMS over every probe (centreline and surface grid) of the rise.
+            dict(quantity="surface_rise_rms", value=float(np.sqrt(np.mean(sim ** 2))),
+                 reference=float(np.sqrt(np.mean(ref ** 2))),
+                 rel_error=float(np.sqrt(np.mean((sim - ref) ** 2) / np.mean(ref ** 2))), tolerance=0.01,
+                 min_order=1.8)]

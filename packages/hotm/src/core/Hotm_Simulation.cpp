@@ -613,7 +613,8 @@ std::vector<std::string> Simulation::historyExtraColumns() const {
   return c;
 }
 
-void Simulation::thermalLoads(double t, double tStart, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap) {
+void Simulation::thermalLoads(double t, double tStart, double tWindowEnd, std::vector<double>& pointHeat,
+                              std::vector<double>& fixedOverlap) {
   pointHeat.clear();
   fixedOverlap.clear();
   if (pointSources_) {
@@ -623,7 +624,7 @@ void Simulation::thermalLoads(double t, double tStart, std::vector<double>& poin
     ps.position = disc_.mpX.data();
     ps.volume = disc_.mpVolume.data();
     ps.temperature = mpTemperature_.data();
-    ps.time = t;
+    ps.time = tWindowEnd;
     ps.stepStart = tStart;
     for (const auto& f : heatFluxes_) f->addPointHeat(ps, pointHeat.data());
   }
@@ -658,9 +659,15 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     double hh = std::min(h, t - tc);
     if (t - (tc + hh) < 1e-3 * hh) hh = t - tc;  // no sliver at the end
     const double tEnd = (hh == t - tc) ? t : tc + hh;
-    thermalLoads(tEnd, tc, pointHeat, fixedT);
+    // The loads' time window: [t_n, t_n+1] (their average over the step: backward Euler's exact heat bookkeeping),
+    // or, for a BDF2 step, [t_n+1 - h/2, t_n+1 + h/2]: BDF2 needs the load at t_n+1, and the step average is
+    // that at t_n+1/2, an O(h) error that cost case d its second order; the centred window is second order and
+    // still averages loads that switch or move within a step.
+    const bool centred = thermal_->nextStepIsBdf2();
+    const double w0 = centred ? tEnd - 0.5 * hh : tc, w1 = centred ? tEnd + 0.5 * hh : tEnd;
+    thermalLoads(tEnd, w0, w1, pointHeat, fixedT);
     ThermalSolver::Loads loads;
-    loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(tEnd, tc, To, q, dq); };
+    loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(w1, w0, To, q, dq); };
     loads.pointHeat = pointHeat.empty() ? nullptr : pointHeat.data();
     loads.fixedTemperature = fixedT.empty() ? nullptr : fixedT.data();
     const ThermalStepResult r = thermal_->step(hh, disc_, *connectivity_, pointMaterial_, Tn, T, loads);
@@ -716,15 +723,15 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       std::vector<double> local(nm, 0.0), global(nm, 0.0), xs, Ts(ns), q(ns), dq(ns), qp;
       auto Tv = T.getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
-      SurfaceState ss = surfaceState(tEnd, xs, tc);
+      SurfaceState ss = surfaceState(w1, xs, w0);
       ss.temperature = Ts.data();
       PointState ps;
       ps.count = static_cast<std::size_t>(disc_.numPoints());
       ps.position = disc_.mpX.data();
       ps.volume = disc_.mpVolume.data();
       ps.temperature = mpTemperature_.data();
-      ps.time = tEnd;
-      ps.stepStart = tc;
+      ps.time = w1;
+      ps.stepStart = w0;
       for (std::size_t m = 0; m < nm; ++m) {
         std::fill(q.begin(), q.end(), 0.0);
         qp.assign(ps.count, 0.0);

@@ -65,7 +65,9 @@ class Simulation {
   void updateLoadGeometry(double t);  // collective: the heat fluxes' view of the moved surface (shadows)
   // Advances the temperature from t to t + dt on the current geometry (in sub-steps when Adaptive rejects).
   void thermalStep(long long step, double t, double dt);
-  void thermalLoads(double t, double tStart, std::vector<double>& pointHeat, std::vector<double>& fixedOverlap);
+  // Point sources averaged over [tStart, tWindowEnd]; prescribed temperatures at t (the end of the step).
+  void thermalLoads(double t, double tStart, double tWindowEnd, std::vector<double>& pointHeat,
+                    std::vector<double>& fixedOverlap);
   // Loads of the step [tStart, t] (tStart = t: instantaneous values).
   void surfaceHeat(double t, double tStart, const double* ownedT, double* heat, double* dHeatdT);
   SurfaceState surfaceState(double t, std::vector<double>& positions, double tStart);

@@ -89,6 +89,8 @@ class ThermalSolver {
                          const Loads& loads);
   // The step from Tn with size dt was accepted: Tn becomes BDF2's T^n-1.
   void accept(const mv_t& Tn, double dt);
+  // The next step() uses the BDF2 formula (BDF2 chosen and a step accepted since the start or the last rejection).
+  bool nextStepIsBdf2() const { return integrator_ == "BDF2" && !previous_.is_null() && previousDt_ > 0; }
   const std::string& integrator() const { return integrator_; }
 
 
