@@ -254,8 +254,8 @@ ParameterSchema ThermalSolver::schema() {
       .positive().lessThan(1);
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
-            "Newton, quadratic convergence where k depends on T. It makes the Jacobian non-symmetric (GMRES) and needs "
-            "'Operator' 'Matrix-Free'. false: the term is left out (a quasi-Newton iteration converging to the same "
+            "Newton, quadratic convergence where k depends on T. It makes the Jacobian non-symmetric (GMRES); the "
+            "assembled operator ('Operator' 'Assembled') leaves it out. false: the term is left out (a quasi-Newton iteration converging to the same "
             "solution). For a constant conductivity the term is zero and the setting changes nothing.");
   auto ls = std::make_shared<ParameterSchema>("The linear solver of each Newton iteration.");
   ls->addString("Solver Type", "Automatic",
