@@ -10,36 +10,9 @@
 #include "parallel/Hotm_Distribution.hpp"
 #include "parallel/Hotm_NodalFields.hpp"
 #include "parallel/Hotm_Partitioner.hpp"
+#include "../support/Hotm_TestMeshes.hpp"
 
 namespace {
-
-// n^3 unit cubes of edge h, each split into 6 positively oriented tets (Kuhn triangulation).
-hotm::TetMesh structuredMesh(int n, double h) {
-  hotm::TetMesh m;
-  auto id = [n](int i, int j, int k) { return static_cast<std::int64_t>((k * (n + 1) + j) * (n + 1) + i); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) m.coords.insert(m.coords.end(), {i * h, j * h, k * h});
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          std::int64_t v[4];
-          v[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            c[p[s]] += 1;
-            v[s + 1] = id(c[0], c[1], c[2]);
-          }
-          if (hotm::signedTetVolume(&m.coords[3 * v[0]], &m.coords[3 * v[1]], &m.coords[3 * v[2]], &m.coords[3 * v[3]]) < 0)
-            std::swap(v[2], v[3]);
-          m.tets.insert(m.tets.end(), v, v + 4);
-          m.tetRegion.push_back(0);
-        }
-  m.regionNames = {"Block"};
-  return m;
-}
 
 struct Fixture {
   Teuchos::RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
@@ -48,7 +21,7 @@ struct Fixture {
   explicit Fixture(int n = 6) {
     std::vector<int> part;
     if (comm->getRank() == 0) {
-      global = hotm::discretize(structuredMesh(n, 1e-3));
+      global = hotm::discretize(hotm::test::kuhnCube(n, 1e-3));
       part = hotm::partitionNodes(global.numNodes(), global.mpNodes, comm->getSize());
     }
     local = hotm::distribute(comm, global, part);  // broadcasts global to every rank
@@ -136,7 +109,7 @@ TEST(Distribution, VolumeSurfaceAndBodies) {
 }
 
 TEST(Partitioner, DeterministicAndBalanced) {
-  const hotm::TetMesh m = structuredMesh(5, 1.0);
+  const hotm::TetMesh m = hotm::test::kuhnCube(5, 1.0);
   const auto p1 = hotm::partitionNodes(m.numNodes(), m.tets, 2);
   const auto p2 = hotm::partitionNodes(m.numNodes(), m.tets, 2);
   EXPECT_EQ(p1, p2);
