@@ -192,7 +192,9 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     EXPECT_LT(std::abs(sd), 1e-12 * ad) << "sigma " << withSigma;  // the columns sum to zero
     EXPECT_LT(std::abs(sc), 1e-6 * ad) << "sigma " << withSigma;
     // Without the k'(T) term a constant field has no flux.
-    if (!withSigma) EXPECT_LT(maxAbs(run(false, ones)), 1e-12 * scale * 1000.0 / maxAbs(x));
+    if (!withSigma) {
+      EXPECT_LT(maxAbs(run(false, ones)), 1e-12 * scale * 1000.0 / maxAbs(x));
+    }
     // The correction changes the operator: compare with the plain one.
     std::vector<double> yp(s.numNodes, 0.0);
     hotm::conductionApply(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), x.data(), yp.data());

@@ -49,8 +49,8 @@ void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* node
                         double* diag);
 void conductionDiagonal(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
                         const double* w, double* diag);
-// The non-symmetric Jacobian (portable kernel, double gradients): the integration correction's test gradients
-// (thermal/Hotm_IntegrationCorrection) and/or the k'(T) term,
+// The non-symmetric Jacobian on the double gradients (portable; the compressed version below): the integration
+// correction's test gradients (thermal/Hotm_IntegrationCorrection) and/or the k'(T) term,
 //   y_a += sum_p grad~N_a(x_p) . v_p,   v_p = w_p G_p x + sigma_p sum_b N_b(x_p) x_b,
 //   grad~N_a(x_p) = grad N_a(x_p) + N_a(x_p) (xi_a - xibar_p),
 // sigma_p = V_p k'(T_p) grad T_p (3 per point). xi (3 per overlap node) and xibar (3 per point) both null: no

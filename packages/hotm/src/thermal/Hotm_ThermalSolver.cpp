@@ -69,7 +69,8 @@ void reserveHuge(std::vector<T>& v, std::size_t n) {
 // fixed-point copy of the gradients made once per step (16 instead of 28 bytes per support entry: the product
 // is bound by memory bandwidth); Newton's residual stays in double, so the converged temperatures meet the same
 // Newton tolerance. The ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse
-// diagonal (Jacobi) is the preconditioner.
+// diagonal (Jacobi) is the preconditioner. With the integration correction or the k'(T) term (setExtras) the test
+// gradients are the corrected ones and the product adds the k'(T) column term: non-symmetric, for GMRES.
 class MatrixFreeJacobian : public op_t {
  public:
   MatrixFreeJacobian(const LocalDiscretization& d, bool compressed)
@@ -87,8 +88,8 @@ class MatrixFreeJacobian : public op_t {
     shapeCopied_ = false;
   }
   std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
-  // The integration correction and/or the k'(T) term: the non-symmetric (portable, double) kernels. Call before
-  // setConnectivity.
+  // The integration correction and/or the k'(T) term: the non-symmetric kernels (on the compressed copy, with its
+  // single-precision shape functions, or on the double gradients). Call before setConnectivity.
   void setExtras(const JacobianExtras& ex) {
     ex_ = ex;
     general_ = ex.sigma || (ex.xi && ex.xibar);
