@@ -8,7 +8,8 @@
 #     wall time x ranks / nodes), the time in the matrix-free products, Newton and Krylov iterations, the final
 #     relative Newton residual, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
-#     preconditioner the solver offers, to show how the iteration count grows as h shrinks at fixed dt.
+#     preconditioner the solver offers (and the matrix-free one with the integration correction, GMRES, whose own CG
+#     iteration count is printed too), to show how the iteration count grows as h shrinks at fixed dt.
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
@@ -89,19 +90,25 @@ if mode == "big":
             print(f"   peak resident memory per rank: {', '.join(f'{x:.2f}' for x in r['rss'])} GiB "
                   f"({1024 ** 3 * sum(r['rss']) / r['nodes'] / 1024:.1f} KiB per node in all)")
 else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
-    rows, sizes = {}, {}
+    rows, sizes, corr = {}, {}, {}
     for name in names:
-        _, k, op, pc = name.split("_")
+        _, k, op, pc = name.split("_")[:4]
+        if name.endswith("_VC"): pc += " + correction"
         r = parse(name)
         sizes[int(k)] = r["nodes"]
         its = [s["krylov"] / max(1, s["newton"]) for s in r["steps"]]
         solve = sum(s["solve_s"] for s in r["steps"]) / max(1, sum(s["newton"] for s in r["steps"]))
         rows.setdefault(f"{op} {pc}", {})[int(k)] = (its, 1e6 * solve / r["nodes"])
+        ci = r["steps"][0].get("correction_iterations", -1)
+        if ci >= 0: corr[int(k)] = int(ci)
     ks = sorted(sizes)
     print("   Krylov iterations per Newton iteration (steps 1, 2) and solve core-us per node per Newton iteration")
-    print("   " + "preconditioner".ljust(24) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
+    print("   " + "preconditioner".ljust(36) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
     for key, v in rows.items():
-        print("   " + key.ljust(24) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
+        print("   " + key.ljust(36) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
+    if corr:
+        print("   integration correction's CG (once per connectivity, tolerance 1e-4): " +
+              ", ".join(f"{corr[k]} iterations at {sizes[k]} nodes" for k in ks if k in corr))
 EOF
 }
 
@@ -128,10 +135,10 @@ case " $PARTS " in *" 2 "*)
   for h in $SERIES; do
     k=$((k + 1))
     for cfg in "Assembled RELAXATION" "Assembled CHEBYSHEV" "Assembled DIAGONAL" "Assembled RILUK" "Assembled ILUT" \
-               "Assembled SCHWARZ" "Matrix-Free DIAGONAL"; do
+               "Assembled SCHWARZ" "Matrix-Free DIAGONAL" "Matrix-Free DIAGONAL Variationally_Consistent"; do
       set -- $cfg
-      name="ser_${k}_$1_$2"
-      run "$name" 1 "$h" "$1" "$2"
+      name="ser_${k}_$1_$2${3:+_VC}"
+      run "$name" 1 "$h" "$1" "$2" Compressed "${3:-None}"
       names="$names $name"
     done
   done

@@ -17,13 +17,13 @@ ALPHA = K / (RHO * C)                    # 5e-6 m^2/s
 P = 4.0                                  # W, the whole beam (the quarter domain takes P/4)
 A_1E = 50.0e-6                           # m, 1/e radius a of q = q0 exp(-r^2/a^2)
 W = math.sqrt(2.0) * A_1E                # m, the 1/e^2 radius HOTM's "Beam Radius" takes
-BOX = (120.0e-6, 120.0e-6, 100.0e-6)     # m, quarter box [0, Lx] x [0, Ly] x [-Lz, 0]
+BOX = (180.0e-6, 180.0e-6, 100.0e-6)     # m, quarter box [0, Lx] x [0, Ly] x [-Lz, 0]: 3.6 a beyond the axis
 T0 = 300.0
 T_END = 1.0e-3
 TIMES = (2.0e-4, 5.0e-4, 1.0e-3)         # s, where the centre temperature is compared
 GAMMA = 4.0
-H_COARSE = 20.0e-6
-STEPS_COARSE = 100                       # BDF2 steps at H_COARSE; dt is proportional to h
+H_COARSE = 20.0e-6 / math.sqrt(2.0)     # m: 14.1, 10, 7.1 um in CI
+STEPS_COARSE = 140                       # BDF2 steps at H_COARSE; dt is proportional to h
 
 DESCRIPTION = f"""\
 A Gaussian beam of power P = {P:g} W, absorptivity 1 and 1/e radius a = {A_1E * 1e6:g} um (HOTM's "Beam Radius"
@@ -41,28 +41,29 @@ PARAMETERS = {
     "k, rho, c": f"{K:g} W/(m K), {RHO:g} kg/m^3, {C:g} J/(kg K) (alpha = {ALPHA:g} m^2/s)",
     "beam": f"P = {P:g} W, A = 1, a = {A_1E * 1e6:g} um (w = {W * 1e6:.2f} um), truncation 3 w",
     "box": f"{BOX[0] * 1e6:g} x {BOX[1] * 1e6:g} x {BOX[2] * 1e6:g} um (quarter)",
-    "time integrator": f"BDF2, steps = 10 round({STEPS_COARSE // 10} * 20 um / h) to {T_END * 1e3:g} ms",
+    "time integrator": f"BDF2, steps = 10 round({STEPS_COARSE // 10} * {H_COARSE * 1e6:.3g} um / h) to {T_END * 1e3:g} ms",
     "Meshfree Gamma": f"{GAMMA:g}",
 }
 
 JUSTIFICATION = """\
-Tolerance 1% at the finest CI resolution h = 10 um (a / h = 5), at times from 0.2 ms, when the diffusion length
-sqrt(alpha t) = 32 um is at least 3 h: at 0.1 ms (22 um, 2.2 h) the centre error was 4.3%, 3.1%, 1.7% at 20, 14,
-10 um (converging at about first order: the early peak is under-resolved); such times are in the plot, not
-asserted. Measured at 0.2 / 0.5 / 1 ms: 2.1% / 0.35% / 0.11% at 20 um, 1.6% / 0.70% / 0.43% at 14 um, 0.65% / 0.07% /
-0.05% at 10 um. The centre value is a point value at a corner of
-an unstructured mesh, where the surface load is lumped to the nodes by their tributary areas; its error does not
-decrease monotonically (it changes sign between resolutions), so no order is asserted and the measured pairwise
-orders are only reported. gamma = 4: at the default gamma = 1.8 the wider LME supports (cut-off 2.8 h) smear the
-peak of a source only 5 h wide: the measured centre errors at h = 10 um are -3.9%, -1.3%, -0.4% at 0.1, 0.3,
-1 ms with gamma = 1.8 against -0.6%, +0.6%, +0.8% with gamma = 4 (which also costs a fifth: fewer support
-nodes per point). (The figures above are without the integration correction.)
-With the integration correction (the default since 2026-12-16), measured at 0.2 / 0.5 / 1 ms: 0.16% / 1.17% / 1.42%
-at 20 um, 0.10% / 0.53% / 0.63% at 14 um, 0.008% / 0.42% / 0.47% at 10 um: the early times are much better, the
-late ones worse than before at every h (the probe reads high), still within 1%. `rise_l2_1ms`, the volume-weighted
-L2 error of the whole field at 1 ms (added with the correction), is 1.21%, 0.57%, 0.37% (pairwise orders 2.2 and
-1.2, least squares 1.71): asserted at 1%, its order reported, not asserted, as it does not reach 1.8 on these
-three meshes. Why the correction makes the late corner value worse is not understood yet."""
+Tolerance 1% at the finest CI resolution h = 7.1 um (a / h = 7), at times from 0.2 ms, when the diffusion length
+sqrt(alpha t) = 32 um is more than 3 h; earlier times (the first steps, where the rise grows like sqrt(t) and the
+peak is under-resolved) are in the plot, not asserted. Measured (2026-12-16, with the integration correction), at
+14.1 / 10 / 7.1 um: centre rise at 0.2 ms 1.39% / 0.026% / 0.041%, at 0.5 ms 1.75% / 0.40% / 0.23%, at 1 ms
+1.74% / 0.47% / 0.25%; `rise_l2_1ms`, the volume-weighted L2 error of the whole field at 1 ms, 0.85% / 0.42% /
+0.18%, pairwise orders 2.04 and 2.47, least squares 2.25, asserted >= 1.8. The time error is negligible: four
+times more steps changed these errors by less than 0.01% (of the rise; measured on the earlier box below). The centre value is a point value at a
+corner of an unstructured mesh, where three boundary faces meet and the surface load is lumped to the nodes by
+their tributary areas: it scatters from mesh to mesh (at 14.1 um it is 1.7%, while a mesh of 14.1 um built from
+a size that differs in the last bit, and so with other divisions, gave 1.8% and one of 10 um 0.55%), so its order is
+reported, not asserted. Box: the beam's 1/e radius a = 50 um, the box reaches 3.6 a beyond the axis. The image
+sum reflects the part of the beam beyond x = Lx and y = Ly back into the box, while HOTM's box does not receive
+it; with the earlier box of 120 um (2.4 a) that part was 0.14% of the power, concentrated near the far edges,
+and it left an error floor: the field L2 went 1.34%, 0.57%, 0.38%, 0.21%, 0.15% from 20 to 5 um (orders 1.1 to 2.5,
+least squares 1.6 on the CI meshes); at 3.6 a it is 2e-6 of the power. gamma = 4: at the default gamma = 1.8 the
+wider LME supports (cut-off 2.8 h) smear the peak of a source only 5 h wide: the measured centre errors at h = 10
+um (earlier box, no integration correction) were -3.9%, -1.3%, -0.4% at 0.1, 0.3, 1 ms with gamma = 1.8 against
+-0.6%, +0.6%, +0.8% with gamma = 4 (which also costs a fifth: fewer support nodes per point)."""
 
 
 def resolutions(level):
@@ -114,5 +115,5 @@ def evaluate(run_dir, h):
     ref = np.array([float(A.gaussian_stationary_box(x[0], x[1], x[2], T_END, P, A_1E, K, RHO, C, BOX)) for x in X])
     l2 = lambda f: math.sqrt(float(np.sum(V * f * f)))
     out.append(dict(quantity=f"rise_l2_{T_END * 1e3:g}ms", value=l2(sim), reference=l2(ref),
-                    rel_error=l2(sim - ref) / l2(ref), tolerance=0.01, min_order=None))
+                    rel_error=l2(sim - ref) / l2(ref), tolerance=0.01, min_order=1.8))
     return out
