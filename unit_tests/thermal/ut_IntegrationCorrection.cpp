@@ -14,6 +14,7 @@
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "mesh/Hotm_TetMesh.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_CoarseSpace.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
 #include "../support/Hotm_TestMeshes.hpp"
 
@@ -69,6 +70,93 @@ TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
   // A second compute on the same connectivity starts from the solution: (almost) no iterations.
   const hotm::IntegrationCorrectionStats st2 = vci.compute(d, c);
   EXPECT_LE(st2.iterations, 2);
+  // Jacobi alone reaches the same constraint (xi itself is defined up to a constant).
+  hotm::IntegrationCorrection jacobi(1e-12, 5000, false);
+  const hotm::IntegrationCorrectionStats sj = jacobi.compute(d, c);
+  EXPECT_TRUE(sj.converged) << sj.finalResidual;
+  EXPECT_EQ(sj.aggregates, 0);
+  EXPECT_GT(st.aggregates, 1);
+  std::vector<double> Gj(c.gradient().size());
+  hotm::correctedGradients(off.data(), np, c.nodes().data(), c.shape().data(), c.gradient().data(), jacobi.xi().data(),
+                           jacobi.xibar().data(), Gj.data());
+  double gscale = 0, gdiff = 0;
+  for (std::size_t i = 0; i < Gt.size(); ++i) {
+    gscale = std::max(gscale, std::abs(Gt[i]));
+    gdiff = std::max(gdiff, std::abs(Gt[i] - Gj[i]));
+  }
+  EXPECT_LT(gdiff, 1e-8 * gscale);
+}
+
+// The coarse level is the Galerkin operator P^T (M_L - M_C) P: for a coarse vector x_c, the fine residual
+// R = (M_L - M_C) P x_c is mapped back to P (x_c - mean x_c) exactly (nothing is dropped on this mesh).
+TEST(IntegrationCorrection, CoarseLevelInvertsTheGalerkinOperator) {
+  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
+  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(8, 1e-5, 0.2));
+  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
+  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  const std::size_t np = static_cast<std::size_t>(d.numPoints());
+  const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c(mp);
+  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
+  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
+  hotm::AggregationCoarseSpace coarse;
+  coarse.build(d, c, 3.0, 20000);
+  const int na = coarse.numAggregates();
+  ASSERT_GT(na, 8);
+  EXPECT_EQ(coarse.droppedCouplings(), 0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> xc(static_cast<std::size_t>(na));
+  double mean = 0;
+  for (double& v : xc) {
+    v = u(rng);
+    mean += v / na;
+  }
+  const auto& agg = coarse.ownedAggregate();
+  std::vector<double> v(nn), y(nn, 0.0);
+  for (std::size_t a = 0; a < nn; ++a) v[a] = xc[static_cast<std::size_t>(agg[a])];
+  const auto& off = c.offsets();
+  for (std::size_t p = 0; p < np; ++p) {
+    double vbar = 0;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) vbar += c.shape()[e] * v[static_cast<std::size_t>(c.nodes()[e])];
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const std::size_t a = static_cast<std::size_t>(c.nodes()[e]);
+      y[a] += d.mpVolume[p] * c.shape()[e] * (v[a] - vbar);
+    }
+  }
+  hotm::mv_t R(d.ownedNodeMap, 1), Z(d.ownedNodeMap, 1);
+  {
+    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t a = 0; a < nn; ++a) r(a, 0) = y[a];
+  }
+  Z.putScalar(0.0);
+  coarse.apply(R, Z);
+  auto z = Z.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double worst = 0;
+  for (std::size_t a = 0; a < nn; ++a) worst = std::max(worst, std::abs(z(a, 0) - (v[a] - mean)));
+  EXPECT_LT(worst, 1e-8);
+}
+
+// On a cube of 16 x 16 x 16 cells the two-level CG needs fewer iterations than Jacobi alone (measured 2026-12-16:
+// 32 against 53 to 1e-8, with 64 aggregates); both reach the tolerance.
+TEST(IntegrationCorrection, TwoLevelNeedsFewerIterations) {
+  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
+  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(16, 1e-5, 0.2));
+  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
+  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  const std::size_t np = static_cast<std::size_t>(d.numPoints());
+  const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c(mp);
+  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
+  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
+  hotm::IntegrationCorrection two(1e-8, 5000, true), jacobi(1e-8, 5000, false);
+  const auto s2 = two.compute(d, c), sj = jacobi.compute(d, c);
+  EXPECT_TRUE(s2.converged);
+  EXPECT_TRUE(sj.converged);
+  EXPECT_LT(s2.iterations, sj.iterations) << "two-level " << s2.iterations << ", Jacobi " << sj.iterations;
+  std::printf("two-level %d iterations (%d aggregates), Jacobi %d\n", s2.iterations, s2.aggregates, sj.iterations);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
@@ -112,8 +113,15 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
   stats_.initialDefect = std::max({bn[0], bn[1], bn[2]});
   applyLaplacian(d, c, X, ov, ov2, AP, xs, ys);
   R.update(1.0, rhs, -1.0, AP, 0.0);
+  if (twoLevel_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    coarse_.build(d, c, cellFactor_, 20000);
+    stats_.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats_.aggregates = coarse_.numAggregates();
+  }
   const auto precondition = [&]() {
     for (int k = 0; k < 3; ++k) Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *R.getVector(k), 0.0);
+    if (twoLevel_) coarse_.apply(R, Z);
   };
   const auto relative = [&]() {
     R.norm2(rn());

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
+#include "thermal/Hotm_CoarseSpace.hpp"
 
 namespace hotm {
 
@@ -29,6 +30,8 @@ class MeshfreeConnectivity;
 
 struct IntegrationCorrectionStats {
   int iterations = 0;         // CG iterations
+  int aggregates = 0;         // coarse-level aggregates (0: Jacobi alone)
+  double coarseSeconds = 0;   // building the coarse level (s)
   double initialDefect = 0;   // max over components of |r| (m^2): the uncorrected violation of (*)
   double finalResidual = 0;   // max over components of |r - (M_L - M_C) xi| / |r|
   bool converged = false;
@@ -36,7 +39,10 @@ struct IntegrationCorrectionStats {
 
 class IntegrationCorrection {
  public:
-  IntegrationCorrection(double tolerance, int maxIterations) : tolerance_(tolerance), maxIterations_(maxIterations) {}
+  // twoLevel: CG preconditioned by Jacobi plus the aggregation coarse level (thermal/Hotm_CoarseSpace) with cells
+  // of cellFactor nodal spacings; otherwise Jacobi alone.
+  IntegrationCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0)
+      : tolerance_(tolerance), maxIterations_(maxIterations), twoLevel_(twoLevel), cellFactor_(cellFactor) {}
   // Collective. Solves for xi on the connectivity c (the points' volumes d.mpVolume are the quadrature weights).
   // Starts from the previous xi when the node maps are the same.
   IntegrationCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c);
@@ -49,6 +55,9 @@ class IntegrationCorrection {
  private:
   double tolerance_;
   int maxIterations_;
+  bool twoLevel_;
+  double cellFactor_;
+  AggregationCoarseSpace coarse_;
   std::vector<double> xi_, xibar_;
   std::vector<GO> lastOwnedGid_;
   std::vector<double> lastOwnedXi_;

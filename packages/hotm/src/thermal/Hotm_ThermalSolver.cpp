@@ -253,6 +253,11 @@ ParameterSchema ThermalSolver::schema() {
               "accuracy of smooth solutions is the same from 1e-2 on (case a), and every value conserves energy "
               "exactly. Smaller values cost more CG iterations once per connectivity.", "-")
       .positive().lessThan(1);
+  s.addString("Integration Correction Preconditioner", "Two-Level",
+              "The preconditioner of the correction's CG (the system is a mass-weighted graph Laplacian): "
+              "'Two-Level' (Jacobi plus a coarse level on aggregates of about 4 x 4 x 4 node spacings, factored on "
+              "every rank: an iteration count that no longer grows like L/h; docs/thermal.md) or 'Jacobi' alone.")
+      .oneOf({"Two-Level", "Jacobi"});
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
             "Newton, quadratic convergence where k depends on T. It makes the Jacobian non-symmetric (GMRES); the "
@@ -304,6 +309,7 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   solverType_ = ls.get<std::string>("Solver Type");
   correction_ = p.get<std::string>("Integration Correction") == "Variationally Consistent";
   correctionTolerance_ = p.get<double>("Integration Correction Tolerance");
+  correctionTwoLevel_ = p.get<std::string>("Integration Correction Preconditioner") == "Two-Level";
   conductivityDerivative_ = p.get<bool>("Conductivity Derivative");
   const std::string op = ls.get<std::string>("Operator");
   precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
@@ -764,13 +770,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   if (correction_) {
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
-    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000);
+    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
       const IntegrationCorrectionStats st = vci_->compute(d, c);
       vciGeneration_ = c.generation();
       vciDisc_ = &d;
       res.correctionIterations = st.iterations;
       res.correctionResidual = st.finalResidual;
+      res.correctionAggregates = st.aggregates;
+      res.correctionCoarseSeconds = st.coarseSeconds;
       // Any xi keeps the energy balance exact; an unconverged one only satisfies the constraint less well.
       if (!st.converged && d.ownedNodeMap->getComm()->getRank() == 0)
         std::fprintf(stderr, "hotm: warning: the integration correction reached a relative residual of %.2e in %d CG "
@@ -1000,14 +1008,14 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
                    "hotm thermal report: rows %lld entries %lld support_entries %lld pattern_built %d newton %d "
                    "krylov %d converged %d pattern_s %.6f assembly_s %.6f solve_s %.6f residual_s %.6f pattern_cpu %.6f "
                    "assembly_cpu %.6f solve_cpu %.6f residual_cpu %.6f apply_s %.6f operator_copy_bytes %lld relative_residual %.3e "
-                   "correction_iterations %d correction_residual %.3e\n",
+                   "correction_iterations %d correction_residual %.3e correction_aggregates %d correction_coarse_s %.6f\n",
                    static_cast<long long>(res.matrixRows), static_cast<long long>(res.matrixEntries),
                    static_cast<long long>(res.supportEntries), res.patternBuilt ? 1 : 0, res.newtonIterations,
                    res.linearIterations, ok ? 1 : 0, res.patternSeconds, res.assemblySeconds, res.solveSeconds,
                    res.residualSeconds, res.cpuSeconds[0], res.cpuSeconds[1], res.cpuSeconds[2], res.cpuSeconds[3],
                    mfJacobian_.is_null() ? 0.0 : mfJacobian_->takeApplySeconds(),
                    static_cast<long long>(mfJacobian_.is_null() ? 0 : mfJacobian_->copyBytes()), res.residual,
-                   res.correctionIterations, res.correctionResidual);
+                   res.correctionIterations, res.correctionResidual, res.correctionAggregates, res.correctionCoarseSeconds);
     return res;
   };
   double r0 = -1, rNorm = residual(T);

@@ -61,6 +61,8 @@ struct ThermalStepResult {
   // final relative residual; its wall time is part of patternSeconds.
   int correctionIterations = -1;
   double correctionResidual = 0;
+  int correctionAggregates = 0;          // coarse-level aggregates of the correction's CG (0: Jacobi)
+  double correctionCoarseSeconds = 0;    // building its coarse level (s, rank 0)
 };
 
 class ThermalSolver {
@@ -110,6 +112,7 @@ class ThermalSolver {
   bool correction_ = true;              // variationally consistent integration (thermal/Hotm_IntegrationCorrection)
   bool conductivityDerivative_ = true;  // the k'(T) term in the Jacobian
   double correctionTolerance_ = 1e-4;
+  bool correctionTwoLevel_ = true;     // the correction's CG with the coarse level (thermal/Hotm_CoarseSpace)
   std::unique_ptr<IntegrationCorrection> vci_;
   std::uint64_t vciGeneration_ = 0;
   const LocalDiscretization* vciDisc_ = nullptr;
