@@ -169,6 +169,7 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     ex.N = N.data();
     ex.xi = xi.data();
     ex.xibar = xibar.data();
+    ex.numNodes = static_cast<std::size_t>(s.numNodes);
     ex.sigma = withSigma ? sigma.data() : nullptr;
     const auto run = [&](bool compressed, const std::vector<double>& in) {
       std::vector<double> y(s.numNodes, 0.0);

@@ -5,6 +5,9 @@
 #endif
 
 #include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
 #include <cmath>
 #include <limits>
 
@@ -156,7 +159,7 @@ template <bool Sigma, bool Corr>
 void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                      const std::int32_t* qy, const std::int32_t* qz, const double* scale,
                                      const float* nf, const double* w, const double* xi, const double* xibar,
-                                     const double* sigma, const double* xv, double* yv) {
+                                     const double* sigma, const double* xv, double* yv, double* s4) {
   for (std::size_t p = 0; p < np; ++p) {
     const std::int64_t b = off[p], e1 = off[p + 1];
     double s0[4] = {0, 0, 0, 0}, s1[4] = {0, 0, 0, 0}, s2[4] = {0, 0, 0, 0}, sn[4] = {0, 0, 0, 0};
@@ -187,27 +190,32 @@ void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, co
     const double xbv = Corr ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
     for (e = b; e < e1; ++e) {
       const int a = nodes[e];
-      double t = static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
-      if (Corr) {
-        const double* xa = xi + 3 * static_cast<std::size_t>(a);
-        t += static_cast<double>(nf[e]) * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
+      const double t = static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
+      if (Corr) {  // s4[a] += (t - N xbv, N v): xi_a . v_p is applied per node at the end
+        const double n = static_cast<double>(nf[e]);
+        double* q = s4 + 4 * static_cast<std::size_t>(a);
+        q[0] += t - n * xbv;
+        q[1] += n * v[0];
+        q[2] += n * v[1];
+        q[3] += n * v[2];
+      } else {
+        yv[a] += t;
       }
-      yv[a] += t;
     }
   }
 }
 
 using GeneralKernel = void (*)(const std::int64_t*, std::size_t, const int*, const std::int32_t*, const std::int32_t*,
                                const std::int32_t*, const double*, const float*, const double*, const double*,
-                               const double*, const double*, const double*, double*);
+                               const double*, const double*, const double*, double*, double*);
 
 void applyGeneralCompressedPortable(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                     const std::int32_t* qy, const std::int32_t* qz, const double* scale,
                                     const float* nf, const double* w, const double* xi, const double* xibar,
-                                    const double* sigma, const double* xv, double* yv) {
+                                    const double* sigma, const double* xv, double* yv, double* s4) {
   const GeneralKernel k = sigma ? (xi ? applyGeneralCompressedPortableT<true, true> : applyGeneralCompressedPortableT<true, false>)
                                 : (xi ? applyGeneralCompressedPortableT<false, true> : applyGeneralCompressedPortableT<false, false>);
-  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
+  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv, s4);
 }
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -276,7 +284,7 @@ template <bool Sigma, bool Corr>
 __attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2T(
     const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx, const std::int32_t* qy,
     const std::int32_t* qz, const double* scale, const float* nf, const double* w, const double* xi,
-    const double* xibar, const double* sigma, const double* xv, double* yv) {
+    const double* xibar, const double* sigma, const double* xv, double* yv, double* s4) {
 #define HOTM_LOAD4(q) _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q)))
 #define HOTM_LOAD4F(q) _mm256_cvtps_pd(_mm_loadu_ps(q))
   for (std::size_t p = 0; p < np; ++p) {
@@ -319,36 +327,43 @@ __attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2T(
     }
     const __m256d H0 = _mm256_set1_pd(sc[0] * v[0]), H1 = _mm256_set1_pd(sc[1] * v[1]), H2 = _mm256_set1_pd(sc[2] * v[2]);
     const double xbv = Corr ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
-    const __m256d XB = _mm256_set1_pd(xbv);
+    // With the correction, s4[a] += (t - N xbv, N v) in one 4-wide add per entry (xi_a . v_p per node at the end).
+    const __m256d NV = _mm256_set_pd(v[2], v[1], v[0], -xbv);
     for (e = b; e + 4 <= e1; e += 4) {
       __m256d t = _mm256_mul_pd(HOTM_LOAD4(qx + e), H0);
       t = _mm256_fmadd_pd(HOTM_LOAD4(qy + e), H1, t);
       t = _mm256_fmadd_pd(HOTM_LOAD4(qz + e), H2, t);
-      if (Corr) {
-        double dv[4];
-        for (int u = 0; u < 4; ++u) {
-          const double* xa = xi + 3 * static_cast<std::size_t>(nodes[e + u]);
-          dv[u] = xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2];
-        }
-        const __m256d d = _mm256_sub_pd(_mm256_set_pd(dv[3], dv[2], dv[1], dv[0]), XB);
-        t = _mm256_fmadd_pd(HOTM_LOAD4F(nf + e), d, t);
-      }
       alignas(32) double o[4];
       _mm256_store_pd(o, t);
-      yv[nodes[e]] += o[0];
-      yv[nodes[e + 1]] += o[1];
-      yv[nodes[e + 2]] += o[2];
-      yv[nodes[e + 3]] += o[3];
+      if (Corr) {
+        alignas(32) double nn[4];
+        _mm256_store_pd(nn, HOTM_LOAD4F(nf + e));
+        for (int u = 0; u < 4; ++u) {
+          double* q = s4 + 4 * static_cast<std::size_t>(nodes[e + u]);
+          const __m256d add = _mm256_fmadd_pd(_mm256_set1_pd(nn[u]), NV, _mm256_set_pd(0.0, 0.0, 0.0, o[u]));
+          _mm256_store_pd(q, _mm256_add_pd(_mm256_load_pd(q), add));
+        }
+      } else {
+        yv[nodes[e]] += o[0];
+        yv[nodes[e + 1]] += o[1];
+        yv[nodes[e + 2]] += o[2];
+        yv[nodes[e + 3]] += o[3];
+      }
     }
     for (; e < e1; ++e) {
       const int a = nodes[e];
-      double t = static_cast<double>(qx[e]) * (sc[0] * v[0]) + static_cast<double>(qy[e]) * (sc[1] * v[1]) +
-                 static_cast<double>(qz[e]) * (sc[2] * v[2]);
+      const double t = static_cast<double>(qx[e]) * (sc[0] * v[0]) + static_cast<double>(qy[e]) * (sc[1] * v[1]) +
+                       static_cast<double>(qz[e]) * (sc[2] * v[2]);
       if (Corr) {
-        const double* xa = xi + 3 * static_cast<std::size_t>(a);
-        t += static_cast<double>(nf[e]) * (xa[0] * v[0] + xa[1] * v[1] + xa[2] * v[2] - xbv);
+        const double n = static_cast<double>(nf[e]);
+        double* q = s4 + 4 * static_cast<std::size_t>(a);
+        q[0] += t - n * xbv;
+        q[1] += n * v[0];
+        q[2] += n * v[1];
+        q[3] += n * v[2];
+      } else {
+        yv[a] += t;
       }
-      yv[a] += t;
     }
   }
 #undef HOTM_LOAD4
@@ -358,10 +373,10 @@ __attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2T(
 void applyGeneralCompressedAvx2(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                 const std::int32_t* qy, const std::int32_t* qz, const double* scale, const float* nf,
                                 const double* w, const double* xi, const double* xibar, const double* sigma,
-                                const double* xv, double* yv) {
+                                const double* xv, double* yv, double* s4) {
   const GeneralKernel k = sigma ? (xi ? applyGeneralCompressedAvx2T<true, true> : applyGeneralCompressedAvx2T<true, false>)
                                 : (xi ? applyGeneralCompressedAvx2T<false, true> : applyGeneralCompressedAvx2T<false, false>);
-  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv);
+  k(off, np, nodes, qx, qy, qz, scale, nf, w, xi, xibar, sigma, xv, yv, s4);
 }
 
 bool haveAvx2() {
@@ -448,15 +463,29 @@ void CompressedGradients::assignShape(const double* N, std::size_t entries) {
 void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const CompressedGradients& g,
                             const double* w, const JacobianExtras& ex, const double* x, double* y) {
   const double* xi = ex.xi && ex.xibar ? ex.xi : nullptr;
-#ifdef HOTM_HAVE_AVX2_KERNEL
-  if (!forcePortable && haveAvx2()) {
-    applyGeneralCompressedAvx2(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(), g.n.data(),
-                               w, xi, ex.xibar, ex.sigma, x, y);
-    return;
+  // The correction's scratch: 4 doubles per node, 32-byte aligned (kept between products).
+  static thread_local std::vector<double> scratch;
+  double* s4 = nullptr;
+  if (xi) {
+    if (ex.numNodes == 0) throw std::invalid_argument("conductionApplyGeneral: JacobianExtras::numNodes is 0");
+    scratch.assign(4 * ex.numNodes + 4, 0.0);
+    s4 = scratch.data();
+    while (reinterpret_cast<std::uintptr_t>(s4) % 32 != 0) ++s4;
   }
+#ifdef HOTM_HAVE_AVX2_KERNEL
+  if (!forcePortable && haveAvx2())
+    applyGeneralCompressedAvx2(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(), g.n.data(),
+                               w, xi, ex.xibar, ex.sigma, x, y, s4);
+  else
 #endif
-  applyGeneralCompressedPortable(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(),
-                                 g.n.data(), w, xi, ex.xibar, ex.sigma, x, y);
+    applyGeneralCompressedPortable(off, np, nodes, g.q[0].data(), g.q[1].data(), g.q[2].data(), g.scale.data(),
+                                   g.n.data(), w, xi, ex.xibar, ex.sigma, x, y, s4);
+  if (xi)
+    for (std::size_t a = 0; a < ex.numNodes; ++a) {
+      const double* q = s4 + 4 * a;
+      const double* xa = xi + 3 * a;
+      y[a] += q[0] + (xa[0] * q[1] + xa[1] * q[2] + xa[2] * q[3]);
+    }
 }
 
 }  // namespace hotm

@@ -60,6 +60,7 @@ struct JacobianExtras {
   const double* xi = nullptr;
   const double* xibar = nullptr;
   const double* sigma = nullptr;
+  std::size_t numNodes = 0;       // overlap nodes (the length of x and y): the compressed kernel's scratch
 };
 void conductionApplyGeneral(const std::int64_t* off, std::size_t np, const int* nodes, const double* G,
                             const double* w, const JacobianExtras& ex, const double* x, double* y);

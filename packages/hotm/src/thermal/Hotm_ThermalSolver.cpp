@@ -1061,6 +1061,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         ex.N = N.data();
         ex.xi = xi;
         ex.xibar = xibar;
+        ex.numNodes = static_cast<std::size_t>(nl);
         ex.sigma = anySigma ? sc.sigma.data() : nullptr;
         // The kernel (symmetric or not) is fixed per step: a rank whose points all have k' = 0 still passes sigma
         // when another rank's do not (the same sums on any partition).
