@@ -1046,7 +1046,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         }
       }
       int localSigma = anySigma ? 1 : 0, globalSigma = 0;
-      Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, localSigma, Teuchos::outArg(globalSigma));
+      if (conductivityDerivative_)  // otherwise no rank has the term
+        Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, localSigma, Teuchos::outArg(globalSigma));
       symmetricNow = !xi && globalSigma == 0;
       const auto capacity = [&](LO a) {  // C_a / dt from this rank's points
         double cap = 0;
