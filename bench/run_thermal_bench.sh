@@ -13,7 +13,8 @@
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
-# "temperature-dependent"), PARTS ("1 2"), CONFIGS (part 1's list, see below), KEEP=1 keeps the run directories.
+# "temperature-dependent"), PARTS ("1 2"), CONFIGS and SERIES_CONFIGS (part 1's and part 2's lists, see below),
+# KEEP=1 keeps the run directories.
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -24,6 +25,8 @@ MATERIAL=${MATERIAL:-constant}
 PARTS=${PARTS:-"1 2"}
 RANKS=${1:-"1 2"}
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
+# Part 2's, operator:preconditioner[:correction].
+SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
 CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
@@ -107,7 +110,7 @@ else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
     for key, v in rows.items():
         print("   " + key.ljust(36) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
     if corr:
-        print("   integration correction's CG (once per connectivity, tolerance 1e-4): " +
+        print("   integration correction's CG (once per connectivity, tolerance 1e-4, the preconditioner of the build's default): " +
               ", ".join(f"{corr[k]} iterations at {sizes[k]} nodes" for k in ks if k in corr))
 EOF
 }
@@ -134,9 +137,8 @@ case " $PARTS " in *" 2 "*)
   k=0
   for h in $SERIES; do
     k=$((k + 1))
-    for cfg in "Assembled RELAXATION" "Assembled CHEBYSHEV" "Assembled DIAGONAL" "Assembled RILUK" "Assembled ILUT" \
-               "Assembled SCHWARZ" "Matrix-Free DIAGONAL" "Matrix-Free DIAGONAL Variationally_Consistent"; do
-      set -- $cfg
+    for cfg in $SERIES_CONFIGS; do
+      set -- $(echo "$cfg" | tr : ' ')
       name="ser_${k}_$1_$2${3:+_VC}"
       run "$name" 1 "$h" "$1" "$2" Compressed "${3:-None}"
       names="$names $name"
