@@ -15,6 +15,8 @@
 //     of 3 values per aggregate. Its null space (the constants of each connected component) is handled by pinning
 //     one aggregate per component and projecting the constants out of the coarse right-hand side and solution, so
 //     the coarse level adds no constant to xi (which the corrected gradients cancel anyway) and stays symmetric.
+#include <iostream>  // Eigen/MetisSupport uses std::cerr without including it
+#include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -51,7 +53,7 @@ class AggregationCoarseSpace {
   std::vector<int> component_;        // per aggregate, its connected component
   std::vector<int> componentSize_;    // aggregates per component
   std::vector<bool> pinned_;          // one aggregate per component: row and column of the identity
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> factor_;  // nested dissection
 };
 
 }  // namespace hotm

@@ -115,7 +115,7 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
   R.update(1.0, rhs, -1.0, AP, 0.0);
   if (twoLevel_) {
     const auto t0 = std::chrono::steady_clock::now();
-    coarse_.build(d, c, cellFactor_, 20000);
+    coarse_.build(d, c, cellFactor_, 8000);
     stats_.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats_.aggregates = coarse_.numAggregates();
   }

@@ -255,8 +255,9 @@ ParameterSchema ThermalSolver::schema() {
       .positive().lessThan(1);
   s.addString("Integration Correction Preconditioner", "Two-Level",
               "The preconditioner of the correction's CG (the system is a mass-weighted graph Laplacian): "
-              "'Two-Level' (Jacobi plus a coarse level on aggregates of about 4 x 4 x 4 node spacings, factored on "
-              "every rank: an iteration count that no longer grows like L/h; docs/thermal.md) or 'Jacobi' alone.")
+              "'Two-Level' (Jacobi plus a coarse level on aggregates of about 4 x 4 x 4 node spacings, at most 8,000, "
+              "factored on every rank: an iteration count that no longer grows like L/h; docs/thermal.md) or 'Jacobi' "
+              "alone.")
       .oneOf({"Two-Level", "Jacobi"});
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
