@@ -112,6 +112,7 @@ class MatrixFreeJacobian : public op_t {
           copyPending_ = false;
         }
         if (compressed_ && !shapeCopied_) {
+          reserveHuge(copy_.n, c_->shape().size());  // as the mantissas: huge pages where the kernel grants them
           copy_.assignShape(c_->shape().data(), c_->shape().size());
           shapeCopied_ = true;
         }
