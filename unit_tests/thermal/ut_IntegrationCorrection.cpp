@@ -20,18 +20,32 @@
 
 namespace {
 
-TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
+// A perturbed Kuhn-triangulated cube of n^3 cells on this rank alone, with its LME connectivity.
+hotm::LocalDiscretization distributeAlone(int n) {
   Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
-  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(6, 1e-5, 0.2));
+  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(n, 1e-5, 0.2));
   std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
-  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  return hotm::distribute(comm, g, part);
+}
+struct Cube {
+  hotm::LocalDiscretization d;
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c;
+  hotm::ConnectivityDiagnostics diag;
+  explicit Cube(int n)
+      : d(distributeAlone(n)), c(mp),
+        diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
+                       d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {}
+};
+
+TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
+  const Cube cube(6);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  const hotm::LocalDiscretization& d = cube.d;
+  const hotm::MeshfreeConnectivity& c = cube.c;
   const std::size_t np = static_cast<std::size_t>(d.numPoints());
   const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
   ASSERT_EQ(nn, static_cast<std::size_t>(d.numOwnedNodes));  // one rank: no ghosts
-  hotm::MeshfreeParameters mp;
-  hotm::MeshfreeConnectivity c(mp);
-  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
-  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
 
   hotm::IntegrationCorrection vci(1e-12, 5000);
   const hotm::IntegrationCorrectionStats st = vci.compute(d, c);
@@ -90,16 +104,12 @@ TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
 // The coarse level is the Galerkin operator P^T (M_L - M_C) P: for a coarse vector x_c, the fine residual
 // R = (M_L - M_C) P x_c is mapped back to P (x_c - mean x_c) exactly (nothing is dropped on this mesh).
 TEST(IntegrationCorrection, CoarseLevelInvertsTheGalerkinOperator) {
-  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
-  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(8, 1e-5, 0.2));
-  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
-  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  const Cube cube(8);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  const hotm::LocalDiscretization& d = cube.d;
+  const hotm::MeshfreeConnectivity& c = cube.c;
   const std::size_t np = static_cast<std::size_t>(d.numPoints());
   const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
-  hotm::MeshfreeParameters mp;
-  hotm::MeshfreeConnectivity c(mp);
-  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
-  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
   hotm::AggregationCoarseSpace coarse;
   coarse.build(d, c, 3.0, 20000);
   const int na = coarse.numAggregates();
@@ -141,16 +151,12 @@ TEST(IntegrationCorrection, CoarseLevelInvertsTheGalerkinOperator) {
 // On a cube of 16 x 16 x 16 cells the two-level CG needs fewer iterations than Jacobi alone (measured 2026-12-16:
 // 32 against 53 to 1e-8, with 64 aggregates); both reach the tolerance.
 TEST(IntegrationCorrection, TwoLevelNeedsFewerIterations) {
-  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
-  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(16, 1e-5, 0.2));
-  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
-  const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
+  const Cube cube(16);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  const hotm::LocalDiscretization& d = cube.d;
+  const hotm::MeshfreeConnectivity& c = cube.c;
   const std::size_t np = static_cast<std::size_t>(d.numPoints());
   const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
-  hotm::MeshfreeParameters mp;
-  hotm::MeshfreeConnectivity c(mp);
-  const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
-  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
   hotm::IntegrationCorrection two(1e-8, 5000, true), jacobi(1e-8, 5000, false);
   const auto s2 = two.compute(d, c), sj = jacobi.compute(d, c);
   EXPECT_TRUE(s2.converged);

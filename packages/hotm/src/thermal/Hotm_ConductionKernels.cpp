@@ -155,6 +155,22 @@ void applyCompressedPortable(const std::int64_t* off, std::size_t np, const int*
 // The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given (Sigma), the
 // scatter the correction n_e (xi_a . v - xibar_p . v) when xi is (Corr). Four partial sums per component, as in
 // the symmetric kernels (one sum would be bound by the latency of the additions).
+// One support entry of the non-symmetric scatter, t its conduction term: with the correction s4[a] += (t - N xbv,
+// N v) (xi_a . v_p is applied per node at the end), without it y[a] += t.
+template <bool Corr>
+inline void scatterGeneral(int a, double t, float nf, const double* v, double xbv, double* yv, double* s4) {
+  if (Corr) {
+    const double n = static_cast<double>(nf);
+    double* q = s4 + 4 * static_cast<std::size_t>(a);
+    q[0] += t - n * xbv;
+    q[1] += n * v[0];
+    q[2] += n * v[1];
+    q[3] += n * v[2];
+  } else {
+    yv[a] += t;
+  }
+}
+
 template <bool Sigma, bool Corr>
 void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                      const std::int32_t* qy, const std::int32_t* qz, const double* scale,
@@ -188,20 +204,9 @@ void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, co
     }
     const double h0 = sc[0] * v[0], h1 = sc[1] * v[1], h2 = sc[2] * v[2];
     const double xbv = Corr ? xibar[3 * p] * v[0] + xibar[3 * p + 1] * v[1] + xibar[3 * p + 2] * v[2] : 0.0;
-    for (e = b; e < e1; ++e) {
-      const int a = nodes[e];
-      const double t = static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2;
-      if (Corr) {  // s4[a] += (t - N xbv, N v): xi_a . v_p is applied per node at the end
-        const double n = static_cast<double>(nf[e]);
-        double* q = s4 + 4 * static_cast<std::size_t>(a);
-        q[0] += t - n * xbv;
-        q[1] += n * v[0];
-        q[2] += n * v[1];
-        q[3] += n * v[2];
-      } else {
-        yv[a] += t;
-      }
-    }
+    for (e = b; e < e1; ++e)
+      scatterGeneral<Corr>(nodes[e], static_cast<double>(qx[e]) * h0 + static_cast<double>(qy[e]) * h1 + static_cast<double>(qz[e]) * h2,
+                           nf[e], v, xbv, yv, s4);
   }
 }
 
@@ -350,21 +355,10 @@ __attribute__((target("avx2,fma"))) void applyGeneralCompressedAvx2T(
         yv[nodes[e + 3]] += o[3];
       }
     }
-    for (; e < e1; ++e) {
-      const int a = nodes[e];
-      const double t = static_cast<double>(qx[e]) * (sc[0] * v[0]) + static_cast<double>(qy[e]) * (sc[1] * v[1]) +
-                       static_cast<double>(qz[e]) * (sc[2] * v[2]);
-      if (Corr) {
-        const double n = static_cast<double>(nf[e]);
-        double* q = s4 + 4 * static_cast<std::size_t>(a);
-        q[0] += t - n * xbv;
-        q[1] += n * v[0];
-        q[2] += n * v[1];
-        q[3] += n * v[2];
-      } else {
-        yv[a] += t;
-      }
-    }
+    for (; e < e1; ++e)
+      scatterGeneral<Corr>(nodes[e], static_cast<double>(qx[e]) * (sc[0] * v[0]) + static_cast<double>(qy[e]) * (sc[1] * v[1]) +
+                                         static_cast<double>(qz[e]) * (sc[2] * v[2]),
+                           nf[e], v, xbv, yv, s4);
   }
 #undef HOTM_LOAD4
 #undef HOTM_LOAD4F
