@@ -153,12 +153,8 @@ TEST(IntegrationCorrection, CoarseLevelInvertsTheGalerkinOperator) {
 TEST(IntegrationCorrection, TwoLevelNeedsFewerIterations) {
   const Cube cube(16);
   ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
-  const hotm::LocalDiscretization& d = cube.d;
-  const hotm::MeshfreeConnectivity& c = cube.c;
-  const std::size_t np = static_cast<std::size_t>(d.numPoints());
-  const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
   hotm::IntegrationCorrection two(1e-8, 5000, true), jacobi(1e-8, 5000, false);
-  const auto s2 = two.compute(d, c), sj = jacobi.compute(d, c);
+  const auto s2 = two.compute(cube.d, cube.c), sj = jacobi.compute(cube.d, cube.c);
   EXPECT_TRUE(s2.converged);
   EXPECT_TRUE(sj.converged);
   EXPECT_LT(s2.iterations, sj.iterations) << "two-level " << s2.iterations << ", Jacobi " << sj.iterations;

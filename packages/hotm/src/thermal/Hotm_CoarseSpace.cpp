@@ -53,7 +53,6 @@ void AggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeC
   };
   // A bound on the grid's cells bounds the aggregates in use (a powder bed leaves many cells empty).
   for (int pass = 0; pass < 60 && cells() > maxAggregates; ++pass) H *= 1.1;
-  cellSize_ = H;
   const auto cellOf = [&](const double* x, int k) {
     return std::min<std::int64_t>(n[k] - 1, std::max<std::int64_t>(0, static_cast<std::int64_t>((x[k] - lo[k]) / H)));
   };

@@ -38,7 +38,6 @@ class AggregationCoarseSpace {
   // Collective. Z += P A_c^-1 P^T R, column by column (R, Z on the owned node map, the same number of columns).
   void apply(const mv_t& R, mv_t& Z) const;
   int numAggregates() const { return static_cast<int>(cellKey_.size()); }
-  double cellSize() const { return cellSize_; }
   // The aggregate of each owned node (0 .. numAggregates() - 1).
   const std::vector<int>& ownedAggregate() const { return ownedAggregate_; }
   // Point-pair couplings left out (cells more than two apart), summed over the ranks.
@@ -48,7 +47,6 @@ class AggregationCoarseSpace {
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   std::vector<int> ownedAggregate_;  // per owned node
   std::vector<long long> cellKey_;  // per aggregate, sorted: i + nx (j + ny k)
-  double cellSize_ = 0;
   long long dropped_ = 0;
   std::vector<int> component_;        // per aggregate, its connected component
   std::vector<int> componentSize_;    // aggregates per component

@@ -152,9 +152,6 @@ void applyCompressedPortable(const std::int64_t* off, std::size_t np, const int*
   }
 }
 
-// The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given (Sigma), the
-// scatter the correction n_e (xi_a . v - xibar_p . v) when xi is (Corr). Four partial sums per component, as in
-// the symmetric kernels (one sum would be bound by the latency of the additions).
 // One support entry of the non-symmetric scatter, t its conduction term: with the correction s4[a] += (t - N xbv,
 // N v) (xi_a . v_p is applied per node at the end), without it y[a] += t.
 template <bool Corr>
@@ -171,6 +168,9 @@ inline void scatterGeneral(int a, double t, float nf, const double* v, double xb
   }
 }
 
+// The non-symmetric kernel on the compressed gradients: the gather adds sum n x when sigma is given (Sigma), the
+// scatter the correction n_e (xi_a . v - xibar_p . v) when xi is (Corr). Four partial sums per component, as in
+// the symmetric kernels (one sum would be bound by the latency of the additions).
 template <bool Sigma, bool Corr>
 void applyGeneralCompressedPortableT(const std::int64_t* off, std::size_t np, const int* nodes, const std::int32_t* qx,
                                      const std::int32_t* qy, const std::int32_t* qz, const double* scale,
