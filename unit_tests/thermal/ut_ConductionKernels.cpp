@@ -1,16 +1,18 @@
-// The matrix-free conduction kernels (thermal/Hotm_ConductionKernels): on synthetic supports (points in a grid of
-// nodes, ~90 support nodes each, random gradients that sum to zero per point like the LME ones), the compressed
-// (32-bit fixed point) operator agrees with the double one to 1e-8 of its scale, maps a constant field to zero,
-// is symmetric, has the diagonal of the double one (also when made with the copy), and its AVX2 and portable kernels agree. Serial: every rank
-// runs it alone.
+// The matrix-free conduction kernels (thermal/Hotm_ConductionKernels, thermal/Hotm_CompressedGradients): on
+// synthetic supports (points in a grid of nodes, ~90 support nodes each, random gradients that sum to zero per
+// point like the LME ones), the compressed (32-bit fixed point) operator agrees with the double one to 1e-8 of its
+// scale, maps a constant field to zero, is symmetric, has the diagonal of the double one, does not depend on the
+// blocking, and its AVX2 and portable kernels agree. Serial: every rank runs it alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
+#include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
 
 namespace {
@@ -60,7 +62,7 @@ std::vector<double> apply(const Supports& s, const hotm::CompressedGradients* c,
   std::vector<double> y(s.numNodes, 0.0);
   const std::size_t np = s.off.size() - 1;
   if (c)
-    hotm::conductionApply(s.off.data(), np, s.nodes.data(), *c, s.w.data(), x.data(), y.data());
+    c->apply(s.w.data(), x.data(), y.data());
   else
     hotm::conductionApply(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), x.data(), y.data());
   return y;
@@ -76,12 +78,20 @@ TEST(ConductionKernels, CompressedMatchesDouble) {
   const Supports s = makeSupports(9);
   EXPECT_GT(s.nodes.size(), 60 * (s.off.size() - 1));  // supports of realistic size
   hotm::CompressedGradients c;
-  c.assign(s.off.data(), s.off.size() - 1, s.G.data());
-  // Each point's mantissas sum to zero exactly.
+  c.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data());
+  EXPECT_GT(c.numBlocks(), 1u);
+  // Each point's mantissas sum to zero exactly, and they are the gradients to 2^-31 of the point's largest.
   for (std::size_t p = 0; p + 1 < s.off.size(); ++p)
     for (int k = 0; k < 3; ++k) {
       std::int64_t sum = 0;
-      for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) sum += c.q[k][e];
+      double mx = 0;
+      for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) mx = std::max(mx, std::abs(s.G[3 * e + k]));
+      for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) {
+        const std::int32_t q = c.mantissa(p, static_cast<std::size_t>(e - s.off[p]), k);
+        sum += q;
+        ASSERT_LE(std::abs(q * c.scale(p, k) - s.G[3 * e + k]), 1.01 * std::ldexp(mx, -31) * (s.off[p + 1] - s.off[p]))
+            << "point " << p << " component " << k;
+      }
       ASSERT_EQ(sum, 0) << "point " << p << " component " << k;
     }
   std::mt19937 rng(3);
@@ -109,21 +119,38 @@ TEST(ConductionKernels, CompressedMatchesDouble) {
   // The diagonals.
   std::vector<double> dd(s.numNodes, 0.0), dc(s.numNodes, 0.0);
   hotm::conductionDiagonal(s.off.data(), s.off.size() - 1, s.nodes.data(), s.G.data(), s.w.data(), dd.data());
-  hotm::conductionDiagonal(s.off.data(), s.off.size() - 1, s.nodes.data(), c, s.w.data(), dc.data());
+  c.diagonal(s.w.data(), dc.data());
   for (int i = 0; i < s.numNodes; ++i) EXPECT_NEAR(dc[i], dd[i], 1e-8 * dd[i]);
-  // The copy made with the diagonal: the same copy and the same diagonal, to the bit.
-  hotm::CompressedGradients c2;
-  std::vector<double> d2(s.numNodes, 0.0);
-  c2.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data(), s.w.data(), d2.data());
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(c2.q[k], c.q[k]);
-  EXPECT_EQ(c2.scale, c.scale);
-  EXPECT_EQ(d2, dc);
+}
+
+// Blocks of 1 point, of 7 and one block for all: the same operator to round-off (only the order in which the
+// contributions reach y changes).
+TEST(ConductionKernels, BlockingDoesNotChangeTheOperator) {
+  const Supports s = makeSupports(8);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> x(s.numNodes);
+  for (auto& v : x) v = U(rng);
+  std::vector<std::vector<double>> ys;
+  for (std::size_t bp : {1u, 7u, 100000u}) {
+    hotm::CompressedGradients c;
+    c.blockPoints = bp;
+    c.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data());
+    EXPECT_EQ(c.numBlocks(), bp == 1 ? s.off.size() - 1 : bp == 7 ? (s.off.size() + 5) / 7 : 1u);
+    ys.push_back(apply(s, &c, x));
+  }
+  const double scale = maxAbs(ys[0]);
+  for (int a = 0; a < s.numNodes; ++a) {
+    EXPECT_NEAR(ys[1][a], ys[0][a], 1e-13 * scale);
+    EXPECT_NEAR(ys[2][a], ys[0][a], 1e-13 * scale);
+  }
 }
 
 TEST(ConductionKernels, PortableAndVectorKernelsAgree) {
   const Supports s = makeSupports(8);
   hotm::CompressedGradients c;
-  c.assign(s.off.data(), s.off.size() - 1, s.G.data());
+  c.blockPoints = 50;
+  c.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data());
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1, 1);
   std::vector<double> x(s.numNodes);
@@ -160,8 +187,14 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
   for (std::size_t p = 0; p < np; ++p)
     for (int k = 0; k < 3; ++k) sigma[3 * p + k] = 1e-9 * (U(rng) - 0.5) * 1e3;
   hotm::CompressedGradients c;
-  c.assign(s.off.data(), np, s.G.data());
-  c.assignShape(N.data(), N.size());
+  c.blockPoints = 200;
+  hotm::CompressedGradients::Correction corr;
+  corr.N = N.data();
+  corr.xi = xi.data();
+  corr.xibar = xibar.data();
+  c.assign(s.off.data(), np, s.G.data(), s.nodes.data(), &corr, N.data());
+  ASSERT_TRUE(c.hasCorrected());
+  ASSERT_TRUE(c.hasShape());
   std::vector<double> x(s.numNodes), ones(s.numNodes, 1000.0);
   for (auto& v : x) v = 300 + 1000 * U(rng);
   for (int withSigma = 0; withSigma < 2; ++withSigma) {
@@ -169,12 +202,11 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     ex.N = N.data();
     ex.xi = xi.data();
     ex.xibar = xibar.data();
-    ex.numNodes = static_cast<std::size_t>(s.numNodes);
     ex.sigma = withSigma ? sigma.data() : nullptr;
     const auto run = [&](bool compressed, const std::vector<double>& in) {
       std::vector<double> y(s.numNodes, 0.0);
       if (compressed)
-        hotm::conductionApplyGeneral(s.off.data(), np, s.nodes.data(), c, s.w.data(), ex, in.data(), y.data());
+        c.applyGeneral(s.w.data(), ex, in.data(), y.data());
       else
         hotm::conductionApplyGeneral(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), ex, in.data(), y.data());
       return y;
@@ -189,9 +221,12 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
       sc += yc[a];
       ad += std::abs(yd[a]);
     }
-    EXPECT_LT(diff, 1e-6 * scale) << "sigma " << withSigma;  // single-precision N: ~1e-7 relative
-    EXPECT_LT(std::abs(sd), 1e-12 * ad) << "sigma " << withSigma;  // the columns sum to zero
-    EXPECT_LT(std::abs(sc), 1e-6 * ad) << "sigma " << withSigma;
+    // Fixed point to 2^-31 of the largest entry; the k'(T) term's single-precision N: ~1e-7 relative.
+    EXPECT_LT(diff, (withSigma ? 1e-6 : 1e-8) * scale) << "sigma " << withSigma;
+    EXPECT_GT(diff, 0.0);
+    // The columns sum to zero, on both versions (the corrected mantissas sum to zero per point).
+    EXPECT_LT(std::abs(sd), 1e-12 * ad) << "sigma " << withSigma;
+    EXPECT_LT(std::abs(sc), 1e-12 * ad) << "sigma " << withSigma;
     // Without the k'(T) term a constant field has no flux.
     if (!withSigma) {
       EXPECT_LT(maxAbs(run(false, ones)), 1e-12 * scale * 1000.0 / maxAbs(x));
@@ -210,12 +245,20 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     // The double diagonal is the operator's: e_a . J e_a for a few nodes.
     std::vector<double> dg(s.numNodes, 0.0);
     hotm::conductionDiagonalGeneral(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), ex, dg.data());
+    std::vector<double> dgc(s.numNodes, 0.0);
+    c.diagonalGeneral(s.w.data(), ex, dgc.data());
     for (int a : {0, s.numNodes / 3, s.numNodes / 2}) {
       std::vector<double> ea(s.numNodes, 0.0);
       ea[a] = 1.0;
-      const auto ya = run(false, ea);
+      const auto ya = run(false, ea), yca = run(true, ea);
       EXPECT_NEAR(dg[a], ya[a], 1e-12 * std::abs(ya[a]) + 1e-300);
+      EXPECT_NEAR(dgc[a], yca[a], 1e-12 * std::abs(yca[a]) + 1e-300);  // the compressed one is its operator's
     }
+    // Without the corrected gradients in the copy, the corrected product is refused.
+    hotm::CompressedGradients plain;
+    plain.assign(s.off.data(), np, s.G.data(), s.nodes.data());
+    std::vector<double> yr(s.numNodes, 0.0);
+    EXPECT_THROW(plain.applyGeneral(s.w.data(), ex, x.data(), yr.data()), std::invalid_argument);
   }
 }
 

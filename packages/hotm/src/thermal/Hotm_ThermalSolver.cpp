@@ -15,11 +15,12 @@
 #include <iterator>
 #include <type_traits>
 
-#include <sys/mman.h>
 
+#include "core/Hotm_HugePages.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "materials/Hotm_Material.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
 
@@ -36,29 +37,6 @@ constexpr int kPrefetch = 4;  // (row, point) pairs ahead
 // other ranks couple to the row.
 constexpr std::uint16_t kNone = 0xFFFF, kExtra = 0xFFFE;
 
-// Large buffers are first touched page by page, and on the benchmark machine (a VM) a 4 KiB page fault costs
-// ~25 us, a 2 MiB one ~1.8 ms (7 times less per byte): ask for transparent huge pages ("madvise" mode) for the
-// aligned part of a fresh buffer before it is touched.
-void adviseHuge(const void* p, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
-  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
-template <class T>
-void reserveHuge(std::vector<T>& v, std::size_t n) {
-  if (v.capacity() >= n) return;
-  std::vector<T> fresh;
-  fresh.reserve(n);
-  adviseHuge(fresh.data(), n * sizeof(T));
-  fresh.assign(v.begin(), v.end());
-  v.swap(fresh);
-}
 }  // namespace
 
 // The Jacobian applied without a matrix (the "Matrix-Free" operator):
@@ -82,10 +60,12 @@ class MatrixFreeJacobian : public op_t {
            importer_.get() == d.nodeImporter.get();
   }
   // The connectivity of this step (its gradients are copied in fixed point, if compressed).
+  // The copy is remade only when the shape functions changed (another connectivity or a rebuild of it).
   void setConnectivity(const MeshfreeConnectivity& c) {
+    if (c_ == &c && generation_ == c.generation()) return;
     c_ = &c;
-    copyPending_ = compressed_;  // made by the next update(), with the diagonal
-    shapeCopied_ = false;
+    generation_ = c.generation();
+    copyPending_ = compressed_;  // made by the next update()
   }
   std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
   // The integration correction and/or the k'(T) term: the non-symmetric kernels (on the compressed copy, with its
@@ -105,25 +85,24 @@ class MatrixFreeJacobian : public op_t {
       auto y = yOv_.getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
       double* d1 = y.data() + y.stride(1);
-      if (general_) {
-        if (copyPending_) {  // the compressed copy without its (symmetric) diagonal
-          for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
-          copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data());
-          copyPending_ = false;
-        }
-        if (compressed_ && !shapeCopied_) {
-          reserveHuge(copy_.n, c_->shape().size());  // as the mantissas: huge pages where the kernel grants them
-          copy_.assignShape(c_->shape().data(), c_->shape().size());
-          shapeCopied_ = true;
-        }
+      const bool corrected = ex_.xi && ex_.xibar;
+      if (compressed_ && (copyPending_ || (corrected && !copy_.hasCorrected()))) {
+        CompressedGradients::Correction corr;
+        corr.N = c_->shape().data();
+        corr.xi = ex_.xi;
+        corr.xibar = ex_.xibar;
+        copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(), c_->nodes().data(),
+                     corrected ? &corr : nullptr, ex_.sigma ? c_->shape().data() : nullptr);
+        copyPending_ = false;
+      }
+      if (compressed_ && ex_.sigma && !copy_.hasShape()) copy_.assignShape(c_->shape().data());
+      if (general_ && compressed_)
+        copy_.diagonalGeneral(w, ex_, d1);
+      else if (general_)
         conductionDiagonalGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w,
                                   ex_, d1);
-      } else if (copyPending_) {
-        for (auto& q : copy_.q) reserveHuge(q, c_->nodes().size());
-        copy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(), c_->nodes().data(), w, d1);
-        copyPending_ = false;
-      } else if (compressed_)
-        conductionDiagonal(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w, d1);
+      else if (compressed_)
+        copy_.diagonal(w, d1);
       else
         conductionDiagonal(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w, d1);
     }
@@ -158,13 +137,12 @@ class MatrixFreeJacobian : public op_t {
           y(a, 0) = 0.0;
         }
         if (general_ && compressed_)
-          conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w_, ex_, x.data(),
-                                 y.data());
+          copy_.applyGeneral(w_, ex_, x.data(), y.data());
         else if (general_)
           conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
                                  ex_, x.data(), y.data());
         else if (compressed_)
-          conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), copy_, w_, x.data(), y.data());
+          copy_.apply(w_, x.data(), y.data());
         else
           conductionApply(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
                           x.data(), y.data());
@@ -214,7 +192,7 @@ class MatrixFreeJacobian : public op_t {
   bool compressed_;  // reads the compressed copy copy_
   bool copyPending_ = false;
   bool general_ = false;  // non-symmetric kernels with ex_
-  bool shapeCopied_ = false;  // copy_.n holds this connectivity's shape functions
+  std::uint64_t generation_ = 0;  // of the connectivity c_ whose copy copy_ holds
   JacobianExtras ex_;
   mutable double applySeconds_ = 0;
   CompressedGradients copy_;  // kept between steps: fresh memory is first touched page by page, which is slow
@@ -1064,7 +1042,6 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         ex.N = N.data();
         ex.xi = xi;
         ex.xibar = xibar;
-        ex.numNodes = static_cast<std::size_t>(nl);
         ex.sigma = anySigma ? sc.sigma.data() : nullptr;
         // The kernel (symmetric or not) is fixed per step: a rank whose points all have k' = 0 still passes sigma
         // when another rank's do not (the same sums on any partition).
