@@ -42,11 +42,12 @@ constexpr std::uint16_t kNone = 0xFFFF, kExtra = 0xFFFE;
 // The Jacobian applied without a matrix (the "Matrix-Free" operator):
 //   J x = sum_p w_p grad N(x_p)^T (grad N(x_p) . x) + (C / dt - dQ/dT) x,   w_p = V_p k_p,
 // with the rows and columns of prescribed nodes those of the identity, as in the assembled matrix. One product
-// reads each support once (thermal/Hotm_ConductionKernels): the point's gradients are gathered against x and,
-// still in L1, scattered back. With "Matrix-Free Gradients" = "Compressed" (the default) it reads a 32-bit
-// fixed-point copy of the gradients made once per step (16 instead of 28 bytes per support entry: the product
-// is bound by memory bandwidth); Newton's residual stays in double, so the converged temperatures meet the same
-// Newton tolerance. The ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse
+// reads each support once: the point's gradients are gathered against x and, still in L1, scattered back. With
+// "Matrix-Free Gradients" = "Compressed" (the default) it reads a packed 32-bit fixed-point copy of the gradients
+// (thermal/Hotm_CompressedGradients: 14 instead of 28 bytes per support entry, 26 with the corrected test
+// gradients; the product is bound by memory bandwidth), made again only when the shape functions change; with
+// "Double" the connectivity's gradients (thermal/Hotm_ConductionKernels). Newton's residual stays in double, so
+// the converged temperatures meet the same Newton tolerance. The ghost contributions reach their owners by the node Import in reverse (ADD). Its inverse
 // diagonal (Jacobi) is the preconditioner. With the integration correction or the k'(T) term (setExtras) the test
 // gradients are the corrected ones and the product adds the k'(T) column term: non-symmetric, for GMRES.
 class MatrixFreeJacobian : public op_t {
@@ -262,10 +263,11 @@ ParameterSchema ThermalSolver::schema() {
       .oneOf({"RELAXATION", "RILUK", "ILUT", "CHEBYSHEV", "DIAGONAL", "SCHWARZ"});
   ls->addString("Matrix-Free Gradients", "Compressed",
                 "The gradients the matrix-free operator reads inside the Krylov solver: 'Compressed' (a copy in 32-bit "
-                "fixed point, made once per step, summed in double: 16 instead of 28 bytes per support entry, which "
-                "is what bounds the product, and 12 bytes per entry more memory; entries exact to 2^-31 of their "
-                "point's largest) or 'Double' (the connectivity's own). The residual and Newton's convergence test "
-                "are in double either way, so the result meets the same Newton tolerance.")
+                "fixed point with 16-bit block-local node indices, made when the shape functions change, summed in "
+                "double: 14 instead of 28 bytes per support entry, which is what bounds the product, and as much "
+                "memory more; 26 bytes with the integration correction's test gradients; entries exact to 2^-31 of "
+                "their point's largest) or 'Double' (the connectivity's own). The residual and Newton's convergence "
+                "test are in double either way, so the result meets the same Newton tolerance.")
       .oneOf({"Compressed", "Double"});
   ls->addPassThroughSublist("Solver Parameters",
                             "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\"). "
