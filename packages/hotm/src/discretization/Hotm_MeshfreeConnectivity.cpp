@@ -1,6 +1,7 @@
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -43,7 +44,8 @@ MeshfreeParameters MeshfreeParameters::fromList(const Teuchos::ParameterList& p)
 ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, const double* spacing, const GO* pointGid,
                                                       std::size_t np, const double* nodes, const GO* nodeGid,
                                                       std::size_t nn) {
-  ++generation_;
+  static std::atomic<std::uint64_t> rebuilds{0};  // unique in the process: a new connectivity at an old address differs
+  generation_ = ++rebuilds;
   ConnectivityDiagnostics diag;
   diag.points = static_cast<long long>(np);
   if (lambda_.size() != 3 * np) lambda_.assign(3 * np, 0.0);

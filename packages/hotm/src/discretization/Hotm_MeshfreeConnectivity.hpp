@@ -59,7 +59,8 @@ class MeshfreeConnectivity {
   // Largest support radius used (m), after enlargements, for the ghost layer.
   double maxRadius() const { return maxRadius_; }
   const MeshfreeParameters& parameters() const { return params_; }
-  // Incremented by every rebuild(): what depends on the shape functions knows when to recompute.
+  // A new value at every rebuild(), unique in the process (also across connectivity objects): what depends on the
+  // shape functions knows when to recompute.
   std::uint64_t generation() const { return generation_; }
 
  private:
