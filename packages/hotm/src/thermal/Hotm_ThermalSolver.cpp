@@ -60,8 +60,9 @@ class MatrixFreeJacobian : public op_t {
     return owned_.get() == d.ownedNodeMap.get() && overlap_.get() == d.overlapNodeMap.get() &&
            importer_.get() == d.nodeImporter.get();
   }
-  // The connectivity of this step (its gradients are copied in fixed point, if compressed).
-  // The copy is remade only when the shape functions changed (another connectivity or a rebuild of it).
+  // The connectivity of this step (its gradients are copied in fixed point, if compressed). The copy is remade
+  // only when the shape functions changed (another connectivity or a rebuild of it): the correction's xi, which
+  // the copy's corrected gradients hold, is computed once per connectivity too.
   void setConnectivity(const MeshfreeConnectivity& c) {
     if (c_ == &c && generation_ == c.generation()) return;
     c_ = &c;
@@ -70,7 +71,8 @@ class MatrixFreeJacobian : public op_t {
   }
   std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
   // The integration correction and/or the k'(T) term: the non-symmetric kernels (on the compressed copy, with its
-  // single-precision shape functions, or on the double gradients). Call before setConnectivity.
+  // corrected test gradients and, for the k'(T) term, its single-precision shape functions; or on the double
+  // gradients). Call before update().
   void setExtras(const JacobianExtras& ex) {
     ex_ = ex;
     general_ = ex.sigma || (ex.xi && ex.xibar);
