@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "core/Hotm_HugePages.hpp"
 
@@ -304,6 +305,7 @@ void CompressedGradients::assignShape(const double* N) {
 }
 
 std::int32_t CompressedGradients::mantissa(std::size_t p, std::size_t i, int k) const {
+  if (k < 0 || k >= (corrected_ ? 6 : 3)) throw std::out_of_range("CompressedGradients::mantissa: no component " + std::to_string(k));
   const std::size_t g = static_cast<std::size_t>(group_[p]) + i / 4;
   return data_[stride() * g + static_cast<std::size_t>(k < 3 ? 4 * k : 12 + 4 * (k - 3)) + i % 4];
 }
@@ -315,8 +317,8 @@ std::size_t CompressedGradients::bytes() const {
 }
 
 namespace {
-// body(k, p0, p1, xb, yb) for each block k with x gathered into xb (when x is given) and yb zeroed, then adds yb
-// into y.
+// body(p0, p1, xb, yb) for each block (its points p0 <= p < p1) with x gathered into xb (when x is given) and yb
+// zeroed, then adds yb into y.
 template <class Body>
 void forBlocks(const std::vector<int>& nodes, const std::vector<std::int64_t>& nodeStart,
                const std::vector<std::size_t>& pointStart, std::size_t maxNodes, const double* x, double* y, Body body) {
@@ -336,11 +338,7 @@ void forBlocks(const std::vector<int>& nodes, const std::vector<std::int64_t>& n
 }  // namespace
 
 void CompressedGradients::apply(const double* w, const double* x, double* y) const {
-  const BlockKernel k = blockKernel(corrected_, false, false);
-  forBlocks(blockNodes_, blockNodeStart_, blockPointStart_, maxBlockNodes_, x, y,
-            [&](std::size_t p0, std::size_t p1, const double* xb, double* yb) {
-              k(data_.data(), group_.data(), p0, p1, scale_.data(), scale_.data(), nullptr, w, nullptr, xb, yb);
-            });
+  applyGeneral(w, JacobianExtras(), x, y);
 }
 
 void CompressedGradients::applyGeneral(const double* w, const JacobianExtras& ex, const double* x, double* y) const {
