@@ -52,6 +52,16 @@ foreach(case energy_balance:energy_run energy_balance_bc:energy_bc_run)
   set_tests_properties(thermal_${xml}_np2 PROPERTIES LABELS "thermal;mpi;np2" PROCESSORS 2)
 endforeach()
 
+# The factored gradients ("Matrix-Free Gradients" "Factored") give the default run's history to the Newton
+# tolerance and conserve energy, on 1 and 2 ranks.
+foreach(np 1 2)
+  add_test(NAME thermal_factored_gradients_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thermal/run_compare.sh
+           energy_balance.xml energy_run energy_balance_factored.xml energy_factored_run
+           ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
+endforeach()
+set_tests_properties(thermal_factored_gradients_np1 PROPERTIES LABELS "thermal;np1")
+set_tests_properties(thermal_factored_gradients_np2 PROPERTIES LABELS "thermal;mpi;np2" PROCESSORS 2)
+
 # The main job's input (xml_inputs/examples/laser_track_on_powder.xml), shortened, on 1 and 2 ranks.
 add_test(NAME laser_example_np1_np2
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py

@@ -46,6 +46,7 @@ ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, cons
                                                       std::size_t nn) {
   static std::atomic<std::uint64_t> rebuilds{0};  // unique in the process: a new connectivity at an old address differs
   generation_ = ++rebuilds;
+  nodeX_.assign(nodes, nodes + 3 * nn);
   ConnectivityDiagnostics diag;
   diag.points = static_cast<long long>(np);
   if (lambda_.size() != 3 * np) lambda_.assign(3 * np, 0.0);

@@ -53,6 +53,8 @@ class MeshfreeConnectivity {
   const std::vector<LO>& nodes() const { return nodes_; }          // overlap-local node of each entry
   const std::vector<double>& shape() const { return shape_; }      // N_a(x_p)
   const std::vector<double>& gradient() const { return gradient_; }  // grad N_a(x_p), 3 per entry
+  // The node positions of the last rebuild (3 per overlap node, m): those the shape functions were computed at.
+  const std::vector<double>& nodePositions() const { return nodeX_; }
   // Lagrange multipliers (3 per point, 1/m), the warm start of the next rebuild; the kinematic update pushes
   // them forward with the motion.
   std::vector<double>& multipliers() { return lambda_; }
@@ -67,7 +69,7 @@ class MeshfreeConnectivity {
   MeshfreeParameters params_;
   std::vector<std::int64_t> offsets_;
   std::vector<LO> nodes_;
-  std::vector<double> shape_, gradient_, lambda_, radiusFactor_;
+  std::vector<double> shape_, gradient_, lambda_, radiusFactor_, nodeX_;
   double maxRadius_ = 0;
   std::uint64_t generation_ = 0;
   // Scratch, kept to avoid reallocation every step.

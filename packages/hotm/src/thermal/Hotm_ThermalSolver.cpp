@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <iostream>
 #include <iterator>
 #include <type_traits>
 
@@ -22,6 +23,7 @@
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
+#include "thermal/Hotm_FactoredGradients.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
 
 namespace hotm {
@@ -52,10 +54,11 @@ constexpr std::uint16_t kNone = 0xFFFF, kExtra = 0xFFFE;
 // gradients are the corrected ones and the product adds the k'(T) column term: non-symmetric, for GMRES.
 class MatrixFreeJacobian : public op_t {
  public:
-  MatrixFreeJacobian(const LocalDiscretization& d, bool compressed)
+  MatrixFreeJacobian(const LocalDiscretization& d, MatrixFreeGradients kind)
       : owned_(d.ownedNodeMap), overlap_(d.overlapNodeMap), importer_(d.nodeImporter), xOv_(d.overlapNodeMap, 1),
         yOv_(d.overlapNodeMap, 2), y_(d.ownedNodeMap, 2), shift_(d.ownedNodeMap, 1),
-        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))), compressed_(compressed) {}
+        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))), kind_(kind),
+        compressed_(kind != MatrixFreeGradients::Double) {}
   bool sameMaps(const LocalDiscretization& d) const {
     return owned_.get() == d.ownedNodeMap.get() && overlap_.get() == d.overlapNodeMap.get() &&
            importer_.get() == d.nodeImporter.get();
@@ -68,8 +71,9 @@ class MatrixFreeJacobian : public op_t {
     c_ = &c;
     generation_ = c.generation();
     copyPending_ = compressed_;  // made by the next update()
+    factored_ = false;
   }
-  std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
+  std::size_t copyBytes() const { return factored_ ? factoredCopy_.bytes() : compressed_ ? copy_.bytes() : 0; }
   // The integration correction and/or the k'(T) term: the non-symmetric kernels (on the compressed copy, with its
   // corrected test gradients and, for the k'(T) term, its single-precision shape functions; or on the double
   // gradients). Call before update().
@@ -89,7 +93,22 @@ class MatrixFreeJacobian : public op_t {
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
       double* d1 = y.data() + y.stride(1);
       const bool corrected = ex_.xi && ex_.xibar;
-      if (compressed_ && (copyPending_ || (corrected && !copy_.hasCorrected()))) {
+      if (copyPending_ && kind_ == MatrixFreeGradients::Factored) {
+        factored_ = factoredCopy_.assign(c_->offsets().data(), c_->numPoints(), c_->gradient().data(),
+                                         c_->shape().data(), c_->nodes().data(), c_->nodePositions().data());
+        if (!factored_) {
+          static bool told = false;
+          if (!told)
+            std::cerr << "hotm: thermal solver: the gradients of local point " << factoredCopy_.worstPoint()
+                      << " are not of the LME form (relative fit error " << factoredCopy_.fitError()
+                      << "): the matrix-free operator uses the compressed copy (\"Matrix-Free Gradients\" "
+                         "\"Compressed\") for this connectivity\n";
+          told = true;
+        }
+        copyPending_ = !factored_;
+        if (factored_) copy_ = CompressedGradients();  // the memory of an earlier fallback
+      }
+      if (!factored_ && compressed_ && (copyPending_ || (corrected && !copy_.hasCorrected()))) {
         CompressedGradients::Correction corr;
         corr.N = c_->shape().data();
         corr.xi = ex_.xi;
@@ -98,8 +117,10 @@ class MatrixFreeJacobian : public op_t {
                      corrected ? &corr : nullptr, ex_.sigma ? c_->shape().data() : nullptr);
         copyPending_ = false;
       }
-      if (compressed_ && ex_.sigma && !copy_.hasShape()) copy_.assignShape(c_->shape().data());
-      if (general_ && compressed_)
+      if (!factored_ && compressed_ && ex_.sigma && !copy_.hasShape()) copy_.assignShape(c_->shape().data());
+      if (factored_)
+        factoredCopy_.diagonalGeneral(w, ex_, d1);
+      else if (general_ && compressed_)
         copy_.diagonalGeneral(w, ex_, d1);
       else if (general_)
         conductionDiagonalGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w,
@@ -139,7 +160,9 @@ class MatrixFreeJacobian : public op_t {
           if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
           y(a, 0) = 0.0;
         }
-        if (general_ && compressed_)
+        if (factored_)
+          factoredCopy_.applyGeneral(w_, ex_, x.data(), y.data());
+        else if (general_ && compressed_)
           copy_.applyGeneral(w_, ex_, x.data(), y.data());
         else if (general_)
           conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), c_->gradient().data(), w_,
@@ -192,7 +215,10 @@ class MatrixFreeJacobian : public op_t {
   mutable mv_t xOv_, yOv_, y_;
   mv_t shift_;
   Teuchos::RCP<Diagonal> inverseDiagonal_;
-  bool compressed_;  // reads the compressed copy copy_
+  MatrixFreeGradients kind_;
+  bool compressed_;  // reads a copy: factoredCopy_ when factored_, else copy_
+  bool factored_ = false;  // factoredCopy_ holds this connectivity
+  FactoredGradients factoredCopy_;
   bool copyPending_ = false;
   bool general_ = false;  // non-symmetric kernels with ex_
   std::uint64_t generation_ = 0;  // of the connectivity c_ whose copy copy_ holds
@@ -264,13 +290,17 @@ ParameterSchema ThermalSolver::schema() {
                 "with the matrix-free one, 'DIAGONAL' (Jacobi, the default) only.")
       .oneOf({"RELAXATION", "RILUK", "ILUT", "CHEBYSHEV", "DIAGONAL", "SCHWARZ"});
   ls->addString("Matrix-Free Gradients", "Compressed",
-                "The gradients the matrix-free operator reads inside the Krylov solver: 'Compressed' (a copy in 32-bit "
-                "fixed point with 16-bit block-local node indices, made when the shape functions change, summed in "
-                "double: 14 instead of 28 bytes per support entry, which is what bounds the product, and as much "
-                "memory more; 26 bytes with the integration correction's test gradients; entries exact to 2^-31 of "
-                "their point's largest) or 'Double' (the connectivity's own). The residual and Newton's convergence "
-                "test are in double either way, so the result meets the same Newton tolerance.")
-      .oneOf({"Compressed", "Double"});
+                "What the matrix-free operator reads inside the Krylov solver (the residual and Newton's convergence "
+                "test are in double either way, so the result meets the same Newton tolerance). 'Compressed' (the "
+                "default, the fastest measured): the three gradient components in 32-bit fixed point with 16-bit "
+                "block-local node indices, 14 bytes per support entry (26 with the integration correction's test "
+                "gradients), exact to 2^-31 of each point's largest; made when the shape functions change. "
+                "'Factored': each LME gradient as its shape function (double) times an affine function of the node "
+                "position, 10 bytes per entry for every variant plus a 3 x 4 matrix per point: 45% of the memory of "
+                "'Compressed' with the correction, and 1.2 to 1.5 times slower products on the benchmark machine "
+                "(docs/thermal.md); a connectivity whose gradients are not of that form falls back to 'Compressed' "
+                "with a message. 'Double': the connectivity's own gradients, 28 bytes per entry, no copy.")
+      .oneOf({"Factored", "Compressed", "Double"});
   ls->addPassThroughSublist("Solver Parameters",
                             "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\"). "
                             "Without \"Convergence Tolerance\", each Newton iteration solves to the relative "
@@ -299,7 +329,9 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   precType_ = ls.isParameter("Preconditioner Type") ? ls.get<std::string>("Preconditioner Type") : std::string();
   matrixFree_ = op == "Matrix-Free" || (op == "Automatic" && (precType_.empty() || precType_ == "DIAGONAL"));
   if (precType_.empty()) precType_ = matrixFree_ ? "DIAGONAL" : "RELAXATION";
-  compressed_ = ls.get<std::string>("Matrix-Free Gradients") == "Compressed";
+  const std::string grad = ls.get<std::string>("Matrix-Free Gradients");
+  gradients_ = grad == "Factored" ? MatrixFreeGradients::Factored
+               : grad == "Compressed" ? MatrixFreeGradients::Compressed : MatrixFreeGradients::Double;
   if (matrixFree_ && precType_ != "DIAGONAL")
     throw std::invalid_argument("'Operator' 'Matrix-Free' has no matrix for the Ifpack2 preconditioner '" + precType_ +
                                 "'; set 'Preconditioner Type' to 'DIAGONAL' (Jacobi), or use 'Operator' 'Assembled'");
@@ -725,7 +757,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   if (matrixFree_) {  // nothing to build; the operator follows the overlap map
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
-    if (mfJacobian_.is_null() || !mfJacobian_->sameMaps(d)) mfJacobian_ = Teuchos::rcp(new MatrixFreeJacobian(d, compressed_));
+    if (mfJacobian_.is_null() || !mfJacobian_->sameMaps(d)) mfJacobian_ = Teuchos::rcp(new MatrixFreeJacobian(d, gradients_));
     res.patternSeconds = since(t0);
     res.cpuSeconds[0] = cpuNow() - cpu0;
     GO local[3] = {static_cast<GO>(c.nodes().size()), 0, 0}, global[3] = {0, 0, 0};

@@ -37,6 +37,8 @@ namespace hotm {
 
 class MatrixFreeJacobian;
 class IntegrationCorrection;
+// What the matrix-free operator reads ("Matrix-Free Gradients").
+enum class MatrixFreeGradients { Factored, Compressed, Double };
 struct LocalDiscretization;
 class MeshfreeConnectivity;
 class Material;
@@ -122,7 +124,7 @@ class ThermalSolver {
   bool automaticSolver_ = false;  // "Automatic": CG for a symmetric Jacobian, GMRES otherwise (decided per step)
   Teuchos::ParameterList solverParams_, precParams_;
   bool matrixFree_ = false;  // the "Operator" chosen is matrix-free: Belos applies the Jacobian through the supports
-  bool compressed_ = true;         // the matrix-free operator reads a fixed-point copy of the gradients
+  MatrixFreeGradients gradients_ = MatrixFreeGradients::Compressed;  // what the matrix-free operator reads
   bool adaptiveTolerance_ = true;  // no "Convergence Tolerance" given: set per Newton iteration (inexact Newton)
   Teuchos::RCP<MatrixFreeJacobian> mfJacobian_;
   bool report_ = false;  // HOTM_THERMAL_REPORT set: rank 0 prints the size and phase times of every step
