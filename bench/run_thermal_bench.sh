@@ -14,7 +14,8 @@
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
 # "temperature-dependent"), PARTS ("1 2"), CONFIGS and SERIES_CONFIGS (part 1's and part 2's lists, see below),
-# KEEP=1 keeps the run directories.
+# KEEP=1 keeps the run directories, REPEAT=n runs part 1 n times (interleaved) and adds the minimum, median and
+# maximum of each configuration's step 2 over the runs (this VM's speed varies by up to 2x between runs).
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -24,6 +25,7 @@ SERIES=${SERIES:-"8e-6 5.66e-6 4e-6"}
 MATERIAL=${MATERIAL:-constant}
 PARTS=${PARTS:-"1 2"}
 RANKS=${1:-"1 2"}
+REPEAT=${REPEAT:-1}
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
 SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
@@ -92,6 +94,20 @@ if mode == "big":
         if r["rss"]:
             print(f"   peak resident memory per rank: {', '.join(f'{x:.2f}' for x in r['rss'])} GiB "
                   f"({1024 ** 3 * sum(r['rss']) / r['nodes'] / 1024:.1f} KiB per node in all)")
+    groups = {}
+    for name in names:
+        r = parse(name)
+        s1 = r["steps"][-1]
+        us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
+        groups.setdefault(name.rsplit("_r", 1)[0], []).append(
+            (us(s1["pattern_s"] + s1["assembly_s"] + s1["solve_s"]), us(s1.get("apply_s", 0))))
+    if max(len(v) for v in groups.values()) > 1:
+        print("-- step 2 over the repetitions, core-us per node: p+a+s (products) minimum / median / maximum, all runs")
+        for key, v in groups.items():
+            t = sorted(v)
+            mid = t[len(t) // 2] if len(t) % 2 else tuple((a + b) / 2 for a, b in zip(t[len(t) // 2 - 1], t[len(t) // 2]))
+            print(f"   {key[4:]:60s} {t[0][0]:6.2f} ({t[0][1]:5.2f}) / {mid[0]:6.2f} ({mid[1]:5.2f}) / {t[-1][0]:6.2f} ({t[-1][1]:5.2f}); "
+                  + ", ".join(f"{a:.1f}" for a, _ in v))
 else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
     rows, sizes, corr = {}, {}, {}
     for name in names:
@@ -120,13 +136,17 @@ echo "   (core-us per node = wall time of rank 0 x ranks / nodes; the machine's 
 case " $PARTS " in *" 1 "*)
   echo "== 1. large case, element size $H"
   names=""
-  for np in $RANKS; do
-    for cfg in $CONFIGS; do
-      cfg=$(echo "$cfg" | tr : ' ')
-      set -- $cfg
-      name="big_$1_$2_$3_$4_np$np"
-      run "$name" "$np" "$H" "$1" "$2" "$3" "$4"
-      names="$names $name"
+  rep=0
+  while [ "$rep" -lt "$REPEAT" ]; do  # the repetitions interleaved: a slow spell of the machine hits all alike
+    rep=$((rep + 1))
+    for np in $RANKS; do
+      for cfg in $CONFIGS; do
+        cfg=$(echo "$cfg" | tr : ' ')
+        set -- $cfg
+        name="big_$1_$2_$3_$4_np${np}_r$rep"
+        run "$name" "$np" "$H" "$1" "$2" "$3" "$4"
+        names="$names $name"
+      done
     done
   done
   summary big 0 $names

@@ -702,9 +702,15 @@ TEST(HeatFluxes, LaserShadows) {
   for (std::size_t i = 0; i < lit.size(); ++i) {
     const double* x = &sp.g.x[3 * i];
     const double r = std::hypot(x[0], x[1]);
-    if (x[2] == 0 && r < 17e-6) EXPECT_EQ(lit[i], 0.0) << "plane node at r = " << r;
-    if (x[2] == 0 && r > 25e-6) EXPECT_EQ(lit[i], sp.g.heat[i]) << "plane node at r = " << r;
-    if (x[2] > 27e-6 && sp.g.n[3 * i + 2] > 0.3) EXPECT_EQ(lit[i], sp.g.heat[i]) << "sphere node at z = " << x[2];
+    if (x[2] == 0 && r < 17e-6) {
+      EXPECT_EQ(lit[i], 0.0) << "plane node at r = " << r;
+    }
+    if (x[2] == 0 && r > 25e-6) {
+      EXPECT_EQ(lit[i], sp.g.heat[i]) << "plane node at r = " << r;
+    }
+    if (x[2] > 27e-6 && sp.g.n[3 * i + 2] > 0.3) {
+      EXPECT_EQ(lit[i], sp.g.heat[i]) << "sphere node at z = " << x[2];
+    }
   }
   // A plane alone: every node is lit, the same bits as without shadows.
   Surface flat = flatGrid(150e-6);

@@ -39,8 +39,9 @@ TEST(Registry, EveryParameterHasDocAndUnitOrType) {
       EXPECT_FALSE(s.description().empty()) << r->kind() << " " << e->type;
       for (const auto& p : s.params()) {
         EXPECT_FALSE(p.doc.empty()) << e->type << ": " << p.name;
-        if (p.type == hotm::ParamType::Double || p.type == hotm::ParamType::DoubleArray)
+        if (p.type == hotm::ParamType::Double || p.type == hotm::ParamType::DoubleArray) {
           EXPECT_FALSE(p.unit.empty()) << e->type << ": " << p.name << " has no unit";
+        }
       }
     }
 }

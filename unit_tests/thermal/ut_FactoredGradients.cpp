@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -142,7 +143,16 @@ TEST(FactoredGradients, ProductsAndDiagonalsMatchTheDoubleKernels) {
 TEST(FactoredGradients, KernelsAgree) {
   const Case k(5);
   hotm::FactoredGradients f;
+  f.blockPoints = 7;  // many blocks
   ASSERT_TRUE(k.assign(f));
+  EXPECT_GT(f.numBlocks(), 10u);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  const bool avx512 = __builtin_cpu_supports("avx512f");
+#else
+  const bool avx512 = false;
+#endif
+  std::cout << "[ info     ] kernels compared: portable, " << hotm::conductionKernelName() << " and, for the corrected "
+            << "product, " << (avx512 ? "AVX-512" : "no AVX-512 (not on this CPU)") << "\n";
   for (int variant = 0; variant < 4; ++variant) {
     const hotm::JacobianExtras ex = k.extras(variant & 1, variant & 2);
     std::vector<double> best(k.nn, 0.0), avx2(k.nn, 0.0), portable(k.nn, 0.0);

@@ -40,9 +40,9 @@ LaserBeam::LaserBeam(const Teuchos::ParameterList& p, const std::string& baseDir
       absorptivity_(p.get<double>("Absorptivity")),
       radius_(p.get<double>("Beam Radius")),
       truncation_(p.get<double>("Truncation Ratio")),
-      direction_(vec3Parameter(p, "Beam Direction")),
       shadowing_(p.get<bool>("Shadowing")),
       shadowCell_(p.isParameter("Shadow Cell Size") ? p.get<double>("Shadow Cell Size") : 0.0),
+      direction_(vec3Parameter(p, "Beam Direction")),
       path_(p, baseDirectory) {
   const double len = std::sqrt(direction_[0] * direction_[0] + direction_[1] * direction_[1] +
                                direction_[2] * direction_[2]);

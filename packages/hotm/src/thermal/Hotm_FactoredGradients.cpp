@@ -215,8 +215,12 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
       count = 0;
       p0 = p;
     }
-    if (static_cast<std::size_t>(e1 - b) > kMaxBlockNodes)
-      throw std::invalid_argument("FactoredGradients: a point with more than 16384 support nodes");
+    if (static_cast<std::size_t>(e1 - b) > kMaxBlockNodes) {  // the 16-bit offsets cannot hold it
+      clear();
+      worstPoint_ = static_cast<long long>(p);
+      fitError_ = std::numeric_limits<double>::infinity();
+      return false;
+    }
     for (std::int64_t e = b; e < e1; ++e) {
       const auto a = static_cast<std::size_t>(nodes[e]);
       if (a >= stamp_.size()) {
@@ -319,9 +323,7 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
         }
       }
       if (!ok) {
-        np_ = 0;
-        group_.assign(1, 0);
-        data_.clear();
+        clear();
         return false;
       }
       // N itself (double), and the node offsets into the 4-wide block buffers.
@@ -339,6 +341,18 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
   }
   np_ = np;
   return true;
+}
+
+void FactoredGradients::clear() {
+  np_ = 0;
+  maxBlockNodes_ = 0;
+  group_.assign(1, 0);
+  std::vector<double>().swap(data_);
+  std::vector<double>().swap(rows_);
+  std::vector<double>().swap(blockX_);
+  std::vector<int>().swap(blockNodes_);
+  blockNodeStart_.assign(1, 0);
+  blockPointStart_.assign(1, 0);
 }
 
 double FactoredGradients::shape(std::size_t p, std::size_t i) const {
@@ -359,7 +373,8 @@ void FactoredGradients::gradient(std::size_t p, std::size_t i, double* g) const 
 
 std::size_t FactoredGradients::bytes() const {
   return (data_.capacity() + rows_.capacity() + blockX_.capacity()) * sizeof(double) +
-         blockNodes_.capacity() * sizeof(int) + (group_.capacity() + blockNodeStart_.capacity() + blockPointStart_.capacity()) * 8;
+         blockNodes_.capacity() * sizeof(int) + (group_.capacity() + blockNodeStart_.capacity() + blockPointStart_.capacity()) * 8 +
+         (local_.capacity() + place_.capacity()) * sizeof(std::uint16_t) + stamp_.capacity() * sizeof(std::uint32_t);  // scratch kept
 }
 
 void FactoredGradients::apply(const double* w, const double* x, double* y) const {

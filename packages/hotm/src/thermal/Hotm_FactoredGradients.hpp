@@ -42,7 +42,7 @@ class FactoredGradients {
  public:
   // The copy of np points with entry offsets off, gradients G (3 per entry), shape functions N (1 per entry),
   // overlap-local nodes and the node positions X (3 per overlap node, those G was computed at). False if the
-  // gradients are not of the LME form (the copy is then empty).
+  // gradients are not of the LME form, or a support has more than kMaxBlockNodes nodes (the copy is then empty).
   bool assign(const std::int64_t* off, std::size_t np, const double* G, const double* N, const int* nodes,
               const double* X);
 
@@ -58,7 +58,7 @@ class FactoredGradients {
   bool empty() const { return np_ == 0 && group_.size() <= 1; }
   std::size_t numPoints() const { return np_; }
   std::size_t numBlocks() const { return blockPointStart_.empty() ? 0 : blockPointStart_.size() - 1; }
-  std::size_t bytes() const;
+  std::size_t bytes() const;  // the copy and the scratch it keeps
   // The largest relative fit residual of the last assign, and the point it was found at (-1: none).
   double fitError() const { return fitError_; }
   long long worstPoint() const { return worstPoint_; }
@@ -73,6 +73,7 @@ class FactoredGradients {
   static constexpr std::size_t kMaxBlockNodes = 16384;  // the offsets 4 j fit in 16 bits
 
  private:
+  void clear();
   std::size_t np_ = 0;
   std::vector<std::int64_t> group_;      // np + 1: the first group of each point
   std::vector<double> data_;             // kStride per group

@@ -102,7 +102,7 @@ class MatrixFreeJacobian : public op_t {
             std::cerr << "hotm: thermal solver: the gradients of local point " << factoredCopy_.worstPoint()
                       << " are not of the LME form (relative fit error " << factoredCopy_.fitError()
                       << "): the matrix-free operator uses the compressed copy (\"Matrix-Free Gradients\" "
-                         "\"Compressed\") for this connectivity\n";
+                         "\"Compressed\") for this connectivity (later fallbacks of this process are not reported)\n";
           told = true;
         }
         copyPending_ = !factored_;
