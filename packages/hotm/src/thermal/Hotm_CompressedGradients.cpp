@@ -209,48 +209,9 @@ void CompressedGradients::assign(const std::int64_t* off, std::size_t np, const 
   np_ = np;
   corrected_ = corr != nullptr;
   const int S = stride();
-  const std::size_t entries = np ? static_cast<std::size_t>(off[np]) : 0;
   // Blocks: each entry's place in its block's node list.
-  local_.resize(entries);
-  blockNodes_.clear();
-  blockNodeStart_.assign(1, 0);
-  blockPointStart_.assign(1, 0);
-  maxBlockNodes_ = 0;
-  std::fill(stamp_.begin(), stamp_.end(), 0u);
-  std::uint32_t block = 1;  // the stamps of this assignment start at 1
-  std::size_t count = 0, p0 = 0;
-  const std::size_t maxPoints = std::max<std::size_t>(blockPoints, 1);
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::int64_t b = off[p], e1 = off[p + 1];
-    if (p > p0 && (p - p0 == maxPoints || count + static_cast<std::size_t>(e1 - b) > 65536)) {  // close the block
-      blockPointStart_.push_back(p);
-      blockNodeStart_.push_back(static_cast<std::int64_t>(blockNodes_.size()));
-      maxBlockNodes_ = std::max(maxBlockNodes_, count);
-      ++block;
-      count = 0;
-      p0 = p;
-    }
-    if (static_cast<std::size_t>(e1 - b) > 65536)
-      throw std::invalid_argument("CompressedGradients: a point with more than 65536 support nodes");
-    for (std::int64_t e = b; e < e1; ++e) {
-      const auto a = static_cast<std::size_t>(nodes[e]);
-      if (a >= stamp_.size()) {
-        stamp_.resize(2 * a + 1, 0u);
-        place_.resize(2 * a + 1);
-      }
-      if (stamp_[a] != block) {
-        stamp_[a] = block;
-        place_[a] = static_cast<std::uint16_t>(count++);
-        blockNodes_.push_back(nodes[e]);
-      }
-      local_[e] = place_[a];
-    }
-  }
-  if (np) {
-    blockPointStart_.push_back(np);
-    blockNodeStart_.push_back(static_cast<std::int64_t>(blockNodes_.size()));
-    maxBlockNodes_ = std::max(maxBlockNodes_, count);
-  }
+  if (!blocks_.build(off, np, nodes, blockPoints, 65536))
+    throw std::invalid_argument("CompressedGradients: a point with more than 65536 support nodes");
   // Groups.
   group_.resize(np + 1);
   group_[0] = 0;
@@ -287,7 +248,7 @@ void CompressedGradients::assign(const std::int64_t* off, std::size_t np, const 
       std::uint64_t v = 0;
       for (int u = 0; u < 4; ++u) {
         const std::size_t i = 4 * static_cast<std::size_t>(g - group_[p]) + static_cast<std::size_t>(u);
-        if (i < m) v |= static_cast<std::uint64_t>(local_[static_cast<std::size_t>(b) + i]) << (16 * u);
+        if (i < m) v |= static_cast<std::uint64_t>(blocks_.local[static_cast<std::size_t>(b) + i]) << (16 * u);
       }
       std::memcpy(data_.data() + S * g + S - 2, &v, sizeof v);
     }
@@ -312,8 +273,7 @@ std::int32_t CompressedGradients::mantissa(std::size_t p, std::size_t i, int k) 
 
 std::size_t CompressedGradients::bytes() const {
   return data_.capacity() * sizeof(std::int32_t) + (scale_.capacity() + tscale_.capacity()) * sizeof(double) +
-         n_.capacity() * sizeof(float) + blockNodes_.capacity() * sizeof(int) +
-         (group_.capacity() + off_.capacity() + blockNodeStart_.capacity() + blockPointStart_.capacity()) * 8;
+         n_.capacity() * sizeof(float) + blocks_.bytes() + (group_.capacity() + off_.capacity()) * 8;
 }
 
 namespace {
@@ -349,7 +309,7 @@ void CompressedGradients::applyGeneral(const double* w, const JacobianExtras& ex
     throw std::invalid_argument("CompressedGradients::applyGeneral: the copy has no shape functions");
   const BlockKernel k = blockKernel(corrected_, useT, ex.sigma != nullptr);
   const double* st = useT ? tscale_.data() : scale_.data();
-  forBlocks(blockNodes_, blockNodeStart_, blockPointStart_, maxBlockNodes_, x, y,
+  forBlocks(blocks_.nodes, blocks_.nodeStart, blocks_.pointStart, blocks_.maxNodes, x, y,
             [&](std::size_t p0, std::size_t p1, const double* xb, double* yb) {
               k(data_.data(), group_.data(), p0, p1, scale_.data(), st, n_.data(), w, ex.sigma, xb, yb);
             });
@@ -369,7 +329,7 @@ void CompressedGradients::diagonalGeneral(const double* w, const JacobianExtras&
   const int S = stride();
   const int t0 = useT ? 12 : 0;
   const double* st = useT ? tscale_.data() : scale_.data();
-  forBlocks(blockNodes_, blockNodeStart_, blockPointStart_, maxBlockNodes_, nullptr, diag,
+  forBlocks(blocks_.nodes, blocks_.nodeStart, blocks_.pointStart, blocks_.maxNodes, nullptr, diag,
             [&](std::size_t p0, std::size_t p1, const double*, double* yb) {
               for (std::size_t p = p0; p < p1; ++p) {
                 const double* sq = scale_.data() + 3 * p;

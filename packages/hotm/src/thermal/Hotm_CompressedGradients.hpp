@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "thermal/Hotm_ConductionKernels.hpp"
+#include "thermal/Hotm_PointBlocks.hpp"
 
 namespace hotm {
 
@@ -65,7 +66,7 @@ class CompressedGradients {
   bool hasCorrected() const { return corrected_; }
   bool hasShape() const { return n_.size() == 4 * groups(); }
   std::size_t numPoints() const { return np_; }
-  std::size_t numBlocks() const { return blockPointStart_.empty() ? 0 : blockPointStart_.size() - 1; }
+  std::size_t numBlocks() const { return blocks_.numBlocks(); }
   std::size_t bytes() const;
   // Entry i of point p (tests): mantissa of component k (0-2, 3-5 the corrected ones) and its scale.
   std::int32_t mantissa(std::size_t p, std::size_t i, int k) const;
@@ -86,14 +87,8 @@ class CompressedGradients {
   std::vector<std::int32_t> data_;   // stride() words per group
   std::vector<double> scale_, tscale_;  // 3 per point
   std::vector<float> n_;             // 4 per group (padding 0), with the shape functions
-  std::vector<int> blockNodes_;      // per block, its nodes (overlap-local) in order of first appearance
-  std::vector<std::int64_t> blockNodeStart_;  // blocks + 1
-  std::vector<std::size_t> blockPointStart_;  // blocks + 1
-  std::size_t maxBlockNodes_ = 0;
+  PointBlocks blocks_;
   // Scratch of assign, kept.
-  std::vector<std::uint32_t> stamp_;  // per node: the last block that listed it
-  std::vector<std::uint16_t> place_;  // per node: its place in that block's list
-  std::vector<std::uint16_t> local_;  // per entry: its node's place in its block
   std::vector<double> corrected_g_;
   std::vector<std::int32_t> mant_;
 };

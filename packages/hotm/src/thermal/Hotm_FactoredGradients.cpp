@@ -194,63 +194,22 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
   np_ = 0;
   fitError_ = 0;
   worstPoint_ = -1;
-  const std::size_t entries = np ? static_cast<std::size_t>(off[np]) : 0;
-  // Blocks, as in CompressedGradients: each entry's place in its block's node list.
-  local_.resize(entries);
-  blockNodes_.clear();
-  blockNodeStart_.assign(1, 0);
-  blockPointStart_.assign(1, 0);
-  maxBlockNodes_ = 0;
-  std::fill(stamp_.begin(), stamp_.end(), 0u);
-  std::uint32_t block = 1;
-  std::size_t count = 0, p0 = 0;
-  const std::size_t maxPoints = std::max<std::size_t>(blockPoints, 1);
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::int64_t b = off[p], e1 = off[p + 1];
-    if (p > p0 && (p - p0 == maxPoints || count + static_cast<std::size_t>(e1 - b) > kMaxBlockNodes)) {
-      blockPointStart_.push_back(p);
-      blockNodeStart_.push_back(static_cast<std::int64_t>(blockNodes_.size()));
-      maxBlockNodes_ = std::max(maxBlockNodes_, count);
-      ++block;
-      count = 0;
-      p0 = p;
-    }
-    if (static_cast<std::size_t>(e1 - b) > kMaxBlockNodes) {  // the 16-bit offsets cannot hold it
-      clear();
-      worstPoint_ = static_cast<long long>(p);
-      fitError_ = std::numeric_limits<double>::infinity();
-      return false;
-    }
-    for (std::int64_t e = b; e < e1; ++e) {
-      const auto a = static_cast<std::size_t>(nodes[e]);
-      if (a >= stamp_.size()) {
-        stamp_.resize(2 * a + 1, 0u);
-        place_.resize(2 * a + 1);
-      }
-      if (stamp_[a] != block) {
-        stamp_[a] = block;
-        place_[a] = static_cast<std::uint16_t>(count++);
-        blockNodes_.push_back(nodes[e]);
-      }
-      local_[e] = place_[a];
-    }
-  }
-  if (np) {
-    blockPointStart_.push_back(np);
-    blockNodeStart_.push_back(static_cast<std::int64_t>(blockNodes_.size()));
-    maxBlockNodes_ = std::max(maxBlockNodes_, count);
+  if (!blocks_.build(off, np, nodes, blockPoints, kMaxBlockNodes)) {  // a support too wide for 16-bit offsets
+    clear();
+    fitError_ = std::numeric_limits<double>::infinity();
+    return false;
   }
   // Block-relative positions (the centre: the mean of the block's nodes).
-  blockX_.resize(4 * blockNodes_.size());
+  blockX_.resize(4 * blocks_.nodes.size());
   std::vector<double> centre(3 * numBlocks());
   for (std::size_t k = 0; k < numBlocks(); ++k) {
     double c[3] = {0, 0, 0};
-    const std::int64_t j0 = blockNodeStart_[k], j1 = blockNodeStart_[k + 1];
+    const std::int64_t j0 = blocks_.nodeStart[k], j1 = blocks_.nodeStart[k + 1];
     for (std::int64_t j = j0; j < j1; ++j)
-      for (int i = 0; i < 3; ++i) c[i] += X[3 * static_cast<std::size_t>(blockNodes_[j]) + i];
+      for (int i = 0; i < 3; ++i) c[i] += X[3 * static_cast<std::size_t>(blocks_.nodes[j]) + i];
     for (int i = 0; i < 3; ++i) centre[3 * k + i] = j1 > j0 ? c[i] / static_cast<double>(j1 - j0) : 0.0;
     for (std::int64_t j = j0; j < j1; ++j) {
-      for (int i = 0; i < 3; ++i) blockX_[4 * j + i] = X[3 * static_cast<std::size_t>(blockNodes_[j]) + i] - centre[3 * k + i];
+      for (int i = 0; i < 3; ++i) blockX_[4 * j + i] = X[3 * static_cast<std::size_t>(blocks_.nodes[j]) + i] - centre[3 * k + i];
       blockX_[4 * j + 3] = 1.0;
     }
   }
@@ -262,13 +221,13 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
   data_.resize(kStride * ng);
   rows_.resize(12 * np);
   for (std::size_t k = 0; k < numBlocks(); ++k) {
-    const double* bx = blockX_.data() + 4 * blockNodeStart_[k];
-    for (std::size_t p = blockPointStart_[k]; p < blockPointStart_[k + 1]; ++p) {
+    const double* bx = blockX_.data() + 4 * blocks_.nodeStart[k];
+    for (std::size_t p = blocks_.pointStart[k]; p < blocks_.pointStart[k + 1]; ++p) {
       const std::int64_t b = off[p];
       const auto m = static_cast<std::size_t>(off[p + 1] - b);
       const double* g = G + 3 * b;
       const double* n = N + b;
-      const std::uint16_t* loc = local_.data() + b;
+      const std::uint16_t* loc = blocks_.local.data() + b;
       // The fit, in the point's own coordinates U = (X - Xbar) / hs.
       double sn = 0, xbar[3] = {0, 0, 0}, gmax = 0;
       for (std::size_t i = 0; i < m; ++i) {
@@ -345,14 +304,11 @@ bool FactoredGradients::assign(const std::int64_t* off, std::size_t np, const do
 
 void FactoredGradients::clear() {
   np_ = 0;
-  maxBlockNodes_ = 0;
   group_.assign(1, 0);
   std::vector<double>().swap(data_);
   std::vector<double>().swap(rows_);
   std::vector<double>().swap(blockX_);
-  std::vector<int>().swap(blockNodes_);
-  blockNodeStart_.assign(1, 0);
-  blockPointStart_.assign(1, 0);
+  blocks_.clear();
 }
 
 double FactoredGradients::shape(std::size_t p, std::size_t i) const {
@@ -364,17 +320,16 @@ void FactoredGradients::gradient(std::size_t p, std::size_t i, double* g) const 
   std::uint16_t o[4];
   groupOffsets(d, o);
   std::size_t k = 0;
-  while (blockPointStart_[k + 1] <= p) ++k;
-  const double* xa = blockX_.data() + 4 * blockNodeStart_[k] + o[i % 4];
+  while (blocks_.pointStart[k + 1] <= p) ++k;
+  const double* xa = blockX_.data() + 4 * blocks_.nodeStart[k] + o[i % 4];
   const double* R = rows_.data() + 12 * p;
   for (int c = 0; c < 3; ++c)
     g[c] = d[i % 4] * (((R[4 * c] * xa[0] + R[4 * c + 1] * xa[1]) + R[4 * c + 2] * xa[2]) + R[4 * c + 3]);
 }
 
 std::size_t FactoredGradients::bytes() const {
-  return (data_.capacity() + rows_.capacity() + blockX_.capacity()) * sizeof(double) +
-         blockNodes_.capacity() * sizeof(int) + (group_.capacity() + blockNodeStart_.capacity() + blockPointStart_.capacity()) * 8 +
-         (local_.capacity() + place_.capacity()) * sizeof(std::uint16_t) + stamp_.capacity() * sizeof(std::uint32_t);  // scratch kept
+  return (data_.capacity() + rows_.capacity() + blockX_.capacity()) * sizeof(double) + group_.capacity() * 8 +
+         blocks_.bytes();
 }
 
 void FactoredGradients::apply(const double* w, const double* x, double* y) const {
@@ -387,19 +342,19 @@ void FactoredGradients::applyGeneral(const double* w, const JacobianExtras& ex, 
   const BlockKernel kern = corr ? (useN ? pick<true, true>() : pick<true, false>()) : (useN ? pick<false, true>() : pick<false, false>());
   const Args A{data_.data(), group_.data(), rows_.data(), w, ex.sigma, corr ? ex.xibar : nullptr};
   const std::size_t ys = corr ? 8 : 4;  // yb per node: Y, and Z beside it with the correction
-  double* xb = buffer(0, 4 * maxBlockNodes_);
-  double* yb = buffer(1, ys * maxBlockNodes_);
+  double* xb = buffer(0, 4 * blocks_.maxNodes);
+  double* yb = buffer(1, ys * blocks_.maxNodes);
   for (std::size_t k = 0; k < numBlocks(); ++k) {
-    const int* bn = blockNodes_.data() + blockNodeStart_[k];
-    const double* bx = blockX_.data() + 4 * blockNodeStart_[k];
-    const std::size_t nb = static_cast<std::size_t>(blockNodeStart_[k + 1] - blockNodeStart_[k]);
+    const int* bn = blocks_.nodes.data() + blocks_.nodeStart[k];
+    const double* bx = blockX_.data() + 4 * blocks_.nodeStart[k];
+    const std::size_t nb = static_cast<std::size_t>(blocks_.nodeStart[k + 1] - blocks_.nodeStart[k]);
     if (nb == 0) continue;
     for (std::size_t j = 0; j < nb; ++j) {
       const double xa = x[bn[j]];
       for (int c = 0; c < 4; ++c) xb[4 * j + c] = xa * bx[4 * j + c];
     }
     std::fill(yb, yb + ys * nb, 0.0);
-    kern(A, blockPointStart_[k], blockPointStart_[k + 1], xb, yb);
+    kern(A, blocks_.pointStart[k], blocks_.pointStart[k + 1], xb, yb);
     for (std::size_t j = 0; j < nb; ++j) {
       const double* Y = yb + ys * j;
       const double* xa = bx + 4 * j;
@@ -416,9 +371,9 @@ void FactoredGradients::applyGeneral(const double* w, const JacobianExtras& ex, 
 void FactoredGradients::diagonalGeneral(const double* w, const JacobianExtras& ex, double* diag) const {
   const bool corr = ex.xi && ex.xibar;
   for (std::size_t k = 0; k < numBlocks(); ++k) {
-    const int* bn = blockNodes_.data() + blockNodeStart_[k];
-    const double* bx = blockX_.data() + 4 * blockNodeStart_[k];
-    for (std::size_t p = blockPointStart_[k]; p < blockPointStart_[k + 1]; ++p) {
+    const int* bn = blocks_.nodes.data() + blocks_.nodeStart[k];
+    const double* bx = blockX_.data() + 4 * blocks_.nodeStart[k];
+    for (std::size_t p = blocks_.pointStart[k]; p < blocks_.pointStart[k + 1]; ++p) {
       const double* R = rows_.data() + 12 * p;
       for (std::int64_t g = group_[p]; g < group_[p + 1]; ++g) {
         const double* d = data_.data() + kStride * g;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "thermal/Hotm_ConductionKernels.hpp"
+#include "thermal/Hotm_PointBlocks.hpp"
 
 namespace hotm {
 
@@ -57,7 +58,7 @@ class FactoredGradients {
 
   bool empty() const { return np_ == 0 && group_.size() <= 1; }
   std::size_t numPoints() const { return np_; }
-  std::size_t numBlocks() const { return blockPointStart_.empty() ? 0 : blockPointStart_.size() - 1; }
+  std::size_t numBlocks() const { return blocks_.numBlocks(); }
   std::size_t bytes() const;  // the copy and the scratch it keeps
   // The largest relative fit residual of the last assign, and the point it was found at (-1: none).
   double fitError() const { return fitError_; }
@@ -78,16 +79,10 @@ class FactoredGradients {
   std::vector<std::int64_t> group_;      // np + 1: the first group of each point
   std::vector<double> data_;             // kStride per group
   std::vector<double> rows_;             // 12 per point: [A_p | b_p], row-major
-  std::vector<int> blockNodes_;          // per block, its nodes (overlap-local) in order of first appearance
+  PointBlocks blocks_;
   std::vector<double> blockX_;           // 4 per block node: its position relative to the block's centre, and 1
-  std::vector<std::int64_t> blockNodeStart_;  // blocks + 1
-  std::vector<std::size_t> blockPointStart_;  // blocks + 1
-  std::size_t maxBlockNodes_ = 0;
   double fitError_ = 0;
   long long worstPoint_ = -1;
-  // Scratch of assign, kept.
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint16_t> place_, local_;
 };
 
 }  // namespace hotm
