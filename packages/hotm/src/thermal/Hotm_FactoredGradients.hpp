@@ -1,6 +1,6 @@
 #pragma once
 // The matrix-free conduction Jacobian on the LME gradients stored in factored form ("Matrix-Free Gradients" =
-// "Factored"; the default is thermal/Hotm_CompressedGradients, faster here but 2.2 times the memory with the
+// "Factored"; the default is thermal/Hotm_CompressedGradients, faster here but 2.3 times the memory with the
 // integration correction):
 //
 //   y_a += sum_p T_pa . v_p,   v_p = w_p G_p x (+ sigma_p sum_b N_b(x_p) x_b, the k'(T) term),
@@ -19,7 +19,7 @@
 // and every variant reads 10 bytes per entry (the compressed copy reads 14, and 26 with the corrected test
 // gradients). The price is arithmetic: a 4-wide (with the correction 8-wide) read-modify-write of the block
 // buffer per entry, where the compressed product does a scalar one; on the benchmark machine the product is
-// compute-bound and 1.2-1.5 times slower than the compressed one (docs/thermal.md, Benchmark).
+// compute-bound and 1.2-1.4 times slower than the compressed one (docs/thermal.md, Benchmark).
 //
 // [A_p | b_p] is found by a weighted least-squares fit of G_pa on N_pa (X_a, 1) (in the point's own scaled
 // coordinates), then checked: assign() returns false when some gradient differs from its fit by more than

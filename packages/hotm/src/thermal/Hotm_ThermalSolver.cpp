@@ -296,8 +296,8 @@ ParameterSchema ThermalSolver::schema() {
                 "block-local node indices, 14 bytes per support entry (26 with the integration correction's test "
                 "gradients), exact to 2^-31 of each point's largest; made when the shape functions change. "
                 "'Factored': each LME gradient as its shape function (double) times an affine function of the node "
-                "position, 10 bytes per entry for every variant plus a 3 x 4 matrix per point: 45% of the memory of "
-                "'Compressed' with the correction, and 1.2 to 1.5 times slower products on the benchmark machine "
+                "position, 10 bytes per entry for every variant plus a 3 x 4 matrix per point: 43% of the compressed "
+                "copy's memory with the correction, and 1.2 to 1.4 times slower products on the benchmark machine "
                 "(docs/thermal.md); a connectivity whose gradients are not of that form falls back to 'Compressed' "
                 "with a message. 'Double': the connectivity's own gradients, 28 bytes per entry, no copy.")
       .oneOf({"Factored", "Compressed", "Double"});
