@@ -113,16 +113,6 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
   stats_.initialDefect = std::max({bn[0], bn[1], bn[2]});
   applyLaplacian(d, c, X, ov, ov2, AP, xs, ys);
   R.update(1.0, rhs, -1.0, AP, 0.0);
-  if (twoLevel_) {
-    const auto t0 = std::chrono::steady_clock::now();
-    coarse_.build(d, c, cellFactor_, 8000);
-    stats_.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    stats_.aggregates = coarse_.numAggregates();
-  }
-  const auto precondition = [&]() {
-    for (int k = 0; k < 3; ++k) Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *R.getVector(k), 0.0);
-    if (twoLevel_) coarse_.apply(R, Z);
-  };
   const auto relative = [&]() {
     R.norm2(rn());
     double worst = 0;
@@ -130,6 +120,19 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
     return worst;
   };
   double rel = relative();
+  // The coarse level only if CG has work to do: a warm start after a small motion often meets the tolerance
+  // already (its set-up costs about four CG iterations at 211k nodes: 1.2 s, 5.6 core-us per node, per connectivity).
+  const bool useCoarse = twoLevel_ && rel > tolerance_;
+  if (useCoarse) {
+    const auto t0 = std::chrono::steady_clock::now();
+    coarse_.build(d, c, cellFactor_, 8000);
+    stats_.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats_.aggregates = coarse_.numAggregates();
+  }
+  const auto precondition = [&]() {
+    for (int k = 0; k < 3; ++k) Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *R.getVector(k), 0.0);
+    if (useCoarse) coarse_.apply(R, Z);
+  };
   precondition();
   P.assign(Z);
   R.dot(Z, rz());
