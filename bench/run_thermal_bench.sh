@@ -14,8 +14,9 @@
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
 # "temperature-dependent"), PARTS ("1 2"), CONFIGS and SERIES_CONFIGS (part 1's and part 2's lists, see below),
+# STEPS (2) time steps of 2 us, MOTION=v moves the nodes at v m/s along x (see below),
 # KEEP=1 keeps the run directories, REPEAT=n runs part 1 n times (interleaved) and adds the minimum, median and
-# maximum of each configuration's step 2 over the runs (this VM's speed varies by up to 2x between runs).
+# maximum of each configuration's last step over the runs (this VM's speed varies by up to 2x between runs).
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -26,6 +27,14 @@ MATERIAL=${MATERIAL:-constant}
 PARTS=${PARTS:-"1 2"}
 RANKS=${1:-"1 2"}
 REPEAT=${REPEAT:-1}
+STEPS=${STEPS:-2}
+FINAL_TIME=$(python3 -c "print(f'{2e-6 * $STEPS:g}')")
+# MOTION=v (m/s): the nodes move at v along x, so every step makes the connectivity, the correction and the copy
+# of the gradients again (a run whose nodes move); use with STEPS=3 or more.
+MOTION_XML=""
+if [ -n "${MOTION:-}" ]; then
+  MOTION_XML="<ParameterList name=\"Prescribed Motion\"><Parameter name=\"Velocity\" type=\"Array(double)\" value=\"{$MOTION, 0, 0}\"/></ParameterList>"
+fi
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
 SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
@@ -42,7 +51,8 @@ if [ -x /usr/bin/time ]; then TIME="/usr/bin/time -v"; fi
 # $WORK/<name>.{xml,log,err}
 run() {
   sed -e "s/@ELEMENT_SIZE@/$3/" -e "s/@MATERIAL@/$MATERIAL/" -e "s/@OPERATOR@/$4/" -e "s/@PRECONDITIONER@/$5/" \
-      -e "s/@GRADIENTS@/${6:-Compressed}/" -e "s/@CORRECTION@/$(echo "${7:-None}" | tr _ ' ')/" -e "s/@RUN_DIRECTORY@/$1/" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
+      -e "s/@GRADIENTS@/${6:-Compressed}/" -e "s/@CORRECTION@/$(echo "${7:-None}" | tr _ ' ')/" -e "s/@RUN_DIRECTORY@/$1/" \
+      -e "s|@FINAL_TIME@|$FINAL_TIME|" -e "s|@MOTION@|$MOTION_XML|" "$HERE/thermal_bench.xml" > "$WORK/$1.xml"
   cut -d' ' -f1-3 /proc/loadavg > "$WORK/$1.load"
   (cd "$WORK" && mpirun --oversubscribe -np "$2" $TIME "$BUILD/drivers/hotm" "$1.xml" > "$1.log" 2> "$1.err") ||
     { echo "run $1 failed:"; tail -5 "$WORK/$1.err"; return 1; }
@@ -102,7 +112,7 @@ if mode == "big":
         groups.setdefault(name.rsplit("_r", 1)[0], []).append(
             (us(s1["pattern_s"] + s1["assembly_s"] + s1["solve_s"]), us(s1.get("apply_s", 0))))
     if max(len(v) for v in groups.values()) > 1:
-        print("-- step 2 over the repetitions, core-us per node: p+a+s (products) minimum / median / maximum, all runs")
+        print("-- the last step over the repetitions, core-us per node: p+a+s (products) minimum / median / maximum, all runs")
         for key, v in groups.items():
             t = sorted(v)
             mid = t[len(t) // 2] if len(t) % 2 else tuple((a + b) / 2 for a, b in zip(t[len(t) // 2 - 1], t[len(t) // 2]))

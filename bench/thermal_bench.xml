@@ -1,5 +1,6 @@
 <!-- Template of the thermal-step benchmark, run by bench/run_thermal_bench.sh, which replaces @ELEMENT_SIZE@,
-     @MATERIAL@, @OPERATOR@, @PRECONDITIONER@, @GRADIENTS@ and @RUN_DIRECTORY@ (this file is not a valid input as it stands).
+     @MATERIAL@, @OPERATOR@, @PRECONDITIONER@, @GRADIENTS@, @CORRECTION@, @FINAL_TIME@, @MOTION@ (empty, or a
+     "Prescribed Motion" list) and @RUN_DIRECTORY@ (this file is not a valid input as it stands).
      A Gmsh box of 200 x 100 x 100 um with a uniform flux of 2e8 W/m^2 on its top face, gamma 1.8, two backward
      Euler steps of 2 us (sqrt(alpha dt) is about one element at the benchmark size). Two materials: Ti-6Al-4V-like
      with constant properties (the step is linear: one Newton iteration, as in laplacianFoam) or with
@@ -60,9 +61,10 @@
     </ParameterList>
   </ParameterList>
   <ParameterList name="Time">
-    <Parameter name="Final Time" type="double" value="4e-6"/>
+    <Parameter name="Final Time" type="double" value="@FINAL_TIME@"/>
     <Parameter name="Time Step" type="double" value="2e-6"/>
   </ParameterList>
+  @MOTION@
   <ParameterList name="Output">
     <Parameter name="Run Directory" type="string" value="@RUN_DIRECTORY@"/>
     <ParameterList name="fields">
