@@ -26,12 +26,9 @@ inline std::int32_t roundToInt(double x) {
 #endif
 }
 
-// One point's m entries in fixed point: g[3 i + k] -> q[k m + i] and the scales sc[k].
-void compressPoint(const double* g, std::size_t m, std::int32_t* q, double* sc) {
-  if (m == 0) {
-    for (int k = 0; k < 3; ++k) sc[k] = 0;
-    return;
-  }
+// One point's m entries in fixed point, straight into its groups (stride S words, the components at words w0,
+// w0 + 4, w0 + 8 of a group, lane i % 4; the padding lanes of the last group zero), and the scales sc[k].
+void compressPoint(const double* g, std::size_t m, std::int32_t* groups, int S, int w0, double* sc) {
   // The largest |component| and its entry: its mantissa (+-2^30) takes the closure.
   double mx[3] = {0, 0, 0};
   std::size_t big[3] = {0, 0, 0};
@@ -41,14 +38,26 @@ void compressPoint(const double* g, std::size_t m, std::int32_t* q, double* sc) 
       big[k] = a > mx[k] ? i : big[k];
       mx[k] = std::max(mx[k], a);
     }
+  double inv[3];
   for (int k = 0; k < 3; ++k) {
     double sk = std::ldexp(mx[k], -30);  // |q| <= 2^30: room for the closure
     if (!(sk >= std::numeric_limits<double>::min())) sk = 0;  // zero (or below 1e-298: dropped)
     sc[k] = sk;
-    const double inv = sk > 0 ? 1.0 / sk : 0.0;
-    std::int64_t sum = 0;
-    for (std::size_t i = 0; i < m; ++i) sum += (q[k * m + i] = roundToInt(g[3 * i + k] * inv));
-    q[k * m + big[k]] = static_cast<std::int32_t>(q[k * m + big[k]] - sum);  // the mantissas sum to zero
+    inv[k] = sk > 0 ? 1.0 / sk : 0.0;
+  }
+  std::int64_t sum[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < m; ++i) {
+    std::int32_t* d = groups + static_cast<std::size_t>(S) * (i / 4) + w0 + static_cast<int>(i % 4);
+    for (int k = 0; k < 3; ++k) sum[k] += (d[4 * k] = roundToInt(g[3 * i + k] * inv[k]));
+  }
+  for (std::size_t i = m; i < (m + 3) / 4 * 4; ++i) {
+    std::int32_t* d = groups + static_cast<std::size_t>(S) * (i / 4) + w0 + static_cast<int>(i % 4);
+    for (int k = 0; k < 3; ++k) d[4 * k] = 0;
+  }
+  for (int k = 0; k < 3; ++k) {  // the mantissas sum to zero
+    if (m == 0) break;
+    std::int32_t& q = groups[static_cast<std::size_t>(S) * (big[k] / 4) + w0 + 4 * k + static_cast<int>(big[k] % 4)];
+    q = static_cast<std::int32_t>(q - sum[k]);
   }
 }
 
@@ -224,16 +233,8 @@ void CompressedGradients::assign(const std::int64_t* off, std::size_t np, const 
   for (std::size_t p = 0; p < np; ++p) {
     const std::int64_t b = off[p];
     const auto m = static_cast<std::size_t>(off[p + 1] - b);
-    mant_.resize(3 * m);
-    // pack(word offset within a group): the 3 m mantissas of mant_ into the point's groups, zero padding.
-    const auto pack = [&](int w0) {
-      for (std::size_t i = 0; i < 4 * static_cast<std::size_t>(group_[p + 1] - group_[p]); ++i) {
-        std::int32_t* d = data_.data() + S * (group_[p] + static_cast<std::int64_t>(i / 4));
-        for (int k = 0; k < 3; ++k) d[w0 + 4 * k + static_cast<int>(i % 4)] = i < m ? mant_[k * m + i] : 0;
-      }
-    };
-    compressPoint(G + 3 * b, m, mant_.data(), scale_.data() + 3 * p);
-    pack(0);
+    std::int32_t* groups = data_.data() + static_cast<std::size_t>(S) * static_cast<std::size_t>(group_[p]);
+    compressPoint(G + 3 * b, m, groups, S, 0, scale_.data() + 3 * p);
     if (corrected_) {
       corrected_g_.resize(3 * m);
       for (std::size_t i = 0; i < m; ++i) {
@@ -241,8 +242,7 @@ void CompressedGradients::assign(const std::int64_t* off, std::size_t np, const 
         const double* xa = corr->xi + 3 * static_cast<std::size_t>(nodes[e]);
         for (int k = 0; k < 3; ++k) corrected_g_[3 * i + k] = G[3 * e + k] + corr->N[e] * (xa[k] - corr->xibar[3 * p + k]);
       }
-      compressPoint(corrected_g_.data(), m, mant_.data(), tscale_.data() + 3 * p);
-      pack(12);
+      compressPoint(corrected_g_.data(), m, groups, S, 12, tscale_.data() + 3 * p);
     }
     for (std::int64_t g = group_[p]; g < group_[p + 1]; ++g) {
       std::uint64_t v = 0;

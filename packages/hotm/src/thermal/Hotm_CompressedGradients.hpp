@@ -90,7 +90,6 @@ class CompressedGradients {
   PointBlocks blocks_;
   // Scratch of assign, kept.
   std::vector<double> corrected_g_;
-  std::vector<std::int32_t> mant_;
 };
 
 }  // namespace hotm
