@@ -56,7 +56,7 @@ endforeach()
 # tolerance and conserve energy, on 1 and 2 ranks.
 foreach(np 1 2)
   add_test(NAME thermal_factored_gradients_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thermal/run_compare.sh
-           energy_balance.xml energy_run energy_balance_factored.xml energy_factored_run
+           energy_balance.xml energy_run Factored
            ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
 endforeach()
 set_tests_properties(thermal_factored_gradients_np1 PROPERTIES LABELS "thermal;np1")

@@ -5,8 +5,6 @@
 // AVX2, AVX-512), and gradients that are not of that form are refused. Serial (each rank alone).
 #include <gtest/gtest.h>
 
-#include <Teuchos_DefaultSerialComm.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -19,25 +17,19 @@
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
 #include "thermal/Hotm_FactoredGradients.hpp"
-#include "../support/Hotm_TestMeshes.hpp"
+#include "../support/Hotm_TestDiscretizations.hpp"
 
 namespace {
 
-hotm::LocalDiscretization alone(int n) {
-  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
-  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(n, 1e-5, 0.2));
-  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
-  return hotm::distribute(comm, g, part);
-}
-
-// A cube with its connectivity, weights w_p = V_p k, a random xi per node, its point averages xibar, and sigma.
+// A perturbed Kuhn cube with its connectivity, weights w_p = V_p k, a random xi per node, its point averages
+// xibar, and sigma.
 struct Case {
   hotm::LocalDiscretization d;
   hotm::MeshfreeParameters mp;
   hotm::MeshfreeConnectivity c;
   std::size_t np = 0, nn = 0;
   std::vector<double> w, xi, xibar, sigma, x;
-  explicit Case(int n) : d(alone(n)), c(mp) {
+  explicit Case(int n) : d(hotm::test::kuhnCubeAlone(n)), c(mp) {
     const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
                                 d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()));
     EXPECT_LT(diag.failedPoint, 0) << diag.failure;

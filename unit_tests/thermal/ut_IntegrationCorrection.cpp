@@ -4,8 +4,6 @@
 // of the largest b), and they still sum to zero at every point (conservation). Serial (each rank alone).
 #include <gtest/gtest.h>
 
-#include <Teuchos_DefaultSerialComm.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -16,24 +14,17 @@
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_CoarseSpace.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
-#include "../support/Hotm_TestMeshes.hpp"
+#include "../support/Hotm_TestDiscretizations.hpp"
 
 namespace {
 
-// A perturbed Kuhn-triangulated cube of n^3 cells on this rank alone, with its LME connectivity.
-hotm::LocalDiscretization distributeAlone(int n) {
-  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
-  hotm::GlobalDiscretization g = hotm::discretize(hotm::test::kuhnCube(n, 1e-5, 0.2));
-  std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
-  return hotm::distribute(comm, g, part);
-}
 struct Cube {
   hotm::LocalDiscretization d;
   hotm::MeshfreeParameters mp;
   hotm::MeshfreeConnectivity c;
   hotm::ConnectivityDiagnostics diag;
   explicit Cube(int n)
-      : d(distributeAlone(n)), c(mp),
+      : d(hotm::test::kuhnCubeAlone(n)), c(mp),
         diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
                        d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {}
 };
