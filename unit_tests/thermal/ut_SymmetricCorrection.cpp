@@ -7,11 +7,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <Eigen/Dense>
 
 #include "discretization/Hotm_GlobalDiscretization.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "mesh/Hotm_TetMesh.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_LinearCoarseSpace.hpp"
 #include "thermal/Hotm_SymmetricCorrection.hpp"
 #include "../support/Hotm_TestDiscretizations.hpp"
 
@@ -26,7 +30,8 @@ TEST(SymmetricCorrection, ConservationLinearConsistencyAndDivergenceTheorem) {
   hotm::SymmetricCorrection sym(1e-12, 5000);
   const hotm::SymmetricCorrectionStats st = sym.compute(d, c);
   EXPECT_TRUE(st.converged) << st.finalResidual;
-  EXPECT_GT(st.iterations, 10);
+  EXPECT_GT(st.iterations, 0);
+  EXPECT_GT(st.aggregates, 1);  // the two-level preconditioner is the default
   const auto& Gh = sym.gradients();
   const auto& G = c.gradient();
   ASSERT_EQ(Gh.size(), G.size());
@@ -78,3 +83,130 @@ TEST(SymmetricCorrection, ConservationLinearConsistencyAndDivergenceTheorem) {
   // A second compute on the same connectivity starts from the solution.
   EXPECT_LE(sym.compute(d, c).iterations, 2);
 }
+
+namespace {
+
+struct Cube {
+  hotm::LocalDiscretization d;
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c;
+  hotm::ConnectivityDiagnostics diag;
+  std::vector<double> xbar, cinv;  // the points' frames, as the correction computes them
+  explicit Cube(int n)
+      : d(hotm::test::kuhnCubeAlone(n)), c(mp),
+        diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
+                       d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {
+    const std::size_t np = c.numPoints();
+    xbar.assign(3 * np, 0.0);
+    cinv.assign(9 * np, 0.0);
+    const double* X = c.nodePositions().data();
+    for (std::size_t p = 0; p < np; ++p) {
+      Eigen::Vector3d xb = Eigen::Vector3d::Zero();
+      for (std::int64_t e = c.offsets()[p]; e < c.offsets()[p + 1]; ++e)
+        xb += c.shape()[e] * Eigen::Vector3d(X + 3 * static_cast<std::size_t>(c.nodes()[e]));
+      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+      for (std::int64_t e = c.offsets()[p]; e < c.offsets()[p + 1]; ++e) {
+        const Eigen::Vector3d dx = Eigen::Vector3d(X + 3 * static_cast<std::size_t>(c.nodes()[e])) - xb;
+        C += c.shape()[e] * dx * dx.transpose();
+      }
+      const Eigen::Matrix3d Ci = C.inverse();
+      for (int k = 0; k < 3; ++k) xbar[3 * p + k] = xb[k];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) cinv[9 * p + 3 * i + j] = Ci(i, j);
+    }
+  }
+  // y = L v (one column), written out from the definition: per point V_p N_a (v_a - vbar_p - dx_a^T C_p^-1 E_p).
+  std::vector<double> applyL(const std::vector<double>& v) const {
+    std::vector<double> y(v.size(), 0.0);
+    const double* X = c.nodePositions().data();
+    for (std::size_t p = 0; p < c.numPoints(); ++p) {
+      double vb = 0, E[3] = {0, 0, 0};
+      for (std::int64_t e = c.offsets()[p]; e < c.offsets()[p + 1]; ++e) {
+        const std::size_t a = static_cast<std::size_t>(c.nodes()[e]);
+        vb += c.shape()[e] * v[a];
+        for (int i = 0; i < 3; ++i) E[i] += c.shape()[e] * (X[3 * a + i] - xbar[3 * p + i]) * v[a];
+      }
+      for (std::int64_t e = c.offsets()[p]; e < c.offsets()[p + 1]; ++e) {
+        const std::size_t a = static_cast<std::size_t>(c.nodes()[e]);
+        double q = 0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) q += (X[3 * a + i] - xbar[3 * p + i]) * cinv[9 * p + 3 * i + j] * E[j];
+        y[a] += d.mpVolume[p] * c.shape()[e] * (v[a] - vb - q);
+      }
+    }
+    return y;
+  }
+};
+
+// The coarse level solves the Galerkin problem exactly: for v = P v_c (a random piecewise-linear field on the
+// aggregates), P A_c^-1 P^T L v = v up to the null space of L, so L of the answer is L v.
+TEST(LinearCoarseSpace, InvertsTheGalerkinOperator) {
+  const Cube cube(8);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  const std::size_t nn = static_cast<std::size_t>(cube.d.numOverlapNodes());
+  hotm::LinearAggregationCoarseSpace coarse;
+  coarse.build(cube.d, cube.c, cube.xbar.data(), cube.cinv.data(), 3.0, 20000);
+  const int na = coarse.numAggregates();
+  ASSERT_GT(na, 8);
+  // v = P v_c with the coarse space's own functions: 1 and (x - c_I) / H on the nodes of aggregate I. The
+  // aggregates and centroids are not exposed, so v is built through apply() itself: v = P (random coarse vector)
+  // is obtained as P e for e = A_c^-1 P^T r with r random, which is a piecewise-linear field.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  hotm::mv_t R(cube.d.ownedNodeMap, 1), V(cube.d.ownedNodeMap, 1), Z(cube.d.ownedNodeMap, 1);
+  {
+    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t a = 0; a < nn; ++a) r(a, 0) = u(rng);
+  }
+  V.putScalar(0.0);
+  coarse.apply(R, V);
+  std::vector<double> v(nn);
+  {
+    auto vv = V.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t a = 0; a < nn; ++a) v[a] = vv(a, 0);
+  }
+  const std::vector<double> y = cube.applyL(v);
+  {
+    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t a = 0; a < nn; ++a) r(a, 0) = y[a];
+  }
+  Z.putScalar(0.0);
+  coarse.apply(R, Z);
+  std::vector<double> z(nn);
+  {
+    auto zz = Z.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t a = 0; a < nn; ++a) z[a] = zz(a, 0);
+  }
+  const std::vector<double> ly = cube.applyL(z);
+  double num = 0, den = 0;
+  for (std::size_t a = 0; a < nn; ++a) {
+    num += (ly[a] - y[a]) * (ly[a] - y[a]);
+    den += y[a] * y[a];
+  }
+  ASSERT_GT(den, 0);
+  EXPECT_LT(std::sqrt(num / den), 1e-6);
+}
+
+// On a cube of 16 x 16 x 16 cells the two-level CG needs far fewer iterations than Jacobi alone, and both give the
+// same corrected gradients to the tolerance's order.
+TEST(SymmetricCorrection, TwoLevelNeedsFewerIterations) {
+  const Cube cube(16);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  hotm::SymmetricCorrection two(1e-8, 5000, true), jacobi(1e-8, 5000, false);
+  const auto s2 = two.compute(cube.d, cube.c), sj = jacobi.compute(cube.d, cube.c);
+  EXPECT_TRUE(s2.converged);
+  EXPECT_TRUE(sj.converged);
+  EXPECT_GT(s2.aggregates, 8);
+  EXPECT_EQ(sj.aggregates, 0);
+  EXPECT_LT(2 * s2.iterations, sj.iterations) << "two-level " << s2.iterations << ", Jacobi " << sj.iterations;
+  double diff = 0, gmax = 0;
+  for (std::size_t i = 0; i < two.gradients().size(); ++i) {
+    diff = std::max(diff, std::abs(two.gradients()[i] - jacobi.gradients()[i]));
+    gmax = std::max(gmax, std::abs(jacobi.gradients()[i]));
+  }
+  EXPECT_LT(diff, 1e-5 * gmax);
+  std::printf("two-level %d iterations (%d aggregates, %.3f s coarse set-up), Jacobi %d\n", s2.iterations,
+              s2.aggregates, s2.coarseSeconds, sj.iterations);
+}
+
+}  // namespace

@@ -19,13 +19,12 @@ constexpr int kWidth = 2 * kReach + 1;
 constexpr int kStencil = kWidth * kWidth * kWidth;  // 125 neighbour slots per aggregate
 }  // namespace
 
-void AggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeConnectivity& c, double cellFactor,
-                                   int maxAggregates) {
-  comm_ = d.comm;
+AggregateGrid buildAggregateGrid(const LocalDiscretization& d, double cellFactor, int maxAggregates) {
   const auto& comm = *d.comm;
   const LO no = d.numOwnedNodes, nl = d.numOverlapNodes();
+  AggregateGrid g;
   // The grid: the global bounding box of the reference positions, cells of cellFactor mean spacings.
-  double lo[3], hi[3], box[6];
+  double box[6];
   for (int k = 0; k < 3; ++k) {
     box[k] = std::numeric_limits<double>::max();
     box[3 + k] = std::numeric_limits<double>::max();
@@ -35,26 +34,28 @@ void AggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeC
       box[k] = std::min(box[k], d.nodeX0[3 * a + k]);
       box[3 + k] = std::min(box[3 + k], -d.nodeX0[3 * a + k]);
     }
-  double gbox[6];
+  double gbox[6], hi[3];
   Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_MIN, 6, box, gbox);
   for (int k = 0; k < 3; ++k) {
-    lo[k] = gbox[k];
+    g.lo[k] = gbox[k];
     hi[k] = -gbox[3 + k];
   }
   double sums[2] = {0, static_cast<double>(d.mpSpacing.size())}, gsums[2];
   for (double h : d.mpSpacing) sums[0] += h;
   Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_SUM, 2, sums, gsums);
-  if (!(gsums[1] > 0) || !(hi[0] >= lo[0])) throw std::runtime_error("coarse space: no nodes or no points");
-  double H = cellFactor * gsums[0] / gsums[1];
-  std::int64_t n[3];
+  if (!(gsums[1] > 0) || !(hi[0] >= g.lo[0])) throw std::runtime_error("coarse space: no nodes or no points");
+  double& H = g.H;
+  H = cellFactor * gsums[0] / gsums[1];
+  std::int64_t* n = g.n;
   const auto cells = [&]() {
-    for (int k = 0; k < 3; ++k) n[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((hi[k] - lo[k]) / H)));
+    for (int k = 0; k < 3; ++k)
+      n[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((hi[k] - g.lo[k]) / H)));
     return static_cast<double>(n[0]) * static_cast<double>(n[1]) * static_cast<double>(n[2]);
   };
   // A bound on the grid's cells bounds the aggregates in use (a powder bed leaves many cells empty).
   for (int pass = 0; pass < 60 && cells() > maxAggregates; ++pass) H *= 1.1;
   const auto cellOf = [&](const double* x, int k) {
-    return std::min<std::int64_t>(n[k] - 1, std::max<std::int64_t>(0, static_cast<std::int64_t>((x[k] - lo[k]) / H)));
+    return std::min<std::int64_t>(n[k] - 1, std::max<std::int64_t>(0, static_cast<std::int64_t>((x[k] - g.lo[k]) / H)));
   };
   std::vector<std::int64_t> ownedKey(no);
   for (LO a = 0; a < no; ++a) {
@@ -74,38 +75,50 @@ void AggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeC
   const std::size_t keys = static_cast<std::size_t>(displs[nranks - 1]) + static_cast<std::size_t>(counts[nranks - 1]);
   std::vector<long long> slot(keys, 0);
   for (std::size_t i = 0; i < mine.size(); ++i) slot[static_cast<std::size_t>(displs[comm.getRank()]) + i] = mine[i];
-  cellKey_.assign(keys, 0);
+  g.cellKey.assign(keys, 0);
   if (keys > 0)
     Teuchos::reduceAll<int, long long>(comm, Teuchos::REDUCE_SUM, static_cast<int>(keys), slot.data(),
-                                       cellKey_.data());
-  std::sort(cellKey_.begin(), cellKey_.end());
-  cellKey_.erase(std::unique(cellKey_.begin(), cellKey_.end()), cellKey_.end());
-  const int na = static_cast<int>(cellKey_.size());
-  const auto indexOf = [&](std::int64_t key) {
-    return static_cast<int>(std::lower_bound(cellKey_.begin(), cellKey_.end(), key) - cellKey_.begin());
-  };
-  ownedAggregate_.resize(no);
-  for (LO a = 0; a < no; ++a) ownedAggregate_[a] = indexOf(ownedKey[a]);
+                                       g.cellKey.data());
+  std::sort(g.cellKey.begin(), g.cellKey.end());
+  g.cellKey.erase(std::unique(g.cellKey.begin(), g.cellKey.end()), g.cellKey.end());
+  const int na = g.numAggregates();
+  g.ownedAggregate.resize(no);
+  for (LO a = 0; a < no; ++a) g.ownedAggregate[a] = g.indexOf(ownedKey[a]);
   // The aggregate of each overlap node (owned ones' values imported; exact as doubles below 2^53).
-  std::vector<int> aggregate(nl);
+  g.overlapAggregate.resize(nl);
   {
     mv_t own(d.ownedNodeMap, 1), ov(d.overlapNodeMap, 1);
     {
       auto v = own.getLocalViewHost(Tpetra::Access::OverwriteAll);
-      for (LO a = 0; a < no; ++a) v(a, 0) = ownedAggregate_[a];
+      for (LO a = 0; a < no; ++a) v(a, 0) = g.ownedAggregate[a];
     }
     ov.doImport(own, *d.nodeImporter, Tpetra::INSERT);
     auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (LO a = 0; a < nl; ++a) aggregate[a] = static_cast<int>(v(a, 0));
+    for (LO a = 0; a < nl; ++a) g.overlapAggregate[a] = static_cast<int>(v(a, 0));
   }
-  std::vector<int> cell(3 * static_cast<std::size_t>(na));
+  g.cell.resize(3 * static_cast<std::size_t>(na));
   for (int I = 0; I < na; ++I) {
-    std::int64_t key = cellKey_[I];
-    cell[3 * I] = static_cast<int>(key % n[0]);
+    std::int64_t key = g.cellKey[I];
+    g.cell[3 * I] = static_cast<int>(key % n[0]);
     key /= n[0];
-    cell[3 * I + 1] = static_cast<int>(key % n[1]);
-    cell[3 * I + 2] = static_cast<int>(key / n[1]);
+    g.cell[3 * I + 1] = static_cast<int>(key % n[1]);
+    g.cell[3 * I + 2] = static_cast<int>(key / n[1]);
   }
+  return g;
+}
+
+void AggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeConnectivity& c, double cellFactor,
+                                   int maxAggregates) {
+  comm_ = d.comm;
+  const auto& comm = *d.comm;
+  const AggregateGrid grid = buildAggregateGrid(d, cellFactor, maxAggregates);
+  const std::int64_t* n = grid.n;
+  cellKey_ = grid.cellKey;
+  ownedAggregate_ = grid.ownedAggregate;
+  const std::vector<int>& aggregate = grid.overlapAggregate;
+  const std::vector<int>& cell = grid.cell;
+  const int na = grid.numAggregates();
+  const auto indexOf = [&](std::int64_t key) { return grid.indexOf(key); };
   // The off-diagonal couplings, per aggregate and neighbour slot.
   std::vector<double> coupling(static_cast<std::size_t>(na) * kStencil, 0.0);
   long long dropped = 0;

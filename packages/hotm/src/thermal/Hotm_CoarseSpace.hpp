@@ -20,6 +20,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,26 @@ namespace hotm {
 
 struct LocalDiscretization;
 class MeshfreeConnectivity;
+
+// The aggregates shared by the coarse levels: the cells of a global grid of size H over the nodes' reference
+// positions that hold an owned node of some rank, numbered the same on every rank (by sorted cell key).
+struct AggregateGrid {
+  double H = 0;               // cell size (m)
+  double lo[3] = {0, 0, 0};   // the grid's origin (m)
+  std::int64_t n[3] = {1, 1, 1};
+  std::vector<long long> cellKey;     // per aggregate, sorted: i + nx (j + ny k)
+  std::vector<int> cell;              // per aggregate, its cell's i, j, k
+  std::vector<int> ownedAggregate;    // per owned node
+  std::vector<int> overlapAggregate;  // per overlap node
+  int numAggregates() const { return static_cast<int>(cellKey.size()); }
+  int indexOf(long long key) const {
+    return static_cast<int>(std::lower_bound(cellKey.begin(), cellKey.end(), key) - cellKey.begin());
+  }
+};
+
+// Collective. cellFactor: H in mean nodal spacings (d.mpSpacing), enlarged until the grid has at most
+// maxAggregates cells.
+AggregateGrid buildAggregateGrid(const LocalDiscretization& d, double cellFactor, int maxAggregates);
 
 class AggregationCoarseSpace {
  public:

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
@@ -164,11 +165,20 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   SymmetricCorrectionStats st;
   applyL(d, c, f, Xs, ov, ov2, AP, xs, ys);
   R.update(1.0, rhs, -1.0, AP, 0.0);
+  // The coarse level only if CG has work to do (a warm start after a small motion may meet the tolerance).
+  const bool useCoarse = twoLevel_ && worstRelative(R, bn) > tolerance_;
+  if (useCoarse) {
+    const auto t0 = std::chrono::steady_clock::now();
+    coarse_.build(d, c, f.xbar.data(), f.cinv.data(), cellFactor_, maxAggregates_);
+    st.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.aggregates = coarse_.numAggregates();
+  }
   double rel = 0;
   const int it = columnCg([&](const mv_t& P, mv_t& Y) { applyL(d, c, f, P, ov, ov2, Y, xs, ys); },
                           [&](const mv_t& Rc, mv_t& Z) {
                             for (int k = 0; k < 3; ++k)
                               Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *Rc.getVector(k), 0.0);
+                            if (useCoarse) coarse_.apply(Rc, Z);
                           },
                           Xs, R, bn, tolerance_, maxIterations_, rel);
   st.iterations = it;

@@ -16,11 +16,14 @@
 // symmetric positive semi-definite (per point: diag(N)^1/2 (I - Q_p) diag(N)^1/2, Q_p the projector on the
 // point's constants and linear functions), whose null space holds the linear fields; r is orthogonal to them
 // (sum_a r_a = 0 and sum_a r_a x_a^T = 0, both exact), so it is consistent. Solved by Jacobi-preconditioned CG,
-// three right-hand sides at once, once per connectivity. docs/thermal.md derives it.
+// three right-hand sides at once, once per connectivity. L acts like a fourth-order operator (Jacobi-CG needs
+// O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on aggregates
+// (thermal/Hotm_LinearCoarseSpace). docs/thermal.md derives it.
 #include <cstdint>
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
+#include "thermal/Hotm_LinearCoarseSpace.hpp"
 
 namespace hotm {
 
@@ -29,13 +32,20 @@ class MeshfreeConnectivity;
 
 struct SymmetricCorrectionStats {
   int iterations = 0;        // CG iterations
+  int aggregates = 0;        // coarse-level aggregates (0: Jacobi alone)
+  double coarseSeconds = 0;  // building the coarse level (s)
   double finalResidual = 0;  // max over components of |r - L xi| / |r|
   bool converged = false;
 };
 
 class SymmetricCorrection {
  public:
-  SymmetricCorrection(double tolerance, int maxIterations) : tolerance_(tolerance), maxIterations_(maxIterations) {}
+  // twoLevel: CG preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal
+  // spacings (at most maxAggregates); otherwise Jacobi alone.
+  SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
+                      int maxAggregates = 3000)
+      : tolerance_(tolerance), maxIterations_(maxIterations), twoLevel_(twoLevel), cellFactor_(cellFactor),
+        maxAggregates_(maxAggregates) {}
   // Collective. Solves for xi on the connectivity c (current node positions c.nodePositions(), weights
   // d.mpVolume) and forms the corrected gradients. Starts from the previous xi when the owned nodes are the same.
   SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c);
@@ -45,6 +55,10 @@ class SymmetricCorrection {
  private:
   double tolerance_;
   int maxIterations_;
+  bool twoLevel_;
+  double cellFactor_;
+  int maxAggregates_;
+  LinearAggregationCoarseSpace coarse_;
   std::vector<double> gradients_;
   std::vector<GO> lastOwnedGid_;
   std::vector<double> lastOwnedXi_;

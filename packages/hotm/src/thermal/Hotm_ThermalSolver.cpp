@@ -917,7 +917,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
     if (correction_ && !vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
-    if (symmetricCorrection_ && !symVci_) symVci_ = std::make_unique<SymmetricCorrection>(correctionTolerance_, 5000);
+    if (symmetricCorrection_ && !symVci_) symVci_ = std::make_unique<SymmetricCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
       bool converged = false;
       if (correction_) {
@@ -931,6 +931,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         const SymmetricCorrectionStats st = symVci_->compute(d, c);
         res.correctionIterations = st.iterations;
         res.correctionResidual = st.finalResidual;
+        res.correctionAggregates = st.aggregates;
+        res.correctionCoarseSeconds = st.coarseSeconds;
         converged = st.converged;
       }
       vciGeneration_ = c.generation();

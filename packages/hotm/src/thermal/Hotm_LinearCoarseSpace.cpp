@@ -1,0 +1,270 @@
+#include "thermal/Hotm_LinearCoarseSpace.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_CoarseSpace.hpp"
+
+namespace hotm {
+
+namespace {
+constexpr int kMaxReach = 2;  // cells each way a point's support may span before the grid is coarsened
+constexpr double kRegularization = 1e-9;
+}  // namespace
+
+void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const MeshfreeConnectivity& c, const double* xbar,
+                                         const double* cinv, double cellFactor, int maxAggregates) {
+  comm_ = d.comm;
+  const auto& comm = *d.comm;
+  const LO no = d.numOwnedNodes, nl = d.numOverlapNodes();
+  const auto& off = c.offsets();
+  const LO* nodes = c.nodes().data();
+  const double* N = c.shape().data();
+  const double* X = c.nodePositions().data();
+  const std::size_t np = c.numPoints();
+  // The grid, coarsened until every support spans at most kMaxReach cells each way from any of its aggregates.
+  AggregateGrid grid;
+  int reach = 0;
+  for (int attempt = 0;; ++attempt, cellFactor *= 1.5) {
+    grid = buildAggregateGrid(d, cellFactor, maxAggregates);
+    int mine = 0;
+    for (std::size_t p = 0; p < np; ++p) {
+      int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-(1 << 30), -(1 << 30), -(1 << 30)};
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+        const int I = grid.overlapAggregate[nodes[e]];
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], grid.cell[3 * I + k]);
+          hi[k] = std::max(hi[k], grid.cell[3 * I + k]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) mine = std::max(mine, hi[k] - lo[k]);
+    }
+    Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MAX, 1, &mine, &reach);
+    if (reach <= kMaxReach) break;
+    if (attempt == 5)
+      throw std::runtime_error("coarse space: a support spans " + std::to_string(reach) +
+                               " aggregate cells even at cell size " + std::to_string(grid.H) + " m");
+  }
+  const int na = grid.numAggregates();
+  na_ = na;
+  H_ = grid.H;
+  const int width = 2 * reach + 1, stencil = width * width * width;
+  // The centroids c_I of the aggregates' current node positions.
+  std::vector<double> sums(4 * static_cast<std::size_t>(na), 0.0), centre(sums.size());
+  for (LO a = 0; a < no; ++a) {
+    const std::size_t I = static_cast<std::size_t>(grid.ownedAggregate[a]);
+    for (int k = 0; k < 3; ++k) sums[4 * I + k] += X[3 * a + k];
+    sums[4 * I + 3] += 1.0;
+  }
+  Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_SUM, static_cast<int>(sums.size()), sums.data(), centre.data());
+  for (int I = 0; I < na; ++I)
+    for (int k = 0; k < 3; ++k) centre[4 * I + k] /= centre[4 * I + 3];
+  const double invH = 1.0 / H_;
+  // phi_a = (1, (x_a - c_I) / H) for every overlap node.
+  std::vector<double> phi(4 * static_cast<std::size_t>(nl));
+  for (LO a = 0; a < nl; ++a) {
+    const std::size_t I = static_cast<std::size_t>(grid.overlapAggregate[a]);
+    phi[4 * a] = 1.0;
+    for (int k = 0; k < 3; ++k) phi[4 * a + 1 + k] = (X[3 * a + k] - centre[4 * I + k]) * invH;
+  }
+  ownedAggregate_.assign(grid.ownedAggregate.begin(), grid.ownedAggregate.end());
+  ownedPhi_.resize(3 * static_cast<std::size_t>(no));
+  for (LO a = 0; a < no; ++a)
+    for (int k = 0; k < 3; ++k) ownedPhi_[3 * a + k] = phi[4 * a + 1 + k];
+  // The blocks of A_c, per aggregate and neighbour slot, 4 x 4 row-major (row: I's function, column: J's).
+  std::vector<double> blocks(static_cast<std::size_t>(na) * stencil * 16, 0.0);
+  std::vector<int> touched;
+  std::vector<double> B, w, Y, Z;  // per touched aggregate: 16, 4, 12 (Y[dir][function]), 12 (C^-1 Y)
+  for (std::size_t p = 0; p < np; ++p) {
+    touched.clear();
+    B.clear();
+    w.clear();
+    Y.clear();
+    const double* xb = xbar + 3 * p;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const LO a = nodes[e];
+      const int I = grid.overlapAggregate[a];
+      std::size_t s = 0;
+      while (s < touched.size() && touched[s] != I) ++s;
+      if (s == touched.size()) {
+        touched.push_back(I);
+        B.resize(B.size() + 16, 0.0);
+        w.resize(w.size() + 4, 0.0);
+        Y.resize(Y.size() + 12, 0.0);
+      }
+      const double* f = &phi[4 * static_cast<std::size_t>(a)];
+      const double n = N[e];
+      const double dx[3] = {X[3 * a] - xb[0], X[3 * a + 1] - xb[1], X[3 * a + 2] - xb[2]};
+      double* Bs = &B[16 * s];
+      for (int i = 0; i < 4; ++i) {
+        w[4 * s + i] += n * f[i];
+        for (int j = 0; j < 4; ++j) Bs[4 * i + j] += n * f[i] * f[j];
+        for (int k = 0; k < 3; ++k) Y[12 * s + 4 * k + i] += n * dx[k] * f[i];
+      }
+    }
+    const std::size_t nt = touched.size();
+    Z.assign(12 * nt, 0.0);
+    const double* Ci = cinv + 9 * p;
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 4; ++j)
+          Z[12 * t + 4 * k + j] = Ci[3 * k] * Y[12 * t + j] + Ci[3 * k + 1] * Y[12 * t + 4 + j] + Ci[3 * k + 2] * Y[12 * t + 8 + j];
+    const double V = d.mpVolume[p];
+    for (std::size_t s = 0; s < nt; ++s) {
+      const int I = touched[s];
+      for (std::size_t t = 0; t < nt; ++t) {
+        const int J = touched[t];
+        const int di = grid.cell[3 * J] - grid.cell[3 * I], dj = grid.cell[3 * J + 1] - grid.cell[3 * I + 1],
+                  dk = grid.cell[3 * J + 2] - grid.cell[3 * I + 2];
+        const int slot = (di + reach) + width * ((dj + reach) + width * (dk + reach));
+        double* blk = &blocks[(static_cast<std::size_t>(I) * stencil + slot) * 16];
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) {
+            double v = -w[4 * s + i] * w[4 * t + j];
+            for (int k = 0; k < 3; ++k) v -= Y[12 * s + 4 * k + i] * Z[12 * t + 4 * k + j];
+            if (s == t) v += B[16 * s + 4 * i + j];
+            blk[4 * i + j] += V * v;
+          }
+      }
+    }
+  }
+  std::vector<double> total(blocks.size());
+  Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_SUM, static_cast<int>(blocks.size()), blocks.data(), total.data());
+  blocks.clear();
+  blocks.shrink_to_fit();
+  const int nc = 4 * na;
+  std::vector<double> diagonal(nc, 0.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(na) * 27 * 16 / 2 + nc);
+  const std::int64_t* n = grid.n;
+  const int centreSlot = reach + width * (reach + width * reach);
+  for (int I = 0; I < na; ++I)
+    for (int i = 0; i < 4; ++i) diagonal[4 * I + i] = total[(static_cast<std::size_t>(I) * stencil + centreSlot) * 16 + 5 * i];
+  const double dmax = *std::max_element(diagonal.begin(), diagonal.end());
+  std::vector<int> parent(na);
+  for (int I = 0; I < na; ++I) parent[I] = I;
+  const auto root = [&](int I) {
+    while (parent[I] != I) I = parent[I] = parent[parent[I]];
+    return I;
+  };
+  for (int I = 0; I < na; ++I)
+    for (int slot = 0; slot < stencil; ++slot) {
+      const double* blk = &total[(static_cast<std::size_t>(I) * stencil + slot) * 16];
+      const int di = slot % width - reach, dj = (slot / width) % width - reach, dk = slot / (width * width) - reach;
+      const long long key = (grid.cell[3 * I] + di) + n[0] * ((grid.cell[3 * I + 1] + dj) + n[1] * (grid.cell[3 * I + 2] + dk));
+      bool any = false;
+      for (int q = 0; q < 16 && !any; ++q) any = blk[q] != 0.0;
+      if (!any) continue;
+      const int J = grid.indexOf(key);
+      parent[root(I)] = root(J);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const int r = 4 * I + i, col = 4 * J + j;
+          if (r < col) continue;  // the lower triangle
+          double v = blk[4 * i + j];
+          // A function no point sees (an aggregate's node without support, or a zero linear part): the identity.
+          if (r == col) v = diagonal[r] > 1e-14 * dmax ? v * (1.0 + kRegularization) : 1.0;
+          entries.emplace_back(r, col, v);
+        }
+    }
+  // The null space of A_c: the linear fields on each connected component of the aggregates. In the basis
+  // (1, (x - c_I) / H), the field (x_k - m_k) / H is ((c_I,k - m_k) / H, e_k) on aggregate I; orthonormalized per
+  // component (modified Gram-Schmidt), they are projected out of the coarse right-hand side and solution.
+  component_.assign(na, -1);
+  int ncomp = 0;
+  std::vector<int> rootIndex(na, -1);
+  for (int I = 0; I < na; ++I) {
+    const int r = root(I);
+    if (rootIndex[r] < 0) rootIndex[r] = ncomp++;
+    component_[I] = rootIndex[r];
+  }
+  numComponents_ = ncomp;
+  std::vector<double> mean(4 * static_cast<std::size_t>(ncomp), 0.0);
+  for (int I = 0; I < na; ++I) {
+    for (int k = 0; k < 3; ++k) mean[4 * component_[I] + k] += centre[4 * I + k];
+    mean[4 * component_[I] + 3] += 1.0;
+  }
+  null_.assign(static_cast<std::size_t>(nc) * 4, 0.0);  // column j of the null basis: null_[4 nc ... ] row-major by function
+  const auto Q = [&](int row, int j) -> double& { return null_[4 * static_cast<std::size_t>(row) + j]; };
+  for (int I = 0; I < na; ++I) {
+    const int K = component_[I];
+    Q(4 * I, 0) = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      Q(4 * I, 1 + k) = (centre[4 * I + k] - mean[4 * K + k] / mean[4 * K + 3]) * invH;
+      Q(4 * I + 1 + k, 1 + k) = 1.0;
+    }
+  }
+  std::vector<double> dots(4 * static_cast<std::size_t>(ncomp));
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < j; ++i) {
+      std::fill(dots.begin(), dots.end(), 0.0);
+      for (int r = 0; r < nc; ++r) dots[component_[r / 4]] += Q(r, i) * Q(r, j);
+      for (int r = 0; r < nc; ++r) Q(r, j) -= dots[component_[r / 4]] * Q(r, i);
+    }
+    std::fill(dots.begin(), dots.end(), 0.0);
+    for (int r = 0; r < nc; ++r) dots[component_[r / 4]] += Q(r, j) * Q(r, j);
+    for (int r = 0; r < nc; ++r) {
+      const double nrm = std::sqrt(dots[component_[r / 4]]);
+      Q(r, j) = nrm > 1e-12 ? Q(r, j) / nrm : 0.0;  // a degenerate component (flat aggregates): fewer functions
+    }
+  }
+  Eigen::SparseMatrix<double> A(nc, nc);
+  A.setFromTriplets(entries.begin(), entries.end());
+  factor_.compute(A);
+  if (factor_.info() != Eigen::Success)
+    throw std::runtime_error("coarse space: the factorization of the " + std::to_string(nc) +
+                             "-function piecewise-linear coarse operator failed");
+}
+
+void LinearAggregationCoarseSpace::apply(const mv_t& R, mv_t& Z) const {
+  const int nf = 4 * na_;
+  const int nc = static_cast<int>(R.getNumVectors());
+  const LO no = static_cast<LO>(ownedAggregate_.size());
+  std::vector<double> rc(static_cast<std::size_t>(nf) * nc, 0.0), sum(rc.size());
+  {
+    auto r = R.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO a = 0; a < no; ++a) {
+      const std::size_t I = 4 * static_cast<std::size_t>(ownedAggregate_[a]);
+      const double* f = &ownedPhi_[3 * a];
+      for (int k = 0; k < nc; ++k) {
+        double* col = &rc[static_cast<std::size_t>(k) * nf + I];
+        const double v = r(a, k);
+        col[0] += v;
+        col[1] += f[0] * v;
+        col[2] += f[1] * v;
+        col[3] += f[2] * v;
+      }
+    }
+  }
+  Teuchos::reduceAll<int, double>(*comm_, Teuchos::REDUCE_SUM, static_cast<int>(rc.size()), rc.data(), sum.data());
+  Eigen::Map<Eigen::MatrixXd> Bm(sum.data(), nf, nc);
+  std::vector<double> coef(4 * static_cast<std::size_t>(numComponents_));
+  const auto project = [&](auto& M) {  // M -= its part in the null space of A_c, column by column
+    for (int k = 0; k < nc; ++k) {
+      std::fill(coef.begin(), coef.end(), 0.0);
+      for (int r = 0; r < nf; ++r)
+        for (int j = 0; j < 4; ++j) coef[4 * component_[r / 4] + j] += null_[4 * static_cast<std::size_t>(r) + j] * M(r, k);
+      for (int r = 0; r < nf; ++r)
+        for (int j = 0; j < 4; ++j) M(r, k) -= coef[4 * component_[r / 4] + j] * null_[4 * static_cast<std::size_t>(r) + j];
+    }
+  };
+  project(Bm);
+  Eigen::MatrixXd Xc = factor_.solve(Bm);
+  project(Xc);
+  auto z = Z.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (LO a = 0; a < no; ++a) {
+    const int I = 4 * ownedAggregate_[a];
+    const double* f = &ownedPhi_[3 * a];
+    for (int k = 0; k < nc; ++k)
+      z(a, k) += Xc(I, k) + f[0] * Xc(I + 1, k) + f[1] * Xc(I + 2, k) + f[2] * Xc(I + 3, k);
+  }
+}
+
+}  // namespace hotm
