@@ -18,7 +18,7 @@
   <ParameterList name="Regions">
     <ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>
   </ParameterList>
-  <ParameterList name="Thermal Solver"><ParameterList name="Linear Solver"><Parameter name="Preconditioner Type" type="string" value="RILUK"/></ParameterList></ParameterList>
+  <ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="Variationally Consistent"/><ParameterList name="Linear Solver"><Parameter name="Preconditioner Type" type="string" value="RILUK"/></ParameterList></ParameterList>
   <ParameterList name="Time">
     <Parameter name="Final Time" type="double" value="1e-6"/>
     <Parameter name="Time Step" type="double" value="1e-7"/>

@@ -49,32 +49,37 @@ PointFrames pointFrames(const MeshfreeConnectivity& c) {
   return f;
 }
 
-// Y = L X on the owned map, three columns (see the header).
+// Y = L X on the owned map, three columns (see the header). The point loops read each support node's position
+// and value from one interleaved scratch array (x, y, z, u0, u1, u2 of a node together: one random access per
+// entry instead of two).
 void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f, const mv_t& Xo, mv_t& Xov,
             mv_t& Yov, mv_t& Y, std::vector<double>& xs, std::vector<double>& ys) {
   Xov.doImport(Xo, *d.nodeImporter, Tpetra::INSERT);
+  const double* X = c.nodePositions().data();
   {
     auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
     const std::size_t nl = x.extent(0);
-    xs.resize(3 * nl);
+    xs.resize(6 * nl);
     ys.assign(3 * nl, 0.0);
     for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) xs[3 * a + k] = x(a, k);
+      for (int k = 0; k < 3; ++k) {
+        xs[6 * a + k] = X[3 * a + k];
+        xs[6 * a + 3 + k] = x(a, k);
+      }
   }
   const auto& off = c.offsets();
   const LO* nodes = c.nodes().data();
   const double* N = c.shape().data();
-  const double* X = c.nodePositions().data();
   for (std::size_t p = 0; p < c.numPoints(); ++p) {
     const double* xb = &f.xbar[3 * p];
     double ub[3] = {0, 0, 0}, E[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // E[dir][component]
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-      const std::size_t a = static_cast<std::size_t>(nodes[e]);
-      const double* u = &xs[3 * a];
-      const double dx[3] = {X[3 * a] - xb[0], X[3 * a + 1] - xb[1], X[3 * a + 2] - xb[2]};
+      const double* q = &xs[6 * static_cast<std::size_t>(nodes[e])];
+      const double dx[3] = {q[0] - xb[0], q[1] - xb[1], q[2] - xb[2]};
       for (int k = 0; k < 3; ++k) {
-        ub[k] += N[e] * u[k];
-        for (int i = 0; i < 3; ++i) E[i][k] += N[e] * dx[i] * u[k];
+        const double nu = N[e] * q[3 + k];
+        ub[k] += nu;
+        for (int i = 0; i < 3; ++i) E[i][k] += dx[i] * nu;
       }
     }
     double CE[3][3];  // C^-1 E
@@ -84,10 +89,11 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
     const double V = d.mpVolume[p];
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
-      const double dx[3] = {X[3 * a] - xb[0], X[3 * a + 1] - xb[1], X[3 * a + 2] - xb[2]};
+      const double* q = &xs[6 * a];
+      const double dx[3] = {q[0] - xb[0], q[1] - xb[1], q[2] - xb[2]};
       const double s = V * N[e];
       for (int k = 0; k < 3; ++k)
-        ys[3 * a + k] += s * (xs[3 * a + k] - ub[k] - (dx[0] * CE[0][k] + dx[1] * CE[1][k] + dx[2] * CE[2][k]));
+        ys[3 * a + k] += s * (q[3 + k] - ub[k] - (dx[0] * CE[0][k] + dx[1] * CE[1][k] + dx[2] * CE[2][k]));
     }
   }
   {

@@ -269,18 +269,18 @@ ParameterSchema ThermalSolver::schema() {
             "and C_a its derivative. An update that crosses the latent-heat peak then stops inside it instead of "
             "overshooting. The converged solution is the same; melting and solidifying take fewer Newton "
             "iterations (docs/thermal.md).");
-  s.addString("Integration Correction", "Variationally Consistent",
-              "'Variationally Consistent': the conduction term's test-function gradients are corrected so that the "
-              "one-point quadrature at the material points satisfies the discrete divergence theorem sum_p V_p "
-              "grad N_a(x_p) = b_a (b_a the node's outward area vector), which makes the scheme exact for linear "
-              "temperatures and restores second-order convergence at boundaries (Chen, Hillman & Rueter 2013; "
-              "docs/thermal.md). Energy stays exactly conserved; the Jacobian becomes non-symmetric (GMRES) and "
-              "needs 'Operator' 'Matrix-Free'. 'Consistent Symmetric': the same divergence theorem, with the corrected "
-              "gradients as test and trial functions and their part linear in x removed, so that they still "
-              "reproduce linear fields: the Jacobian stays symmetric (CG, the faster kernel, also 'Operator' "
-              "'Assembled'); the temperature gradient is the corrected one (docs/thermal.md). 'None': the plain "
-              "one-point quadrature (symmetric; CG).")
-      .oneOf({"Variationally Consistent", "Consistent Symmetric", "None"});
+  s.addString("Integration Correction", "Consistent Symmetric",
+              "Makes the one-point quadrature at the material points satisfy the discrete divergence theorem "
+              "sum_p V_p grad N_a(x_p) = b_a (b_a the node's outward area vector), which makes the scheme exact for "
+              "linear temperatures and restores second-order convergence at boundaries (after Chen, Hillman & "
+              "Rueter 2013; docs/thermal.md). Energy stays exactly conserved with every choice. 'Consistent "
+              "Symmetric' (the default): corrected gradients, with their part linear in x removed so that they still "
+              "reproduce linear fields, used as test and trial functions: the Jacobian stays symmetric (CG for a "
+              "constant conductivity, the faster kernel, also 'Operator' 'Assembled'); the temperature gradient is "
+              "the corrected one. 'Variationally Consistent': only the test-function gradients are corrected "
+              "(Petrov-Galerkin): the Jacobian is non-symmetric (GMRES) and needs 'Operator' 'Matrix-Free'. 'None': "
+              "the plain one-point quadrature (symmetric; CG).")
+      .oneOf({"Consistent Symmetric", "Variationally Consistent", "None"});
   s.addDouble("Integration Correction Tolerance", 1e-4,
               "Relative residual at which the correction's CG stops. The linear patch test then holds to about this "
               "times the uncorrected error (case h: 3e-6 of the rise at 1e-4, 2e-8 at 1e-6, 1e-12 at 1e-12); the "
@@ -288,10 +288,11 @@ ParameterSchema ThermalSolver::schema() {
               "exactly. Smaller values cost more CG iterations once per connectivity.", "-")
       .positive().lessThan(1);
   s.addString("Integration Correction Preconditioner", "Two-Level",
-              "The preconditioner of the correction's CG (the system is a mass-weighted graph Laplacian): "
-              "'Two-Level' (Jacobi plus a coarse level on aggregates of about 4 x 4 x 4 node spacings, at most 8,000, "
-              "factored on every rank: an iteration count that no longer grows like L/h; docs/thermal.md) or 'Jacobi' "
-              "alone.")
+              "The preconditioner of the correction's CG: 'Two-Level' (Jacobi plus a coarse level on aggregates of "
+              "about 4 x 4 x 4 node spacings, factored on every rank: piecewise-linear functions on at most 3,000 "
+              "aggregates for 'Consistent Symmetric', whose system acts like a fourth-order operator; piecewise "
+              "constants on at most 8,000 for 'Variationally Consistent', a graph Laplacian. The iteration count then "
+              "no longer grows with L/h; docs/thermal.md) or 'Jacobi' alone.")
       .oneOf({"Two-Level", "Jacobi"});
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
