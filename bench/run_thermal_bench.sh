@@ -8,7 +8,7 @@
 #     wall time x ranks / nodes), the time in the matrix-free products, Newton and Krylov iterations, the final
 #     relative Newton residual, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
-#     preconditioner the solver offers (and the matrix-free one with the integration correction, GMRES, whose own CG
+#     preconditioner the solver offers (and the matrix-free one with each integration correction, whose own CG
 #     iteration count is printed too), to show how the iteration count grows as h shrinks at fixed dt.
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
@@ -37,8 +37,8 @@ if [ -n "${MOTION:-}" ]; then
 fi
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
-SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
-CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
+SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Consistent_Symmetric Matrix-Free:DIAGONAL:Variationally_Consistent"}
+CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Consistent_Symmetric Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
 WORK=$(mktemp -d)
@@ -83,7 +83,8 @@ if mode == "big":
         s0 = r["steps"][0]
         us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
         op, pc, grad = name.split("_")[1:4]
-        corr = ", integration correction" if "Variationally" in name else ""
+        corr = (", correction 'Variationally Consistent'" if "Variationally" in name else
+                ", correction 'Consistent Symmetric' (the default)" if "Symmetric" in name else ", no correction")
         entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
         print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}{corr}: {r['nodes']} nodes, {r['points']} material points, "
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
@@ -98,7 +99,8 @@ if mode == "big":
                   f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f}")
         if s0.get("correction_iterations", -1) >= 0:
             print(f"   integration correction (in step 1's pattern time): {int(s0['correction_iterations'])} CG iterations, "
-                  f"relative residual {s0['correction_residual']:.1e}")
+                  f"relative residual {s0['correction_residual']:.1e}, {int(s0.get('correction_aggregates', 0))} coarse "
+                  f"aggregates built in {s0.get('correction_coarse_s', 0):.2f} s")
         if s0.get("operator_copy_bytes"):
             print(f"   compressed gradients (rank 0): {s0['operator_copy_bytes'] / 1024 ** 3:.2f} GiB")
         if r["rss"]:
@@ -122,22 +124,23 @@ else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
     rows, sizes, corr = {}, {}, {}
     for name in names:
         _, k, op, pc = name.split("_")[:4]
-        if name.endswith("_VC"): pc += " + correction"
+        if name.endswith("_VC"): pc += " + VC correction"
+        if name.endswith("_CS"): pc += " + symmetric correction"
         r = parse(name)
         sizes[int(k)] = r["nodes"]
         its = [s["krylov"] / max(1, s["newton"]) for s in r["steps"]]
         solve = sum(s["solve_s"] for s in r["steps"]) / max(1, sum(s["newton"] for s in r["steps"]))
         rows.setdefault(f"{op} {pc}", {})[int(k)] = (its, 1e6 * solve / r["nodes"])
         ci = r["steps"][0].get("correction_iterations", -1)
-        if ci >= 0: corr[int(k)] = int(ci)
+        if ci >= 0: corr.setdefault(f"{op} {pc}", {})[int(k)] = int(ci)
     ks = sorted(sizes)
     print("   Krylov iterations per Newton iteration (steps 1, 2) and solve core-us per node per Newton iteration")
     print("   " + "preconditioner".ljust(36) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
     for key, v in rows.items():
         print("   " + key.ljust(36) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
-    if corr:
-        print("   integration correction's CG (once per connectivity, tolerance 1e-4, the preconditioner of the build's default): " +
-              ", ".join(f"{corr[k]} iterations at {sizes[k]} nodes" for k in ks if k in corr))
+    for key, c in corr.items():
+        print(f"   {key}: the correction's CG (once per connectivity, tolerance 1e-4, two-level): " +
+              ", ".join(f"{c[k]} iterations at {sizes[k]} nodes" for k in ks if k in c))
 EOF
 }
 
@@ -169,7 +172,9 @@ case " $PARTS " in *" 2 "*)
     k=$((k + 1))
     for cfg in $SERIES_CONFIGS; do
       set -- $(echo "$cfg" | tr : ' ')
-      name="ser_${k}_$1_$2${3:+_VC}"
+      suffix=""
+      case "${3:-}" in Variationally*) suffix=_VC ;; Consistent*) suffix=_CS ;; esac
+      name="ser_${k}_$1_$2$suffix"
       run "$name" 1 "$h" "$1" "$2" Compressed "${3:-None}"
       names="$names $name"
     done
