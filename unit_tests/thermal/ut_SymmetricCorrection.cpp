@@ -15,6 +15,7 @@
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "mesh/Hotm_TetMesh.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_LinearCoarseSpace.hpp"
 #include "thermal/Hotm_SymmetricCorrection.hpp"
 #include "../support/Hotm_TestDiscretizations.hpp"
@@ -207,6 +208,29 @@ TEST(SymmetricCorrection, TwoLevelNeedsFewerIterations) {
   EXPECT_LT(diff, 1e-5 * gmax);
   std::printf("two-level %d iterations (%d aggregates, %.3f s coarse set-up), Jacobi %d\n", s2.iterations,
               s2.aggregates, s2.coarseSeconds, sj.iterations);
+}
+
+// The portable and the vector (AVX2) point loops of L give the same corrected gradients (to round-off: the
+// same CG, its sums in another order).
+TEST(SymmetricCorrection, PortableAndVectorLoopsAgree) {
+  const Cube cube(8);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  hotm::conductionKernelForcePortable(true);
+  hotm::SymmetricCorrection portable(1e-10, 5000);
+  const auto sp = portable.compute(cube.d, cube.c);
+  hotm::conductionKernelForcePortable(false);
+  hotm::SymmetricCorrection vector(1e-10, 5000);
+  const auto sv = vector.compute(cube.d, cube.c);
+  EXPECT_TRUE(sp.converged);
+  EXPECT_TRUE(sv.converged);
+  double diff = 0, gmax = 0;
+  for (std::size_t i = 0; i < portable.gradients().size(); ++i) {
+    diff = std::max(diff, std::abs(portable.gradients()[i] - vector.gradients()[i]));
+    gmax = std::max(gmax, std::abs(portable.gradients()[i]));
+  }
+  EXPECT_LT(diff, 1e-8 * gmax) << "kernel " << hotm::conductionKernelName();
+  std::printf("portable %d and %s %d iterations; gradients %.1e apart (relative)\n", sp.iterations,
+              hotm::conductionKernelName(), sv.iterations, diff / gmax);
 }
 
 }  // namespace

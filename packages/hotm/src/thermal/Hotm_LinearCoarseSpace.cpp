@@ -80,13 +80,14 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
     for (int k = 0; k < 3; ++k) ownedPhi_[3 * a + k] = phi[4 * a + 1 + k];
   // The blocks of A_c, per aggregate and neighbour slot, 4 x 4 row-major (row: I's function, column: J's).
   std::vector<double> blocks(static_cast<std::size_t>(na) * stencil * 16, 0.0);
+  // Per point and touched aggregate s: B_s = sum N phi phi^T; with w_s = B_s's first row and
+  // Y_s = sum N (x - xbar) phi^T = H B_s[1..3][.] + (c_I - xbar) w_s^T, the rows W_s = (w_s; Y_s) give
+  // block (s, t) = delta_st B_s - W_s^T diag(1, C^-1) W_t; computed for s <= t, its transpose stored for (t, s).
   std::vector<int> touched;
-  std::vector<double> B, w, Y, Z;  // per touched aggregate: 16, 4, 12 (Y[dir][function]), 12 (C^-1 Y)
+  std::vector<double> B, W, K;  // per touched aggregate: 16 each (4 x 4 row-major)
   for (std::size_t p = 0; p < np; ++p) {
     touched.clear();
     B.clear();
-    w.clear();
-    Y.clear();
     const double* xb = xbar + 3 * p;
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
       const LO a = nodes[e];
@@ -96,42 +97,63 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
       if (s == touched.size()) {
         touched.push_back(I);
         B.resize(B.size() + 16, 0.0);
-        w.resize(w.size() + 4, 0.0);
-        Y.resize(Y.size() + 12, 0.0);
       }
       const double* f = &phi[4 * static_cast<std::size_t>(a)];
-      const double n = N[e];
-      const double dx[3] = {X[3 * a] - xb[0], X[3 * a + 1] - xb[1], X[3 * a + 2] - xb[2]};
+      const double n = N[e], n1 = n * f[1], n2 = n * f[2], n3 = n * f[3];
       double* Bs = &B[16 * s];
-      for (int i = 0; i < 4; ++i) {
-        w[4 * s + i] += n * f[i];
-        for (int j = 0; j < 4; ++j) Bs[4 * i + j] += n * f[i] * f[j];
-        for (int k = 0; k < 3; ++k) Y[12 * s + 4 * k + i] += n * dx[k] * f[i];
-      }
+      Bs[0] += n;
+      Bs[1] += n1;
+      Bs[2] += n2;
+      Bs[3] += n3;
+      Bs[5] += n1 * f[1];
+      Bs[6] += n1 * f[2];
+      Bs[7] += n1 * f[3];
+      Bs[10] += n2 * f[2];
+      Bs[11] += n2 * f[3];
+      Bs[15] += n3 * f[3];
     }
     const std::size_t nt = touched.size();
-    Z.assign(12 * nt, 0.0);
+    W.resize(16 * nt);
+    K.resize(16 * nt);
     const double* Ci = cinv + 9 * p;
-    for (std::size_t t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 4; ++j)
-          Z[12 * t + 4 * k + j] = Ci[3 * k] * Y[12 * t + j] + Ci[3 * k + 1] * Y[12 * t + 4 + j] + Ci[3 * k + 2] * Y[12 * t + 8 + j];
+    for (std::size_t t = 0; t < nt; ++t) {
+      double* Bt = &B[16 * t];
+      for (int i = 1; i < 4; ++i)
+        for (int j = 0; j < i; ++j) Bt[4 * i + j] = Bt[4 * j + i];  // the lower half from the upper
+      const double* c0 = &centre[4 * static_cast<std::size_t>(touched[t])];
+      double* Wt = &W[16 * t];
+      for (int j = 0; j < 4; ++j) {
+        Wt[j] = Bt[j];
+        for (int k = 0; k < 3; ++k) Wt[4 * (1 + k) + j] = H_ * Bt[4 * (1 + k) + j] + (c0[k] - xb[k]) * Bt[j];
+      }
+      double* Kt = &K[16 * t];  // diag(1, C^-1) W_t
+      for (int j = 0; j < 4; ++j) {
+        Kt[j] = Wt[j];
+        for (int k = 0; k < 3; ++k)
+          Kt[4 * (1 + k) + j] = Ci[3 * k] * Wt[4 + j] + Ci[3 * k + 1] * Wt[8 + j] + Ci[3 * k + 2] * Wt[12 + j];
+      }
+    }
     const double V = d.mpVolume[p];
+    double blk[16];
     for (std::size_t s = 0; s < nt; ++s) {
       const int I = touched[s];
-      for (std::size_t t = 0; t < nt; ++t) {
+      const double* Ws = &W[16 * s];
+      for (std::size_t t = s; t < nt; ++t) {
         const int J = touched[t];
+        const double* Kt = &K[16 * t];
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j)
+            blk[4 * i + j] = -(Ws[i] * Kt[j] + Ws[4 + i] * Kt[4 + j] + Ws[8 + i] * Kt[8 + j] + Ws[12 + i] * Kt[12 + j]);
+        if (s == t)
+          for (int q = 0; q < 16; ++q) blk[q] += B[16 * s + q];
         const int di = grid.cell[3 * J] - grid.cell[3 * I], dj = grid.cell[3 * J + 1] - grid.cell[3 * I + 1],
                   dk = grid.cell[3 * J + 2] - grid.cell[3 * I + 2];
-        const int slot = (di + reach) + width * ((dj + reach) + width * (dk + reach));
-        double* blk = &blocks[(static_cast<std::size_t>(I) * stencil + slot) * 16];
+        double* to = &blocks[(static_cast<std::size_t>(I) * stencil + (di + reach) + width * ((dj + reach) + width * (dk + reach))) * 16];
+        for (int q = 0; q < 16; ++q) to[q] += V * blk[q];
+        if (s == t) continue;
+        double* back = &blocks[(static_cast<std::size_t>(J) * stencil + (reach - di) + width * ((reach - dj) + width * (reach - dk))) * 16];
         for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j) {
-            double v = -w[4 * s + i] * w[4 * t + j];
-            for (int k = 0; k < 3; ++k) v -= Y[12 * s + 4 * k + i] * Z[12 * t + 4 * k + j];
-            if (s == t) v += B[16 * s + 4 * i + j];
-            blk[4 * i + j] += V * v;
-          }
+          for (int j = 0; j < 4; ++j) back[4 * j + i] += V * blk[4 * i + j];
       }
     }
   }

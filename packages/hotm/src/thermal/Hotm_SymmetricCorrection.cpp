@@ -6,12 +6,17 @@
 
 #include <Eigen/Dense>
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
+#include "core/Hotm_HugePages.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ColumnCg.hpp"
 
 namespace hotm {
@@ -49,24 +54,11 @@ PointFrames pointFrames(const MeshfreeConnectivity& c) {
   return f;
 }
 
-// Y = L X on the owned map, three columns (see the header). The point loops read each support node's position
-// and value from one interleaved scratch array (x, y, z, u0, u1, u2 of a node together: one random access per
-// entry instead of two).
-void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f, const mv_t& Xo, mv_t& Xov,
-            mv_t& Yov, mv_t& Y, std::vector<double>& xs, std::vector<double>& ys) {
-  Xov.doImport(Xo, *d.nodeImporter, Tpetra::INSERT);
-  const double* X = c.nodePositions().data();
-  {
-    auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
-    const std::size_t nl = x.extent(0);
-    xs.resize(6 * nl);
-    ys.assign(3 * nl, 0.0);
-    for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) {
-        xs[6 * a + k] = X[3 * a + k];
-        xs[6 * a + 3 + k] = x(a, k);
-      }
-  }
+// The point loops of y = L u on interleaved node data q = (u0, u1, u2, 0, x, y, z, 0) per node and
+// y = (y0, y1, y2, 0) per node (one random access per entry and array; the padding lets AVX2 read a node's value
+// or position as one vector). Portable version.
+void pointLoopsPortable(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f,
+                        const double* q8, double* y4) {
   const auto& off = c.offsets();
   const LO* nodes = c.nodes().data();
   const double* N = c.shape().data();
@@ -74,10 +66,10 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
     const double* xb = &f.xbar[3 * p];
     double ub[3] = {0, 0, 0}, E[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // E[dir][component]
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
-      const double* q = &xs[6 * static_cast<std::size_t>(nodes[e])];
-      const double dx[3] = {q[0] - xb[0], q[1] - xb[1], q[2] - xb[2]};
+      const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
+      const double dx[3] = {q[4] - xb[0], q[5] - xb[1], q[6] - xb[2]};
       for (int k = 0; k < 3; ++k) {
-        const double nu = N[e] * q[3 + k];
+        const double nu = N[e] * q[k];
         ub[k] += nu;
         for (int i = 0; i < 3; ++i) E[i][k] += dx[i] * nu;
       }
@@ -89,18 +81,83 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
     const double V = d.mpVolume[p];
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
-      const double* q = &xs[6 * a];
-      const double dx[3] = {q[0] - xb[0], q[1] - xb[1], q[2] - xb[2]};
+      const double* q = q8 + 8 * a;
+      const double dx[3] = {q[4] - xb[0], q[5] - xb[1], q[6] - xb[2]};
       const double s = V * N[e];
-      for (int k = 0; k < 3; ++k)
-        ys[3 * a + k] += s * (q[3 + k] - ub[k] - (dx[0] * CE[0][k] + dx[1] * CE[1][k] + dx[2] * CE[2][k]));
+      for (int k = 0; k < 3; ++k) y4[4 * a + k] += s * (q[k] - ub[k] - (dx[0] * CE[0][k] + dx[1] * CE[1][k] + dx[2] * CE[2][k]));
     }
   }
+}
+
+// The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector.
+__attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretization& d, const MeshfreeConnectivity& c,
+                                                        const PointFrames& f, const double* q8, double* y4) {
+  const auto& off = c.offsets();
+  const LO* nodes = c.nodes().data();
+  const double* N = c.shape().data();
+  for (std::size_t p = 0; p < c.numPoints(); ++p) {
+    const double* xb = &f.xbar[3 * p];
+    const __m256d xbv = _mm256_set_pd(0.0, xb[2], xb[1], xb[0]);
+    __m256d ub = _mm256_setzero_pd(), E0 = ub, E1 = ub, E2 = ub;  // E_i: row i (direction), lanes the components
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
+      const __m256d u = _mm256_loadu_pd(q);
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
+      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), u);
+      ub = _mm256_add_pd(ub, nu);
+      E0 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), nu, E0);
+      E1 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), nu, E1);
+      E2 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), nu, E2);
+    }
+    const double* Ci = &f.cinv[9 * p];
+    // CE_i = sum_j Ci[i][j] E_j (row i of C^-1 E).
+    const __m256d CE0 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[0]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[1]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[2]), E2)));
+    const __m256d CE1 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[3]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[4]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[5]), E2)));
+    const __m256d CE2 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[6]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[7]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[8]), E2)));
+    const double V = d.mpVolume[p];
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const std::size_t a = static_cast<std::size_t>(nodes[e]);
+      const double* q = q8 + 8 * a;
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
+      __m256d t = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), CE0, ub);
+      t = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), CE1, t);
+      t = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), CE2, t);
+      const __m256d r = _mm256_sub_pd(_mm256_loadu_pd(q), t);
+      double* y = y4 + 4 * a;
+      _mm256_storeu_pd(y, _mm256_fmadd_pd(_mm256_set1_pd(V * N[e]), r, _mm256_loadu_pd(y)));
+    }
+  }
+}
+
+// The conduction kernels' choice (thermal/Hotm_CompressedGradients: AVX2 where the CPU has it; tests force the
+// portable one).
+bool useAvx2() { return std::strcmp(conductionKernelName(), "avx2") == 0; }
+
+// Y = L X on the owned map, three columns (see the header).
+void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f, const mv_t& Xo, mv_t& Xov,
+            mv_t& Yov, mv_t& Y, std::vector<double>& xs, std::vector<double>& ys) {
+  Xov.doImport(Xo, *d.nodeImporter, Tpetra::INSERT);
+  const double* X = c.nodePositions().data();
+  {
+    auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    const std::size_t nl = x.extent(0);
+    xs.resize(8 * nl);
+    ys.assign(4 * nl, 0.0);
+    for (std::size_t a = 0; a < nl; ++a) {
+      for (int k = 0; k < 3; ++k) {
+        xs[8 * a + k] = x(a, k);
+        xs[8 * a + 4 + k] = X[3 * a + k];
+      }
+      xs[8 * a + 3] = xs[8 * a + 7] = 0.0;
+    }
+  }
+  if (useAvx2()) pointLoopsAvx2(d, c, f, xs.data(), ys.data());
+  else pointLoopsPortable(d, c, f, xs.data(), ys.data());
   {
     auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
     const std::size_t nl = y.extent(0);
     for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) y(a, k) = ys[3 * a + k];
+      for (int k = 0; k < 3; ++k) y(a, k) = ys[4 * a + k];
   }
   Y.putScalar(0.0);
   Y.doExport(Yov, *d.nodeImporter, Tpetra::ADD);
@@ -199,28 +256,40 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   }
   // G^ = g + N [(xi_a - xibar_p) - E_p^T C_p^-1 (x_a - xbar_p)].
   ov.doImport(Xs, *d.nodeImporter, Tpetra::INSERT);
-  auto xi = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
+  std::vector<double> xiv(3 * static_cast<std::size_t>(nl));  // plain copy: the loop below reads it per entry
+  {
+    auto x = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) xiv[3 * static_cast<std::size_t>(a) + k] = x(a, k);
+  }
+  reserveHuge(gradients_, c.gradient().size());  // first touched below: huge pages fault 7 times cheaper
   gradients_.resize(c.gradient().size());
   for (std::size_t p = 0; p < np; ++p) {
     const double* xb = &f.xbar[3 * p];
     const double* Ci = &f.cinv[9 * p];
-    double xib[3] = {0, 0, 0};
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
-      for (int k = 0; k < 3; ++k) xib[k] += N[e] * xi(nodes[e], k);
-    double E[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // E[dir][component]
+    // One pass: xibar and E = sum N dx xi^T - (sum N dx) xibar^T (sum N dx vanishes up to round-off).
+    double xib[3] = {0, 0, 0}, ndx[3] = {0, 0, 0}, E[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // E[dir][component]
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) E[i][k] += N[e] * (X[3 * a + i] - xb[i]) * (xi(nodes[e], k) - xib[k]);
+      const double* u = &xiv[3 * a];
+      const double dx[3] = {N[e] * (X[3 * a] - xb[0]), N[e] * (X[3 * a + 1] - xb[1]), N[e] * (X[3 * a + 2] - xb[2])};
+      for (int k = 0; k < 3; ++k) {
+        xib[k] += N[e] * u[k];
+        ndx[k] += dx[k];
+        for (int i = 0; i < 3; ++i) E[i][k] += dx[i] * u[k];
+      }
     }
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) E[i][k] -= ndx[i] * xib[k];
     double M[3][3];  // M = E^T C^-1: M[component][dir]
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j) M[k][j] = E[0][k] * Ci[j] + E[1][k] * Ci[3 + j] + E[2][k] * Ci[6 + j];
     for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
+      const double* u = &xiv[3 * a];
       const double dx[3] = {X[3 * a] - xb[0], X[3 * a + 1] - xb[1], X[3 * a + 2] - xb[2]};
       for (int k = 0; k < 3; ++k)
-        gradients_[3 * e + k] = G[3 * e + k] + N[e] * (xi(nodes[e], k) - xib[k] - (M[k][0] * dx[0] + M[k][1] * dx[1] + M[k][2] * dx[2]));
+        gradients_[3 * e + k] = G[3 * e + k] + N[e] * (u[k] - xib[k] - (M[k][0] * dx[0] + M[k][1] * dx[1] + M[k][2] * dx[2]));
     }
   }
   return st;
