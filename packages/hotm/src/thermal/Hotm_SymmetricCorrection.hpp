@@ -43,7 +43,7 @@ class SymmetricCorrection {
   // twoLevel: CG preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal
   // spacings (at most maxAggregates); otherwise Jacobi alone.
   SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
-                      int maxAggregates = 3000)
+                      int maxAggregates = 1500)
       : tolerance_(tolerance), maxIterations_(maxIterations), twoLevel_(twoLevel), cellFactor_(cellFactor),
         maxAggregates_(maxAggregates) {}
   // Collective. Solves for xi on the connectivity c (current node positions c.nodePositions(), weights

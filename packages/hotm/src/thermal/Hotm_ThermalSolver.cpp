@@ -289,7 +289,7 @@ ParameterSchema ThermalSolver::schema() {
       .positive().lessThan(1);
   s.addString("Integration Correction Preconditioner", "Two-Level",
               "The preconditioner of the correction's CG: 'Two-Level' (Jacobi plus a coarse level on aggregates of "
-              "about 4 x 4 x 4 node spacings, factored on every rank: piecewise-linear functions on at most 3,000 "
+              "about 4 x 4 x 4 node spacings, factored on every rank: piecewise-linear functions on at most 1,500 "
               "aggregates for 'Consistent Symmetric', whose system acts like a fourth-order operator; piecewise "
               "constants on at most 8,000 for 'Variationally Consistent', a graph Laplacian. The iteration count then "
               "no longer grows with L/h; docs/thermal.md) or 'Jacobi' alone.")
