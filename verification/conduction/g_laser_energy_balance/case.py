@@ -57,7 +57,8 @@ PARAMETERS = {
 
 JUSTIFICATION = """\
 Tolerance 0.5% (the issue's) on the balance against the exact absorbed energy. Backward Euler conserves the
-lumped enthalpy exactly (`discrete_balance`, 1e-14 measured, asserted 1e-6), so what remains is the surface
+lumped enthalpy exactly (`discrete_balance`, 2e-13 to 5e-13 measured, 1e-14 before the integration correction;
+asserted 1e-6), so what remains is the surface
 quadrature of the beam (each node's projected tributary area times the flux at the node) and its time
 quadrature (each step deposits the beam's average over the step: the step is cut into pieces along which the
 beam moves at most w / 5, and the laser's on-time within each piece is exact). Measured: 0.24%, 0.20%, 0.04% at
