@@ -135,9 +135,9 @@ else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
         if ci >= 0: corr.setdefault(f"{op} {pc}", {})[int(k)] = int(ci)
     ks = sorted(sizes)
     print("   Krylov iterations per Newton iteration (steps 1, 2) and solve core-us per node per Newton iteration")
-    print("   " + "preconditioner".ljust(36) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
+    print("   " + "preconditioner".ljust(46) + "".join(f"| {sizes[k]:>7d} nodes        " for k in ks))
     for key, v in rows.items():
-        print("   " + key.ljust(36) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
+        print("   " + key.ljust(46) + "".join(f"| {v[k][0][0]:5.1f} {v[k][0][-1]:5.1f} {v[k][1]:7.2f} us " if k in v else "| -" for k in ks))
     for key, c in corr.items():
         print(f"   {key}: the correction's CG (once per connectivity, tolerance 1e-4, two-level): " +
               ", ".join(f"{c[k]} iterations at {sizes[k]} nodes" for k in ks if k in c))
