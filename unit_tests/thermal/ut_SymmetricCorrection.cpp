@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <Eigen/Dense>
 
 #include "discretization/Hotm_GlobalDiscretization.hpp"
@@ -188,6 +189,23 @@ TEST(LinearCoarseSpace, InvertsTheGalerkinOperator) {
   EXPECT_LT(std::sqrt(num / den), 1e-6);
 }
 
+// One aggregate for the whole body: its four functions are all linear fields (the null space of L), so the
+// coarse level must build (no failed factorization of a round-off block) and add nothing.
+TEST(LinearCoarseSpace, SingleAggregateAddsNothing) {
+  const Cube cube(6);
+  ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
+  hotm::LinearAggregationCoarseSpace coarse;
+  coarse.build(cube.d, cube.c, cube.xbar.data(), cube.cinv.data(), 1000.0, 20000);
+  ASSERT_EQ(coarse.numAggregates(), 1);
+  hotm::mv_t R(cube.d.ownedNodeMap, 3), Z(cube.d.ownedNodeMap, 3);
+  R.randomize();
+  Z.putScalar(0.0);
+  coarse.apply(R, Z);
+  Teuchos::Array<double> zn(3);
+  Z.normInf(zn());
+  for (int k = 0; k < 3; ++k) EXPECT_LT(zn[k], 1e-10) << "column " << k;  // R's entries are of order 1
+}
+
 // On a cube of 16 x 16 x 16 cells the two-level CG needs far fewer iterations than Jacobi alone, and both give the
 // same corrected gradients to the tolerance's order.
 TEST(SymmetricCorrection, TwoLevelNeedsFewerIterations) {
@@ -213,6 +231,7 @@ TEST(SymmetricCorrection, TwoLevelNeedsFewerIterations) {
 // The portable and the vector (AVX2) point loops of L give the same corrected gradients (to round-off: the
 // same CG, its sums in another order).
 TEST(SymmetricCorrection, PortableAndVectorLoopsAgree) {
+  if (std::string(hotm::conductionKernelName()) != "avx2") GTEST_SKIP() << "no AVX2 and FMA on this CPU";
   const Cube cube(8);
   ASSERT_LT(cube.diag.failedPoint, 0) << cube.diag.failure;
   hotm::conductionKernelForcePortable(true);

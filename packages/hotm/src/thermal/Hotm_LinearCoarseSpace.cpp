@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +31,7 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
   // The grid, coarsened until every support spans at most kMaxReach cells each way from any of its aggregates.
   AggregateGrid grid;
   int reach = 0;
-  for (int attempt = 0;; ++attempt, cellFactor *= 1.5) {
+  for (int attempt = 0;; ++attempt, cellFactor *= 1.5, maxAggregates = std::max(1, static_cast<int>(maxAggregates / 3.375))) {
     grid = buildAggregateGrid(d, cellFactor, maxAggregates);
     int mine = 0;
     for (std::size_t p = 0; p < np; ++p) {
@@ -176,36 +175,55 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
     while (parent[I] != I) I = parent[I] = parent[parent[I]];
     return I;
   };
+  const auto neighbour = [&](int I, int slot) {  // the aggregate in slot of I's stencil, -1 if the block is zero
+    const double* blk = &total[(static_cast<std::size_t>(I) * stencil + slot) * 16];
+    bool any = false;
+    for (int q = 0; q < 16 && !any; ++q) any = blk[q] != 0.0;
+    if (!any) return -1;
+    const int di = slot % width - reach, dj = (slot / width) % width - reach, dk = slot / (width * width) - reach;
+    return grid.indexOf((grid.cell[3 * I] + di) + n[0] * ((grid.cell[3 * I + 1] + dj) + n[1] * (grid.cell[3 * I + 2] + dk)));
+  };
   for (int I = 0; I < na; ++I)
     for (int slot = 0; slot < stencil; ++slot) {
-      const double* blk = &total[(static_cast<std::size_t>(I) * stencil + slot) * 16];
-      const int di = slot % width - reach, dj = (slot / width) % width - reach, dk = slot / (width * width) - reach;
-      const long long key = (grid.cell[3 * I] + di) + n[0] * ((grid.cell[3 * I + 1] + dj) + n[1] * (grid.cell[3 * I + 2] + dk));
-      bool any = false;
-      for (int q = 0; q < 16 && !any; ++q) any = blk[q] != 0.0;
-      if (!any) continue;
-      const int J = grid.indexOf(key);
-      parent[root(I)] = root(J);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-          const int r = 4 * I + i, col = 4 * J + j;
-          if (r < col) continue;  // the lower triangle
-          double v = blk[4 * i + j];
-          // A function no point sees (an aggregate's node without support, or a zero linear part): the identity.
-          if (r == col) v = diagonal[r] > 1e-14 * dmax ? v * (1.0 + kRegularization) : 1.0;
-          entries.emplace_back(r, col, v);
-        }
+      const int J = neighbour(I, slot);
+      if (J >= 0) parent[root(I)] = root(J);
     }
   // The null space of A_c: the linear fields on each connected component of the aggregates. In the basis
   // (1, (x - c_I) / H), the field (x_k - m_k) / H is ((c_I,k - m_k) / H, e_k) on aggregate I; orthonormalized per
   // component (modified Gram-Schmidt), they are projected out of the coarse right-hand side and solution.
   component_.assign(na, -1);
   int ncomp = 0;
-  std::vector<int> rootIndex(na, -1);
+  std::vector<int> rootIndex(na, -1), componentSize;
   for (int I = 0; I < na; ++I) {
     const int r = root(I);
-    if (rootIndex[r] < 0) rootIndex[r] = ncomp++;
+    if (rootIndex[r] < 0) {
+      rootIndex[r] = ncomp++;
+      componentSize.push_back(0);
+    }
     component_[I] = rootIndex[r];
+    ++componentSize[component_[I]];
+  }
+  for (int I = 0; I < na; ++I) {
+    // An aggregate alone in its component (an isolated small body): all four functions are linear fields, its block
+    // is round-off, and the projection removes whatever the solve gives; the identity (at A_c's scale) stands in.
+    if (componentSize[component_[I]] == 1) {
+      for (int i = 0; i < 4; ++i) entries.emplace_back(4 * I + i, 4 * I + i, dmax);
+      continue;
+    }
+    for (int slot = 0; slot < stencil; ++slot) {
+      const int J = neighbour(I, slot);
+      if (J < 0) continue;
+      const double* blk = &total[(static_cast<std::size_t>(I) * stencil + slot) * 16];
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const int r = 4 * I + i, col = 4 * J + j;
+          if (r < col) continue;  // the lower triangle
+          double v = blk[4 * i + j];
+          // A function no point sees (an aggregate's node without support, or a zero linear part): the identity.
+          if (r == col) v = diagonal[r] > 1e-14 * dmax ? v * (1.0 + kRegularization) : dmax;
+          entries.emplace_back(r, col, v);
+        }
+    }
   }
   numComponents_ = ncomp;
   std::vector<double> mean(4 * static_cast<std::size_t>(ncomp), 0.0);
@@ -234,7 +252,7 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
     for (int r = 0; r < nc; ++r) dots[component_[r / 4]] += Q(r, j) * Q(r, j);
     for (int r = 0; r < nc; ++r) {
       const double nrm = std::sqrt(dots[component_[r / 4]]);
-      Q(r, j) = nrm > 1e-12 ? Q(r, j) / nrm : 0.0;  // a degenerate component (flat aggregates): fewer functions
+      Q(r, j) = Q(r, j) / nrm;  // nrm >= 1: every column keeps a unit entry per aggregate
     }
   }
   Eigen::SparseMatrix<double> A(nc, nc);

@@ -6,7 +6,10 @@
 
 #include <Eigen/Dense>
 
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
+#define HOTM_SYMMETRIC_AVX2 1
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -89,6 +92,7 @@ void pointLoopsPortable(const LocalDiscretization& d, const MeshfreeConnectivity
   }
 }
 
+#ifdef HOTM_SYMMETRIC_AVX2
 // The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector.
 __attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretization& d, const MeshfreeConnectivity& c,
                                                         const PointFrames& f, const double* q8, double* y4) {
@@ -132,6 +136,7 @@ __attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretizatio
 // The conduction kernels' choice (thermal/Hotm_CompressedGradients: AVX2 where the CPU has it; tests force the
 // portable one).
 bool useAvx2() { return std::strcmp(conductionKernelName(), "avx2") == 0; }
+#endif
 
 // Y = L X on the owned map, three columns (see the header).
 void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f, const mv_t& Xo, mv_t& Xov,
@@ -151,8 +156,11 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
       xs[8 * a + 3] = xs[8 * a + 7] = 0.0;
     }
   }
+#ifdef HOTM_SYMMETRIC_AVX2
   if (useAvx2()) pointLoopsAvx2(d, c, f, xs.data(), ys.data());
-  else pointLoopsPortable(d, c, f, xs.data(), ys.data());
+  else
+#endif
+    pointLoopsPortable(d, c, f, xs.data(), ys.data());
   {
     auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
     const std::size_t nl = y.extent(0);

@@ -15,7 +15,7 @@
 //   L_ab = sum_p V_p [ N_a delta_ab - N_a N_b - N_a (x_a - xbar_p)^T C_p^-1 (x_b - xbar_p) N_b ],
 // symmetric positive semi-definite (per point: diag(N)^1/2 (I - Q_p) diag(N)^1/2, Q_p the projector on the
 // point's constants and linear functions), whose null space holds the linear fields; r is orthogonal to them
-// (sum_a r_a = 0 and sum_a r_a x_a^T = 0, both exact), so it is consistent. Solved by Jacobi-preconditioned CG,
+// (sum_a r_a = 0 and sum_a r_a x_a^T = 0, both exact), so it is consistent. Solved by preconditioned CG,
 // three right-hand sides at once, once per connectivity. L acts like a fourth-order operator (Jacobi-CG needs
 // O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on aggregates
 // (thermal/Hotm_LinearCoarseSpace). docs/thermal.md derives it.
