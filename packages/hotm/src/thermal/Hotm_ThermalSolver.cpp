@@ -921,21 +921,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     if (symmetricCorrection_ && !symVci_) symVci_ = std::make_unique<SymmetricCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
       bool converged = false;
-      if (correction_) {
-        const IntegrationCorrectionStats st = vci_->compute(d, c);
+      const auto take = [&](const auto& st) {  // either correction's statistics (the same fields)
         res.correctionIterations = st.iterations;
         res.correctionResidual = st.finalResidual;
         res.correctionAggregates = st.aggregates;
         res.correctionCoarseSeconds = st.coarseSeconds;
         converged = st.converged;
-      } else {
-        const SymmetricCorrectionStats st = symVci_->compute(d, c);
-        res.correctionIterations = st.iterations;
-        res.correctionResidual = st.finalResidual;
-        res.correctionAggregates = st.aggregates;
-        res.correctionCoarseSeconds = st.coarseSeconds;
-        converged = st.converged;
-      }
+      };
+      if (correction_) take(vci_->compute(d, c));
+      else take(symVci_->compute(d, c));
       vciGeneration_ = c.generation();
       vciDisc_ = &d;
       // Any xi keeps the energy balance exact; an unconverged one only satisfies the constraint less well.
