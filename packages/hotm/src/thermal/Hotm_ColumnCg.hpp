@@ -4,12 +4,50 @@
 // preconditioner.
 #include <Teuchos_Array.hpp>
 #include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
 
 #include <algorithm>
+#include <cstddef>
+#include <vector>
 
 #include "core/Hotm_Types.hpp"
 
 namespace hotm {
+
+// The last solution of a correction and its owned nodes' global ids: the next solve starts from it when the owned
+// nodes are the same (three columns).
+struct WarmStart {
+  std::vector<GO> gid;
+  std::vector<double> x;
+  // X = the saved solution if the owned nodes (ownedGid[0 .. no)) are those saved, else 0.
+  void restore(const std::vector<GO>& ownedGid, LO no, mv_t& X) const {
+    X.putScalar(0.0);
+    if (gid.size() != static_cast<std::size_t>(no) || !std::equal(gid.begin(), gid.end(), ownedGid.begin())) return;
+    auto v = X.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO a = 0; a < no; ++a)
+      for (int k = 0; k < 3; ++k) v(a, k) = x[3 * static_cast<std::size_t>(a) + k];
+  }
+  void save(const std::vector<GO>& ownedGid, LO no, const mv_t& X) {
+    auto v = X.getLocalViewHost(Tpetra::Access::ReadOnly);
+    gid.assign(ownedGid.begin(), ownedGid.begin() + no);
+    x.resize(3 * static_cast<std::size_t>(no));
+    for (LO a = 0; a < no; ++a)
+      for (int k = 0; k < 3; ++k) x[3 * static_cast<std::size_t>(a) + k] = v(a, k);
+  }
+};
+
+// Y (owned) = the owners' sums of the overlap values ys (three per node, at the given stride): the scatter-add
+// that ends each application of the corrections' operators. Yov is the overlap scratch.
+inline void sumIntoOwners(const std::vector<double>& ys, std::size_t stride, mv_t& Yov, mv_t& Y, const import_t& importer) {
+  {
+    auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const std::size_t nl = y.extent(0);
+    for (std::size_t a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) y(a, k) = ys[stride * a + k];
+  }
+  Y.putScalar(0.0);
+  Y.doExport(Yov, importer, Tpetra::ADD);
+}
 
 // The largest |R_k| / |b_k| over the columns (a column with b_k = 0 counts 0).
 inline double worstRelative(const mv_t& R, const Teuchos::Array<double>& bn) {

@@ -49,14 +49,7 @@ void applyLaplacian(const LocalDiscretization& d, const MeshfreeConnectivity& c,
       ys[a + 2] += s * (xs[a + 2] - xb2);
     }
   }
-  {
-    auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const std::size_t nl = y.extent(0);
-    for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) y(a, k) = ys[3 * a + k];
-  }
-  Y.putScalar(0.0);
-  Y.doExport(Yov, *d.nodeImporter, Tpetra::ADD);
+  sumIntoOwners(ys, 3, Yov, Y, *d.nodeImporter);
 }
 
 }  // namespace
@@ -99,14 +92,7 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
     for (LO a = 0; a < no; ++a) di(a, 0) = di(a, 0) > 0 ? 1.0 / di(a, 0) : 0.0;  // a node no point sees: left alone
   }
   // Warm start from the last solution when the owned nodes are the same.
-  X.putScalar(0.0);
-  const bool same = lastOwnedGid_.size() == static_cast<std::size_t>(no) &&
-                    std::equal(lastOwnedGid_.begin(), lastOwnedGid_.end(), d.nodeGid.begin());
-  if (same) {
-    auto x = X.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) x(a, k) = lastOwnedXi_[3 * static_cast<std::size_t>(a) + k];
-  }
+  warm_.restore(d.nodeGid, no, X);
   Teuchos::Array<double> bn(3);
   std::vector<double> xs, ys;  // interleaved scratch of applyLaplacian
   rhs.norm2(bn());
@@ -134,13 +120,7 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
   stats_.iterations = it;
   stats_.finalResidual = rel;
   stats_.converged = rel <= tolerance_;
-  {
-    auto x = X.getLocalViewHost(Tpetra::Access::ReadOnly);
-    lastOwnedGid_.assign(d.nodeGid.begin(), d.nodeGid.begin() + no);
-    lastOwnedXi_.resize(3 * static_cast<std::size_t>(no));
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) lastOwnedXi_[3 * static_cast<std::size_t>(a) + k] = x(a, k);
-  }
+  warm_.save(d.nodeGid, no, X);
   ov.doImport(X, *d.nodeImporter, Tpetra::INSERT);
   {
     auto x = ov.getLocalViewHost(Tpetra::Access::ReadOnly);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
+#include "thermal/Hotm_ColumnCg.hpp"
 #include "thermal/Hotm_CoarseSpace.hpp"
 
 namespace hotm {
@@ -59,8 +60,7 @@ class IntegrationCorrection {
   double cellFactor_;
   AggregationCoarseSpace coarse_;
   std::vector<double> xi_, xibar_;
-  std::vector<GO> lastOwnedGid_;
-  std::vector<double> lastOwnedXi_;
+  WarmStart warm_;  // the last xi (thermal/Hotm_ColumnCg)
   IntegrationCorrectionStats stats_;
 };
 

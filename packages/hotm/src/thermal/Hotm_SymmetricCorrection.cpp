@@ -161,14 +161,7 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
   else
 #endif
     pointLoopsPortable(d, c, f, xs.data(), ys.data());
-  {
-    auto y = Yov.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const std::size_t nl = y.extent(0);
-    for (std::size_t a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) y(a, k) = ys[4 * a + k];
-  }
-  Y.putScalar(0.0);
-  Y.doExport(Yov, *d.nodeImporter, Tpetra::ADD);
+  sumIntoOwners(ys, 4, Yov, Y, *d.nodeImporter);
 }
 
 }  // namespace
@@ -222,14 +215,7 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, dmax, Teuchos::outArg(gmax));
     for (LO a = 0; a < no; ++a) di(a, 0) = di(a, 0) > 1e-10 * gmax ? 1.0 / di(a, 0) : 0.0;
   }
-  Xs.putScalar(0.0);
-  const bool same = lastOwnedGid_.size() == static_cast<std::size_t>(no) &&
-                    std::equal(lastOwnedGid_.begin(), lastOwnedGid_.end(), d.nodeGid.begin());
-  if (same) {
-    auto x = Xs.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) x(a, k) = lastOwnedXi_[3 * static_cast<std::size_t>(a) + k];
-  }
+  warm_.restore(d.nodeGid, no, Xs);
   Teuchos::Array<double> bn(3);
   std::vector<double> xs, ys;
   rhs.norm2(bn());
@@ -255,13 +241,7 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   st.iterations = it;
   st.finalResidual = rel;
   st.converged = rel <= tolerance_;
-  {
-    auto x = Xs.getLocalViewHost(Tpetra::Access::ReadOnly);
-    lastOwnedGid_.assign(d.nodeGid.begin(), d.nodeGid.begin() + no);
-    lastOwnedXi_.resize(3 * static_cast<std::size_t>(no));
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) lastOwnedXi_[3 * static_cast<std::size_t>(a) + k] = x(a, k);
-  }
+  warm_.save(d.nodeGid, no, Xs);
   // G^ = g + N [(xi_a - xibar_p) - E_p^T C_p^-1 (x_a - xbar_p)].
   ov.doImport(Xs, *d.nodeImporter, Tpetra::INSERT);
   std::vector<double> xiv(3 * static_cast<std::size_t>(nl));  // plain copy: the loop below reads it per entry

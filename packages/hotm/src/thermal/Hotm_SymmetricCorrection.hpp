@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
+#include "thermal/Hotm_ColumnCg.hpp"
 #include "thermal/Hotm_LinearCoarseSpace.hpp"
 
 namespace hotm {
@@ -60,8 +61,7 @@ class SymmetricCorrection {
   int maxAggregates_;
   LinearAggregationCoarseSpace coarse_;
   std::vector<double> gradients_;
-  std::vector<GO> lastOwnedGid_;
-  std::vector<double> lastOwnedXi_;
+  WarmStart warm_;  // the last xi (thermal/Hotm_ColumnCg)
 };
 
 }  // namespace hotm
