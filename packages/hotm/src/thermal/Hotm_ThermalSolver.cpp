@@ -3,6 +3,7 @@
 #include <BelosLinearProblem.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <BelosSolverFactory.hpp>
+#include <Ifpack2_AdditiveSchwarz_decl.hpp>
 #include <Ifpack2_Factory.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultSerialComm.hpp>
@@ -337,7 +338,8 @@ ParameterSchema ThermalSolver::schema() {
   ls->addPassThroughSublist("Preconditioner Parameters",
                             "passed to Ifpack2 (e.g. \"relaxation: sweeps\" = 2), with the assembled operator only. They "
                             "are set on a trial preconditioner before the run: what Ifpack2 rejects, and a name RELAXATION, "
-                            "RILUK, ILUT or CHEBYSHEV does not read, is an error then (SCHWARZ's names are not checked).");
+                            "RILUK, ILUT or CHEBYSHEV does not read, or a top-level name SCHWARZ does not know, is an error "
+                            "then (the parameters of SCHWARZ's inner solver are not checked).");
   s.addSublist("Linear Solver", ls);
   return s;
 }
@@ -478,11 +480,33 @@ void ThermalSolver::validatePassThrough(const Teuchos::ParameterList& ls) const 
     throw std::invalid_argument("'Preconditioner Parameters' were rejected by the Ifpack2 preconditioner '" + precType_ +
                                 "'" + hint + ": " + firstLines(e.what()));
   }
-  // RILUK, ILUT and CHEBYSHEV (Debian's 13.2) do not validate, but they read the names they know while setting
-  // them, which Teuchos marks as used: a name they did not read is one they do not know. (SCHWARZ reads its
-  // parameters later, so it is not checked.)
-  if (precType_ != "RILUK" && precType_ != "ILUT" && precType_ != "CHEBYSHEV") return;
   const Teuchos::ParameterList& user = ls.sublist("Preconditioner Parameters");
+  // SCHWARZ (13.2) validates nothing and reads its parameters later, at initialize(). Its top-level names are those
+  // of its getValidParameters() and the inner solver's name and sublist, which that list leaves out; the inner
+  // solver's own parameters are not checked.
+  if (precType_ == "SCHWARZ") {
+    std::vector<std::string> names = {"schwarz: inner preconditioner name", "schwarz: inner preconditioner parameters",
+                                      "inner preconditioner name", "inner preconditioner parameters",
+                                      "schwarz: subdomain solver name", "schwarz: subdomain solver parameters",
+                                      "subdomain solver name", "subdomain solver parameters"};
+    using schwarz_t = Ifpack2::AdditiveSchwarz<Tpetra::RowMatrix<SC, LO, GO, NT>>;
+    if (const auto* as = dynamic_cast<const schwarz_t*>(prec.get())) {
+      const auto valid = as->getValidParameters();
+      for (auto it = valid->begin(); it != valid->end(); ++it) names.push_back(valid->name(it));
+    }
+    for (auto it = user.begin(); it != user.end(); ++it) {
+      const std::string& name = user.name(it);
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      const std::string h = closestMatch(name, names);
+      throw std::invalid_argument("'Preconditioner Parameters' has '" + name + "', which the Ifpack2 preconditioner "
+                                  "'SCHWARZ' does not know" + (h.empty() ? std::string() : " (did you mean '" + h + "'?)") +
+                                  "; Ifpack2's documentation lists its parameters");
+    }
+    return;
+  }
+  // RILUK, ILUT and CHEBYSHEV (Debian's 13.2) do not validate, but they read the names they know while setting
+  // them, which Teuchos marks as used: a name they did not read is one they do not know.
+  if (precType_ != "RILUK" && precType_ != "ILUT" && precType_ != "CHEBYSHEV") return;
   for (auto it = user.begin(); it != user.end(); ++it) {
     const std::string& name = user.name(it);
     if (pp.isSublist(name) || !pp.isParameter(name) || pp.getEntry(name).isUsed()) continue;
