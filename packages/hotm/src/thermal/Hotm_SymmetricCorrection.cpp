@@ -20,6 +20,7 @@
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_CompressedGradients.hpp"
+#include "thermal/Hotm_LinearCoarseSpace.hpp"
 #include "thermal/Hotm_ColumnCg.hpp"
 
 namespace hotm {
@@ -166,6 +167,13 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
 
 }  // namespace
 
+SymmetricCorrection::SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel, double cellFactor,
+                                         int maxAggregates)
+    : tolerance_(tolerance), maxIterations_(maxIterations), twoLevel_(twoLevel), cellFactor_(cellFactor),
+      maxAggregates_(maxAggregates) {}
+
+SymmetricCorrection::~SymmetricCorrection() = default;
+
 SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
   const LO no = d.numOwnedNodes, nl = d.numOverlapNodes();
   const std::size_t np = c.numPoints();
@@ -226,16 +234,17 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   const bool useCoarse = twoLevel_ && worstRelative(R, bn) > tolerance_;
   if (useCoarse) {
     const auto t0 = std::chrono::steady_clock::now();
-    coarse_.build(d, c, f.xbar.data(), f.cinv.data(), cellFactor_, maxAggregates_);
+    if (!coarse_) coarse_ = std::make_unique<LinearAggregationCoarseSpace>();
+    coarse_->build(d, c, f.xbar.data(), f.cinv.data(), cellFactor_, maxAggregates_);
     st.coarseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    st.aggregates = coarse_.numAggregates();
+    st.aggregates = coarse_->numAggregates();
   }
   double rel = 0;
   const int it = columnCg([&](const mv_t& P, mv_t& Y) { applyL(d, c, f, P, ov, ov2, Y, xs, ys); },
                           [&](const mv_t& Rc, mv_t& Z) {
                             for (int k = 0; k < 3; ++k)
                               Z.getVectorNonConst(k)->elementWiseMultiply(1.0, *invDiag.getVector(0), *Rc.getVector(k), 0.0);
-                            if (useCoarse) coarse_.apply(Rc, Z);
+                            if (useCoarse) coarse_->apply(Rc, Z);
                           },
                           Xs, R, bn, tolerance_, maxIterations_, rel);
   st.iterations = it;

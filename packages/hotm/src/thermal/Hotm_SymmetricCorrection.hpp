@@ -20,16 +20,17 @@
 // O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on aggregates
 // (thermal/Hotm_LinearCoarseSpace). docs/thermal.md derives it.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
 #include "thermal/Hotm_ColumnCg.hpp"
-#include "thermal/Hotm_LinearCoarseSpace.hpp"
 
 namespace hotm {
 
 struct LocalDiscretization;
 class MeshfreeConnectivity;
+class LinearAggregationCoarseSpace;
 
 struct SymmetricCorrectionStats {
   int iterations = 0;        // CG iterations
@@ -44,9 +45,8 @@ class SymmetricCorrection {
   // twoLevel: CG preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal
   // spacings (at most maxAggregates); otherwise Jacobi alone.
   SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
-                      int maxAggregates = 1500)
-      : tolerance_(tolerance), maxIterations_(maxIterations), twoLevel_(twoLevel), cellFactor_(cellFactor),
-        maxAggregates_(maxAggregates) {}
+                      int maxAggregates = 1500);
+  ~SymmetricCorrection();  // both out of line: the coarse level's type is complete only there
   // Collective. Solves for xi on the connectivity c (current node positions c.nodePositions(), weights
   // d.mpVolume) and forms the corrected gradients. Starts from the previous xi when the owned nodes are the same.
   SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c);
@@ -59,7 +59,7 @@ class SymmetricCorrection {
   bool twoLevel_;
   double cellFactor_;
   int maxAggregates_;
-  LinearAggregationCoarseSpace coarse_;
+  std::unique_ptr<LinearAggregationCoarseSpace> coarse_;  // built at the first two-level solve
   std::vector<double> gradients_;
   WarmStart warm_;  // the last xi (thermal/Hotm_ColumnCg)
 };
