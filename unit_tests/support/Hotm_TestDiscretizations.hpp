@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "discretization/Hotm_GlobalDiscretization.hpp"
+#include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 #include "Hotm_TestMeshes.hpp"
 
@@ -18,5 +19,17 @@ inline hotm::LocalDiscretization kuhnCubeAlone(int n) {
   std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
   return hotm::distribute(comm, g, part);
 }
+
+// kuhnCubeAlone(n) with its LME connectivity on the reference positions (default meshfree parameters).
+struct KuhnCubeConnectivity {
+  hotm::LocalDiscretization d;
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c;
+  hotm::ConnectivityDiagnostics diag;
+  explicit KuhnCubeConnectivity(int n)
+      : d(kuhnCubeAlone(n)), c(mp),
+        diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
+                       d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {}
+};
 
 }  // namespace hotm::test

@@ -18,16 +18,7 @@
 
 namespace {
 
-struct Cube {
-  hotm::LocalDiscretization d;
-  hotm::MeshfreeParameters mp;
-  hotm::MeshfreeConnectivity c;
-  hotm::ConnectivityDiagnostics diag;
-  explicit Cube(int n)
-      : d(hotm::test::kuhnCubeAlone(n)), c(mp),
-        diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
-                       d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {}
-};
+using Cube = hotm::test::KuhnCubeConnectivity;
 
 TEST(IntegrationCorrection, DiscreteDivergenceTheoremAndConservation) {
   const Cube cube(6);

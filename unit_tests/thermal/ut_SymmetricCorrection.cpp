@@ -88,16 +88,9 @@ TEST(SymmetricCorrection, ConservationLinearConsistencyAndDivergenceTheorem) {
 
 namespace {
 
-struct Cube {
-  hotm::LocalDiscretization d;
-  hotm::MeshfreeParameters mp;
-  hotm::MeshfreeConnectivity c;
-  hotm::ConnectivityDiagnostics diag;
+struct Cube : hotm::test::KuhnCubeConnectivity {
   std::vector<double> xbar, cinv;  // the points' frames, as the correction computes them
-  explicit Cube(int n)
-      : d(hotm::test::kuhnCubeAlone(n)), c(mp),
-        diag(c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
-                       d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()))) {
+  explicit Cube(int n) : KuhnCubeConnectivity(n) {
     const std::size_t np = c.numPoints();
     xbar.assign(3 * np, 0.0);
     cinv.assign(9 * np, 0.0);
@@ -153,32 +146,26 @@ TEST(LinearCoarseSpace, InvertsTheGalerkinOperator) {
   // v = P v_c with the coarse space's own functions: 1 and (x - c_I) / H on the nodes of aggregate I. The
   // aggregates and centroids are not exposed, so v is built through apply() itself: v = P (random coarse vector)
   // is obtained as P e for e = A_c^-1 P^T r with r random, which is a piecewise-linear field.
+  const auto coarseSolve = [&](const std::vector<double>& r) {  // P A_c^-1 P^T r, one column
+    hotm::mv_t R(cube.d.ownedNodeMap, 1), Z(cube.d.ownedNodeMap, 1);
+    {
+      auto rv = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (std::size_t a = 0; a < nn; ++a) rv(a, 0) = r[a];
+    }
+    Z.putScalar(0.0);
+    coarse.apply(R, Z);
+    std::vector<double> z(nn);
+    auto zv = Z.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t a = 0; a < nn; ++a) z[a] = zv(a, 0);
+    return z;
+  };
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  hotm::mv_t R(cube.d.ownedNodeMap, 1), V(cube.d.ownedNodeMap, 1), Z(cube.d.ownedNodeMap, 1);
-  {
-    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (std::size_t a = 0; a < nn; ++a) r(a, 0) = u(rng);
-  }
-  V.putScalar(0.0);
-  coarse.apply(R, V);
-  std::vector<double> v(nn);
-  {
-    auto vv = V.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (std::size_t a = 0; a < nn; ++a) v[a] = vv(a, 0);
-  }
+  std::vector<double> r(nn);
+  for (double& x : r) x = u(rng);
+  const std::vector<double> v = coarseSolve(r);
   const std::vector<double> y = cube.applyL(v);
-  {
-    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (std::size_t a = 0; a < nn; ++a) r(a, 0) = y[a];
-  }
-  Z.putScalar(0.0);
-  coarse.apply(R, Z);
-  std::vector<double> z(nn);
-  {
-    auto zz = Z.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (std::size_t a = 0; a < nn; ++a) z[a] = zz(a, 0);
-  }
+  const std::vector<double> z = coarseSolve(y);
   const std::vector<double> ly = cube.applyL(z);
   double num = 0, den = 0;
   for (std::size_t a = 0; a < nn; ++a) {
