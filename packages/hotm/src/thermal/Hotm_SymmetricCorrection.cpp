@@ -139,7 +139,8 @@ __attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretizatio
 bool useAvx2() { return std::strcmp(conductionKernelName(), "avx2") == 0; }
 #endif
 
-// Y = L X on the owned map, three columns (see the header).
+// Y = L X on the owned map, three columns (see the header). xs and ys are the caller's scratch for one solve (xs
+// empty at its start: it then gets the node positions).
 void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const PointFrames& f, const mv_t& Xo, mv_t& Xov,
             mv_t& Yov, mv_t& Y, std::vector<double>& xs, std::vector<double>& ys) {
   Xov.doImport(Xo, *d.nodeImporter, Tpetra::INSERT);
@@ -147,15 +148,14 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
   {
     auto x = Xov.getLocalViewHost(Tpetra::Access::ReadOnly);
     const std::size_t nl = x.extent(0);
-    xs.resize(8 * nl);
-    ys.assign(4 * nl, 0.0);
-    for (std::size_t a = 0; a < nl; ++a) {
-      for (int k = 0; k < 3; ++k) {
-        xs[8 * a + k] = x(a, k);
-        xs[8 * a + 4 + k] = X[3 * a + k];
-      }
-      xs[8 * a + 3] = xs[8 * a + 7] = 0.0;
+    if (xs.size() != 8 * nl) {  // the first application of a solve: the positions, fixed during it, once
+      xs.assign(8 * nl, 0.0);
+      for (std::size_t a = 0; a < nl; ++a)
+        for (int k = 0; k < 3; ++k) xs[8 * a + 4 + k] = X[3 * a + k];
     }
+    ys.assign(4 * nl, 0.0);
+    for (std::size_t a = 0; a < nl; ++a)
+      for (int k = 0; k < 3; ++k) xs[8 * a + k] = x(a, k);
   }
 #ifdef HOTM_SYMMETRIC_AVX2
   if (useAvx2()) pointLoopsAvx2(d, c, f, xs.data(), ys.data());
