@@ -6,6 +6,7 @@
 #include "boundary/Hotm_Traction.hpp"
 #include "io/Hotm_Output.hpp"
 #include "materials/Hotm_Material.hpp"
+#include "materials/Hotm_StressModel.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 
 namespace hotm {
@@ -58,6 +59,11 @@ Registry<Material>& Registry<Material>::instance() {
   return r;
 }
 template <>
+Registry<StressModel>& Registry<StressModel>::instance() {
+  static Registry r("Stress Model", "Stress Models");
+  return r;
+}
+template <>
 Registry<Traction>& Registry<Traction>::instance() {
   static Registry r("Traction", "Tractions");
   return r;
@@ -83,10 +89,11 @@ void createRegistries() {
   // order fixed by sorting by a rank of kind.
   Registry<GeometrySource>::instance();
   Registry<Material>::instance();
+  Registry<StressModel>::instance();
   Registry<Traction>::instance();
   Registry<HeatFlux>::instance();
   Registry<Output>::instance();
-  static const std::vector<std::string> order = {"Geometry", "Material", "Traction", "Heat Flux", "Output"};
+  static const std::vector<std::string> order = {"Geometry", "Material", "Stress Model", "Traction", "Heat Flux", "Output"};
   auto& v = RegistryBase::all();
   std::stable_sort(v.begin(), v.end(), [](RegistryBase* a, RegistryBase* b) {
     auto ia = std::find(order.begin(), order.end(), a->kind()), ib = std::find(order.begin(), order.end(), b->kind());

@@ -22,6 +22,14 @@ class Material {
   }
   // Melting (liquidus) temperature (K) that sets the phase field; 0 = the material does not melt.
   virtual double meltingTemperature() const { return 0.0; }
+  // Liquid fraction f_l(T) in [0, 1] (-): the phase-aware stress model blends solid and liquid by it. The
+  // default is a step at meltingTemperature(); a material with a melting interval overrides it.
+  virtual double liquidFraction(double T) const {
+    const double Tm = meltingTemperature();
+    return Tm > 0 && T >= Tm ? 1.0 : 0.0;
+  }
+  // Solidus temperature (K): below it f_l = 0 (to round-off). The default is meltingTemperature().
+  virtual double solidusTemperature() const { return meltingTemperature(); }
   // Specific enthalpy e(T) = integral of the apparent heat capacity from a fixed reference temperature (J/kg),
   // latent heat included, and its derivative, the apparent heat capacity de/dT (J/(kg K)). The thermal step
   // balances enthalpy differences e(T_n+1) - e(T_n), which conserves energy exactly across phase change.

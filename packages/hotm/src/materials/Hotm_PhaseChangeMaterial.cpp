@@ -189,7 +189,9 @@ class PhaseChangeMaterial : public Material {
   // Temperature of the onset of boiling (K); 0 if not given. Not in the Material interface yet.
   double boilingTemperature() const { return boiling_; }
 
-  double liquidFraction(double T) const { return normalCdf(T - melting_, sigma_); }
+  double liquidFraction(double T) const override { return normalCdf(T - melting_, sigma_); }
+  // f_l < 3.2e-5 below Tm - 4 sigma: the solid's side of the smoothed interval.
+  double solidusTemperature() const override { return melting_ - 4.0 * sigma_; }
 
   double specificHeat(double T) const override {
     const double cs = cSolid_.value(T);
