@@ -36,7 +36,7 @@ set_tests_properties(docs_input_reference_current PROPERTIES LABELS docs)
 # iteration; the step halved six times down to the minimum; the initial state kept).
 foreach(np 1 2)
   add_test(NAME unstable_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
-           unstable_motion.xml unstable_run 2 "run stopped at step 2: material point [0-9]* has det(dF) = " --
+           unstable_motion.xml unstable_run 2 "run stopped at step 2: material point [0-9]* (body [0-9]*) has det(dF) = " --
            ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
   add_test(NAME thermal_failure_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
            thermal_failure.xml thermal_failure_run 1

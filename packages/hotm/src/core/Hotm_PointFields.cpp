@@ -36,9 +36,20 @@ void PointFields::add(const PointFieldSpec& spec) {
   fields_.push_back(std::move(f));
 }
 
+void PointFields::addView(const PointFieldSpec& spec, std::vector<double>* storage) {
+  if (has(spec.name)) throw Error(ExitCode::Internal, "point field '" + spec.name + "' registered twice");
+  Field f;
+  f.spec = spec;
+  f.spec.flags &= ~kPointKeepOld;
+  f.view = storage;
+  index_[spec.name] = fields_.size();
+  fields_.push_back(std::move(f));
+}
+
 void PointFields::resize(std::size_t points) {
   // New points get the initial value; existing entries are kept.
   for (Field& f : fields_) {
+    if (f.view) continue;
     const std::size_t n0 = f.now.size() / f.spec.components;
     std::vector<double> tail;
     fill(tail, f.spec, points > n0 ? points - n0 : 0);
@@ -63,8 +74,8 @@ const PointFields::Field& PointFields::get(const std::string& name) const {
   return fields_[it->second];
 }
 
-double* PointFields::data(const std::string& name) { return get(name).now.data(); }
-const double* PointFields::data(const std::string& name) const { return get(name).now.data(); }
+double* PointFields::data(const std::string& name) { return get(name).cur().data(); }
+const double* PointFields::data(const std::string& name) const { return get(name).cur().data(); }
 double* PointFields::old(const std::string& name) {
   Field& f = get(name);
   if (!(f.spec.flags & kPointKeepOld)) throw Error(ExitCode::Internal, "point field '" + name + "' keeps no old copy");

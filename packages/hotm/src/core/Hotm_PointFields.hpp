@@ -31,6 +31,9 @@ class PointFields {
   // Registers a field (or checks that an earlier registration of the same name agrees in components) and
   // sizes it to the current point count, filled with its initial value.
   void add(const PointFieldSpec& spec);
+  // A field whose storage another owner keeps (the discretization's geometry: volume, F, ...): registered so
+  // that output and restart iterate it with the rest; data() reads the owner's array, which must outlive this.
+  void addView(const PointFieldSpec& spec, std::vector<double>* storage);
   bool has(const std::string& name) const { return index_.count(name) != 0; }
   void resize(std::size_t points);
   std::size_t points() const { return points_; }
@@ -56,6 +59,9 @@ class PointFields {
   struct Field {
     PointFieldSpec spec;
     std::vector<double> now, before;
+    std::vector<double>* view = nullptr;  // external storage (addView)
+    std::vector<double>& cur() { return view ? *view : now; }
+    const std::vector<double>& cur() const { return view ? *view : now; }
   };
   Field& get(const std::string& name);
   const Field& get(const std::string& name) const;

@@ -21,7 +21,10 @@
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "mechanics/Hotm_ExplicitMechanics.hpp"
 #include "mechanics/Hotm_OtmKinematics.hpp"
+#include "materials/Hotm_StressModel.hpp"
+#include "thermal/Hotm_SymmetricCorrection.hpp"
 #include "parallel/Hotm_Collective.hpp"
 #include "parallel/Hotm_GhostLayer.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
@@ -47,10 +50,47 @@ std::string fixed(double v, int prec = 2) {
   return os.str();
 }
 
+// A module list given by "File" alone (a material, a stress model) is read from that file: a <ParameterList>
+// with the module's parameters, such as xml_inputs/materials/Ti-6Al-4V.xml. Returns whether it was.
+bool readListFromFile(Teuchos::ParameterList& parent, const std::string& name, const InputContext& mc,
+                      const Teuchos::Comm<int>& comm, const std::string& what, std::string& path) {
+  if (!parent.isSublist(name) || !parent.sublist(name).isParameter("File")) return false;
+  Teuchos::ParameterList& ml = parent.sublist(name);
+  if (!ml.isType<std::string>("File"))
+    throw InputError(mc, "File", "is not a string", "the path of a " + what + " XML file");
+  if (ml.numParams() != 1)
+    throw InputError(mc, "File", "is given together with other parameters",
+                     "either \"File\" alone (the " + what + "'s parameters are read from it) or the parameters themselves");
+  path = mc.resolve(ml.get<std::string>("File"));
+  Teuchos::RCP<Teuchos::ParameterList> loaded;
+  try {
+    loaded = readInputFile(path, comm);
+  } catch (const Error& e) {
+    // Keep the reader's "problem:" line; the rest repeats the file's name.
+    std::string why = e.what();
+    const std::size_t k = why.find("problem:");
+    if (k != std::string::npos) {
+      why = why.substr(k + 8, why.find('\n', k) == std::string::npos ? std::string::npos : why.find('\n', k) - k - 8);
+      why = why.substr(std::min(why.size(), why.find_first_not_of(' ')));
+    }
+    throw InputError(mc, "File", "'" + path + "' cannot be read: " + why,
+                     "the path of a " + what + " XML file, absolute or relative to the input file's directory");
+  }
+  if (loaded->isParameter("File"))
+    throw InputError(InputContext{path, {loaded->name()}}, "File", "a " + what + " file may not point to another file",
+                     "the " + what + "'s parameters");
+  ml.remove("File");
+  ml.setParameters(*loaded);
+  return true;
+}
+
 std::shared_ptr<ParameterSchema> regionSchema() {
   auto s = std::make_shared<ParameterSchema>("A region: its material and initial state.");
   s->addString("Material", "Name of a sublist of \"Materials\".").isRequired().nonEmpty();
   s->addDouble("Initial Temperature", 293.15, "Initial temperature of the region's nodes.", "K").positive();
+  s->addString("Stress Model", "Name of a sublist of \"Stress Models\" (required with \"Mechanics\").").nonEmpty();
+  s->addDoubleArray("Initial Velocity", {0, 0, 0}, "Initial velocity of the region's nodes (with \"Mechanics\").", "m/s")
+      .lengthAtLeast(3);
   return s;
 }
 
@@ -72,6 +112,14 @@ std::shared_ptr<ParameterSchema> makeSchema() {
                                 "or only a string \"File\": the path (relative to the input file's directory) of an XML file whose "
                                 "<ParameterList> holds the material's parameters, such as xml_inputs/materials/Ti-6Al-4V.xml");
   top->addSublist("Materials", materials, true);
+
+  auto stressModels = std::make_shared<ParameterSchema>("Stress models (mechanics), referenced by name from \"Regions\".");
+  stressModels->allowNamedSublists("one per stress model; each has a \"Type\" from the Stress Model registry, or only a "
+                                   "string \"File\": the path (relative to the input file's directory) of an XML file "
+                                   "whose <ParameterList> holds the model's parameters, such as "
+                                   "xml_inputs/materials/Ti-6Al-4V_mechanics.xml");
+  top->addSublist("Stress Models", stressModels);
+  top->addSublist("Mechanics", std::make_shared<ParameterSchema>(MechanicsSettings::schema()));
 
   auto regions = std::make_shared<ParameterSchema>("Maps each mesh region (a generated body's sublist name, or a Gmsh physical volume) to a material and initial state.");
   regions->allowNamedSublists("one per region of the mesh", regionSchema());
@@ -193,6 +241,8 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   //    filled with defaults by the validation, so note first which ones the user wrote.
   const bool thermalOn = top.isSublist("Thermal Solver");
   const bool meltPoolOn = top.isSublist("Melt Pool");
+  const bool mechanicsOn = top.isSublist("Mechanics");
+  const bool hadMotion = top.isSublist("Prescribed Motion");
   schema()->validate(top, topCtx);
   if (meltPoolOn && !thermalOn)
     throw InputError(ctx("Melt Pool"), "", "melt-pool metrics are asked for but there is no \"Thermal Solver\" list, so no "
@@ -217,38 +267,9 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   Teuchos::ParameterList& mats = top.sublist("Materials");
   for (auto it = mats.begin(); it != mats.end(); ++it) {
     const std::string name = mats.name(it);
-    // A material given by "File" alone is read from that file (a <ParameterList> with the material's
-    // parameters, such as xml_inputs/materials/Ti-6Al-4V.xml).
-    if (mats.entry(it).isList() && mats.sublist(name).isParameter("File")) {
-      Teuchos::ParameterList& ml = mats.sublist(name);
-      const InputContext mc = ctx("Materials").child(name);
-      if (!ml.isType<std::string>("File"))
-        throw InputError(mc, "File", "is not a string", "the path of a material XML file");
-      if (ml.numParams() != 1)
-        throw InputError(mc, "File", "is given together with other parameters",
-                         "either \"File\" alone (the material's parameters are read from it) or the parameters themselves");
-      const std::string path = mc.resolve(ml.get<std::string>("File"));
-      Teuchos::RCP<Teuchos::ParameterList> loaded;
-      try {
-        loaded = readInputFile(path, *comm_);
-      } catch (const Error& e) {
-        // Keep the reader's "problem:" line; the rest repeats the file's name.
-        std::string why = e.what();
-        const std::size_t k = why.find("problem:");
-        if (k != std::string::npos) {
-          why = why.substr(k + 8, why.find('\n', k) == std::string::npos ? std::string::npos : why.find('\n', k) - k - 8);
-          why = why.substr(std::min(why.size(), why.find_first_not_of(' ')));
-        }
-        throw InputError(mc, "File", "'" + path + "' cannot be read: " + why,
-                         "the path of a material XML file, absolute or relative to the input file's directory");
-      }
-      if (loaded->isParameter("File"))
-        throw InputError(InputContext{path, {loaded->name()}}, "File", "a material file may not point to another file",
-                         "the material's parameters");
-      ml.remove("File");
-      ml.setParameters(*loaded);
+    std::string path;
+    if (readListFromFile(mats, name, ctx("Materials").child(name), *comm_, "material", path))
       materialFiles_.push_back("material '" + name + "' read from " + path);
-    }
     materialNames_.push_back(name);
     materials_.push_back(Registry<Material>::instance().create(mats.sublist(name), ctx("Materials").child(name)));
   }
@@ -269,6 +290,59 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
                        "one of " + known);
     }
   }
+
+  // Stress models and mechanics: every region names a model when "Mechanics" is on.
+  Teuchos::ParameterList& sms = top.sublist("Stress Models");
+  for (auto it = sms.begin(); it != sms.end(); ++it) {
+    const std::string name = sms.name(it);
+    std::string path;
+    if (readListFromFile(sms, name, ctx("Stress Models").child(name), *comm_, "stress model", path))
+      materialFiles_.push_back("stress model '" + name + "' read from " + path);
+    stressModelNames_.push_back(name);
+    stressModels_.push_back(Registry<StressModel>::instance().create(sms.sublist(name), ctx("Stress Models").child(name)));
+  }
+  if (mechanicsOn) {
+    mech_ = std::make_unique<ExplicitMechanics>(MechanicsSettings::fromList(top.sublist("Mechanics"), ctx("Mechanics")));
+    for (auto it = regs.begin(); it != regs.end(); ++it) {
+      const std::string name = regs.name(it);
+      const Teuchos::ParameterList& r = regs.sublist(name);
+      std::string known;
+      for (std::size_t i = 0; i < stressModelNames_.size(); ++i) known += (i ? ", '" : "'") + stressModelNames_[i] + "'";
+      if (!r.isParameter("Stress Model"))
+        throw InputError(ctx("Regions").child(name), "Stress Model", "missing: \"Mechanics\" is on, so every region needs a stress model",
+                         stressModelNames_.empty() ? "a \"Stress Models\" list and a \"Stress Model\" name here"
+                                                   : "one of " + known);
+      const std::string m = r.get<std::string>("Stress Model");
+      const auto at = std::find(stressModelNames_.begin(), stressModelNames_.end(), m);
+      if (at == stressModelNames_.end()) {
+        const std::string hint = closestMatch(m, stressModelNames_);
+        throw InputError(ctx("Regions").child(name), "Stress Model",
+                         "no stress model named '" + m + "' in \"Stress Models\"" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
+                         known.empty() ? "a \"Stress Models\" list with a sublist of that name" : "one of " + known);
+      }
+      // A region that starts above its material's solidus needs a model that can carry a liquid.
+      const Material& mat = *materials_[std::find(materialNames_.begin(), materialNames_.end(), r.get<std::string>("Material")) - materialNames_.begin()];
+      const StressModel& sm = *stressModels_[at - stressModelNames_.begin()];
+      if (mat.meltingTemperature() > 0 && r.get<double>("Initial Temperature") > mat.solidusTemperature() && !sm.supportsLiquid())
+        throw InputError(ctx("Regions").child(name), "Stress Model",
+                         "the region starts at " + fixed(r.get<double>("Initial Temperature"), 1) + " K, above the solidus (" +
+                             fixed(mat.solidusTemperature(), 1) + " K) of its material, but the stress model '" + m +
+                             "' has no liquid viscosity",
+                         "a model that carries a liquid ('Newtonian Liquid' or 'Phase Aware' with a liquid viscosity), or an initial "
+                         "temperature below the solidus");
+    }
+  } else {
+    if (!stressModels_.empty())
+      throw InputError(ctx("Stress Models"), "", "stress models are given but there is no \"Mechanics\" list, so nothing moves",
+                       "add <ParameterList name=\"Mechanics\"/> or remove \"Stress Models\"");
+    for (auto it = regs.begin(); it != regs.end(); ++it)
+      if (regs.sublist(regs.name(it)).isParameter("Stress Model"))
+        throw InputError(ctx("Regions").child(regs.name(it)), "Stress Model", "is given but there is no \"Mechanics\" list",
+                         "add <ParameterList name=\"Mechanics\"/> or remove the parameter");
+  }
+  if (mechanicsOn && top.sublist("Prescribed Motion").numParams() > 0 && hadMotion)
+    throw InputError(ctx("Prescribed Motion"), "", "a prescribed motion and \"Mechanics\" both move the nodes",
+                     "one of the two");
 
   Teuchos::ParameterList& trs = top.sublist("Tractions");
   for (auto it = trs.begin(); it != trs.end(); ++it)
@@ -416,12 +490,35 @@ void Simulation::setup() {
   for (const char* f : {"position", "temperature"}) fields_->updateGhosts(f);
   nodeMaterial_.resize(static_cast<std::size_t>(disc_.numOwnedNodes));
   for (LO i = 0; i < disc_.numOwnedNodes; ++i) nodeMaterial_[i] = regionMaterial[disc_.nodeRegion[i]];
-  mpTemperature_.assign(np, 0.0);
-  mpPhase_.assign(np, 0.0);
-  mpNeighbors_.assign(np, 0.0);
+  // Point fields: the discretization's geometry as views, then the state the stages compute. Output and restart
+  // iterate them in this order.
+  points_.resize(static_cast<std::size_t>(np));
+  regionD_.assign(disc_.mpRegion.begin(), disc_.mpRegion.end());
+  bodyD_.assign(disc_.mpBody.begin(), disc_.mpBody.end());
+  materialD_.assign(disc_.mpMaterial.begin(), disc_.mpMaterial.end());
+  const unsigned outRestart = kPointOutput | kPointRestart;
+  points_.addView({"volume", 1, {}, outRestart, "m^3", "current volume"}, &disc_.mpVolume);
+  points_.addView({"density", 1, {}, outRestart, "kg/m^3", "current density"}, &disc_.mpDensity);
+  points_.addView({"mass", 1, {}, outRestart, "kg", "mass (constant)"}, &disc_.mpMass);
+  points_.add({"temperature", 1, {0.0}, kPointOutput, "K", "interpolated from the nodes"});
+  points_.add({"phase", 1, {0.0}, kPointOutput, "-", "1 at or above the melting temperature, else 0"});
+  points_.add({"liquid_fraction", 1, {0.0}, kPointOutput, "-", "the material's liquid fraction at the point temperature"});
+  points_.addView({"region", 1, {}, kPointOutput, "-", "region index"}, &regionD_);
+  points_.addView({"body_id", 1, {}, kPointOutput, "-", "body index"}, &bodyD_);
+  points_.addView({"material", 1, {}, kPointOutput, "-", "material index"}, &materialD_);
+  points_.addView({"spacing", 1, {}, outRestart, "m", "point size h"}, &disc_.mpSpacing);
+  points_.add({"support_nodes", 1, {0.0}, kPointOutput, "-", "nodes in the LME support"});
+  points_.addView({"deformation_gradient", 9, {}, outRestart, "-", "F, row-major"}, &disc_.mpF);
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
   reconnect(0, true);
+  if (mech_) {
+    if (mech_->settings().correctedGradients) {
+      mechCorrection_ = std::make_unique<SymmetricCorrection>(1e-8, 2000);
+      mechCorrection_->compute(disc_, *connectivity_);
+    }
+    setupMechanics();
+  }
   updateLoadGeometry(0);
   if (meltPool_) meltPool_->setup(disc_, *comm_);
 
@@ -540,12 +637,18 @@ void Simulation::updatePointTemperatures() {
   {
     auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
     std::vector<double> Tn(T.data(), T.data() + disc_.numOverlapNodes());
-    interpolateToPoints(disc_.mpGid.size(), off.data(), nodes.data(), N.data(), Tn.data(), mpTemperature_.data());
+    interpolateToPoints(disc_.mpGid.size(), off.data(), nodes.data(), N.data(), Tn.data(), points_.data("temperature"));
   }
+  double* Tp = points_.data("temperature");
+  double* phase = points_.data("phase");
+  double* fl = points_.data("liquid_fraction");
+  double* supp = points_.data("support_nodes");
   for (LO p = 0; p < disc_.numPoints(); ++p) {
-    const double Tm = materials_[disc_.mpMaterial[p]]->meltingTemperature();
-    mpPhase_[p] = (Tm > 0 && mpTemperature_[p] >= Tm) ? 1.0 : 0.0;
-    mpNeighbors_[p] = double(off[p + 1] - off[p]);
+    const Material& mat = *materials_[disc_.mpMaterial[p]];
+    const double Tm = mat.meltingTemperature();
+    phase[p] = (Tm > 0 && Tp[p] >= Tm) ? 1.0 : 0.0;
+    fl[p] = mat.liquidFraction(Tp[p]);
+    supp[p] = double(off[p + 1] - off[p]);
   }
   {
     auto Tn = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -626,6 +729,10 @@ std::vector<std::string> Simulation::historyExtraColumns() const {
   // With the thermal solver: the heat each "Heat Fluxes" module brought in so far (J; the sum of its power at
   // the end of each accepted step times the step), and the heat the prescribed temperatures supplied.
   std::vector<std::string> c;
+  if (mech_)
+    for (const char* n : {"stored_energy_J", "dissipated_energy_J", "gravity_potential_J", "traction_work_J",
+                          "mechanical_energy_balance_J"})
+      c.push_back(n);
   if (!thermal_) return c;
   for (const auto& n : heatFluxNames_) c.push_back("heat_integral_J:" + n);
   if (prescribedT_) c.push_back("prescribed_temperature_heat_integral_J");
@@ -646,7 +753,7 @@ void Simulation::thermalLoads(double t, double tStart, double tWindowEnd, std::v
     ps.count = pointHeat.size();
     ps.position = disc_.mpX.data();
     ps.volume = disc_.mpVolume.data();
-    ps.temperature = mpTemperature_.data();
+    ps.temperature = points_.data("temperature");
     ps.time = tWindowEnd;
     ps.stepStart = tStart;
     for (const auto& f : heatFluxes_) f->addPointHeat(ps, pointHeat.data());
@@ -689,6 +796,11 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     const bool centred = thermal_->nextStepIsBdf2();
     const double w0 = centred ? tEnd - 0.5 * hh : tc, w1 = centred ? tEnd + 0.5 * hh : tEnd;
     thermalLoads(tEnd, w0, w1, pointHeat, fixedT);
+    if (mech_ && dt > 0) {
+      // The mechanical dissipation since the last thermal step, as a point source at its mean power (eq. A7).
+      if (pointHeat.empty()) pointHeat.assign(mechHeat_.size(), 0.0);
+      for (std::size_t p = 0; p < mechHeat_.size(); ++p) pointHeat[p] += mechHeat_[p] / dt;
+    }
     ThermalSolver::Loads loads;
     loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(w1, w0, To, q, dq); };
     loads.pointHeat = pointHeat.empty() ? nullptr : pointHeat.data();
@@ -752,7 +864,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       ps.count = static_cast<std::size_t>(disc_.numPoints());
       ps.position = disc_.mpX.data();
       ps.volume = disc_.mpVolume.data();
-      ps.temperature = mpTemperature_.data();
+      ps.temperature = points_.data("temperature");
       ps.time = w1;
       ps.stepStart = w0;
       for (std::size_t m = 0; m < nm; ++m) {
@@ -765,6 +877,13 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       }
       if (nm > 0) Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, static_cast<int>(nm), local.data(), global.data());
       double rest = heatIn;
+      if (mech_ && dt > 0) {
+        double mh = 0, gmh = 0;
+        for (double e : mechHeat_) mh += e / dt;
+        Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, mh, Teuchos::outArg(gmh));
+        mechHeatIntegral_ += hh * gmh;
+        rest -= gmh;
+      }
       for (std::size_t m = 0; m < nm; ++m) {
         moduleHeatIntegral_[m] += hh * global[m];
         rest -= global[m];
@@ -784,6 +903,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
   }
   fields_->updateGhosts("temperature");
   updatePointTemperatures();
+  if (mech_) std::fill(mechHeat_.begin(), mechHeat_.end(), 0.0);
 }
 
 void Simulation::gatherOverlapPositions() {
@@ -795,8 +915,152 @@ void Simulation::gatherOverlapPositions() {
     for (int c = 0; c < 3; ++c) overlapX_[3 * i + c] = x(i, c);
 }
 
-void Simulation::updateMaterialPoints(long long step) {
-  // OTM update with the previous step's shape functions and the new nodal positions, then a new connectivity.
+void Simulation::setupMechanics() {
+  // Stress model of each point (from its region), the mechanics' point fields, velocity boundary conditions, the
+  // initial stress and velocity, and the step: all before the run, so that a bad fixed step is an input error.
+  const Teuchos::ParameterList& regs = input_->sublist("Regions");
+  std::vector<const StressModel*> regionModel(disc_.regionNames.size());
+  for (std::size_t r = 0; r < disc_.regionNames.size(); ++r) {
+    const std::string m = regs.sublist(disc_.regionNames[r]).get<std::string>("Stress Model");
+    regionModel[r] = stressModels_[std::find(stressModelNames_.begin(), stressModelNames_.end(), m) - stressModelNames_.begin()].get();
+  }
+  const LO np = disc_.numPoints();
+  pointStressModel_.resize(static_cast<std::size_t>(np));
+  for (LO p = 0; p < np; ++p) pointStressModel_[p] = regionModel[disc_.mpRegion[p]];
+  mech_->setup(disc_, points_, pointStressModel_);
+  points_.commitStep();
+  mechHeat_.assign(static_cast<std::size_t>(np), 0.0);
+
+  // Initial velocities by region.
+  {
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
+      const auto& a = regs.sublist(disc_.regionNames[disc_.nodeRegion[i]]).get<Teuchos::Array<double>>("Initial Velocity");
+      for (int c = 0; c < 3; ++c) v(i, c) = a[c];
+    }
+  }
+  // Velocity boundary conditions on owned surface nodes.
+  const Teuchos::ParameterList& bcs = input_->sublist("Mechanics").sublist("Boundary Conditions");
+  for (auto it = bcs.begin(); it != bcs.end(); ++it) {
+    const std::string name = bcs.name(it);
+    const Teuchos::ParameterList& b = bcs.sublist(name);
+    const InputContext bc = ctx("Mechanics").child("Boundary Conditions").child(name);
+    int mask = 0;
+    for (char ch : b.get<std::string>("Components")) {
+      if (ch == 'x' || ch == 'y' || ch == 'z') mask |= 1 << (ch - 'x');
+      else throw InputError(bc, "Components", std::string("has '") + ch + "'", "letters x, y, z, e.g. 'z' or 'xyz'");
+    }
+    const auto& vel = b.get<Teuchos::Array<double>>("Velocity");
+    if (vel.size() != 3) throw InputError(bc, "Velocity", "has " + std::to_string(vel.size()) + " entries", "exactly 3");
+    const bool box = b.isParameter("Box Lower") || b.isParameter("Box Upper");
+    if (box && !(b.isParameter("Box Lower") && b.isParameter("Box Upper")))
+      throw InputError(bc, b.isParameter("Box Lower") ? "Box Upper" : "Box Lower", "missing", "both Box Lower and Box Upper, or neither");
+    std::vector<double> lo(3, -1e300), hi(3, 1e300);
+    if (box)
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = b.get<Teuchos::Array<double>>("Box Lower")[c];
+        hi[c] = b.get<Teuchos::Array<double>>("Box Upper")[c];
+      }
+    int setId = -1;
+    if (b.isParameter("Node Set")) {
+      const std::string ns = b.get<std::string>("Node Set");
+      const auto f = std::find(disc_.nodeSetNames.begin(), disc_.nodeSetNames.end(), ns);
+      if (f == disc_.nodeSetNames.end())
+        throw InputError(bc, "Node Set", "the mesh has no node set '" + ns + "'",
+                         disc_.nodeSetNames.empty() ? "a Gmsh physical surface (this mesh has none)" : "a Gmsh physical surface of the mesh");
+      setId = static_cast<int>(f - disc_.nodeSetNames.begin());
+    }
+    long long count = 0, total = 0;
+    for (std::size_t k = 0; k < disc_.surfaceNode.size(); ++k) {
+      const LO i = disc_.surfaceNode[k];
+      bool in = true;
+      for (int c = 0; c < 3; ++c) in = in && disc_.nodeX0[3 * i + c] >= lo[c] && disc_.nodeX0[3 * i + c] <= hi[c];
+      if (in && setId >= 0) {
+        bool inSet = false;
+        for (std::int64_t e = disc_.surfaceSetOffsets[k]; e < disc_.surfaceSetOffsets[k + 1]; ++e) inSet = inSet || disc_.surfaceSetIds[e] == setId;
+        in = inSet;
+      }
+      if (!in) continue;
+      bcNode_.push_back(i);
+      bcMask_.push_back(mask);
+      for (int c = 0; c < 3; ++c) bcVelocity_.push_back(vel[c]);
+      ++count;
+    }
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, count, Teuchos::outArg(total));
+    if (total == 0)
+      throw InputError(bc, box ? "Box Lower" : "Node Set", "selects no surface node",
+                       "a box (m) or node set that meets the bodies' surface");
+  }
+  applyVelocityConditions();
+  fields_->updateGhosts("velocity");
+
+  // Initial stress (dF = I), forces and the first step; v^1/2 = v^0 + dt/2 a^0.
+  Fold_ = disc_.mpF;
+  dF_.assign(9 * static_cast<std::size_t>(np), 0.0);
+  for (LO p = 0; p < np; ++p)
+    for (int k = 0; k < 3; ++k) dF_[9 * p + 4 * k] = 1.0;
+  updateStress(0, 1.0);
+  double bound = 0;
+  long long who = -1;
+  nextMechDt_ = mech_->stableStep(disc_, points_, *comm_, &bound, &who);
+  const double fixedDt = mech_->settings().fixedStep;
+  if (fixedDt > 0) {
+    if (fixedDt > bound)
+      throw InputError(ctx("Mechanics"), "Fixed Time Step",
+                       sci(fixedDt) + " s is above the stable (CFL) step " + sci(bound) + " s of the initial state "
+                       "(material point " + std::to_string(who) + ")",
+                       "at most " + sci(bound) + " s, or no Fixed Time Step (the stable step times CFL Safety Factor)");
+    nextMechDt_ = fixedDt;
+  }
+  if (finalTime_ > 0) nextMechDt_ = std::min(nextMechDt_, finalTime_);
+  applyForces(0, 0.0);
+}
+
+void Simulation::applyVelocityConditions() {
+  auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (std::size_t k = 0; k < bcNode_.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      if (bcMask_[k] & (1 << c)) v(bcNode_[k], c) = bcVelocity_[3 * k + c];
+}
+
+double Simulation::nextTime(double t, long long step) {
+  if (mech_) {
+    // The mechanical step (stable or fixed); the last one ends exactly at Final Time.
+    const double dt = nextMechDt_;
+    return t + dt > finalTime_ - 1e-6 * dt ? finalTime_ : t + dt;
+  }
+  // Fixed steps: t_n = n dt, not a running sum (no drift); the last step ends exactly at Final Time. Adaptive:
+  // the controller's next step, stretched to Final Time when within 1% of it.
+  double tNext;
+  if (adaptive_) {
+    tNext = t + nextDt_;
+    if (tNext > finalTime_ - 1e-2 * nextDt_) tNext = finalTime_;
+  } else {
+    tNext = (step + 1 == plannedSteps_ && plannedSteps_ < maxSteps_) ? finalTime_
+            : std::min(finalTime_, double(step + 1) * timeStep_);
+  }
+  return tNext;
+}
+
+void Simulation::moveNodes(double tNext, double dt) {
+  if (!mech_) {
+    advanceTo(tNext);
+  } else {
+    // Central difference (A4): x_n+1 = x_n + dt v_n+1/2.
+    auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::ReadWrite);
+    auto u = fields_->owned("displacement").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
+      for (int c = 0; c < 3; ++c) {
+        x(i, c) += dt * v(i, c);
+        u(i, c) = x(i, c) - disc_.nodeX0[3 * i + c];
+      }
+  }
+  fields_->updateGhosts("position");
+}
+
+bool Simulation::updatePoints(long long step, double dt) {
+  // OTM update with the previous step's shape functions and the new nodal positions.
   KinematicsResult kr;
   {
     PhaseTimer::Scope scope(timer_, "kinematic update");
@@ -805,7 +1069,11 @@ void Simulation::updateMaterialPoints(long long step) {
     // functions are those already built; skip both.
     int same = overlapX_ == connectedX_ ? 1 : 0, allSame = 0;
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, same, Teuchos::outArg(allSame));
-    if (allSame) return;
+    if (allSame && !mech_) return false;
+    if (mech_) {
+      Fold_ = disc_.mpF;
+      Xold_ = disc_.mpX;
+    }
     kr = ::hotm::updateMaterialPoints(disc_.mpGid.size(), connectivity_->offsets().data(), connectivity_->nodes().data(),
                               connectivity_->shape().data(), connectivity_->gradient().data(), overlapX_.data(),
                               disc_.mpMass.data(), disc_.mpX.data(), disc_.mpF.data(), disc_.mpVolume.data(),
@@ -814,11 +1082,186 @@ void Simulation::updateMaterialPoints(long long step) {
   const bool bad = kr.firstBad != static_cast<std::size_t>(-1);
   agreeOnError(*comm_, bad ? ExitCode::Unstable : ExitCode::Success,
                bad ? "run stopped at step " + std::to_string(step) + ": material point " +
-                         std::to_string(disc_.mpGid[kr.firstBad]) + " has det(dF) = " + sci(kr.badDet) +
+                         std::to_string(disc_.mpGid[kr.firstBad]) + " (body " + std::to_string(disc_.mpBody[kr.firstBad]) +
+                         ") has det(dF) = " + sci(kr.badDet) +
                          " <= 0: the motion inverted its neighbourhood (last good output kept)"
                    : std::string());
+  if (mech_) {
+    // dF = F_n+1 F_n^-1 for the stress models.
+    for (LO p = 0; p < disc_.numPoints(); ++p) {
+      const double* A = &Fold_[9 * p];
+      const double* B = &disc_.mpF[9 * p];
+      const double det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
+      double inv[9] = {(A[4] * A[8] - A[5] * A[7]) / det, (A[2] * A[7] - A[1] * A[8]) / det, (A[1] * A[5] - A[2] * A[4]) / det,
+                       (A[5] * A[6] - A[3] * A[8]) / det, (A[0] * A[8] - A[2] * A[6]) / det, (A[2] * A[3] - A[0] * A[5]) / det,
+                       (A[3] * A[7] - A[4] * A[6]) / det, (A[1] * A[6] - A[0] * A[7]) / det, (A[0] * A[4] - A[1] * A[3]) / det};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          dF_[9 * p + 3 * i + j] = B[3 * i] * inv[j] + B[3 * i + 1] * inv[3 + j] + B[3 * i + 2] * inv[6 + j];
+    }
+  }
+  (void)dt;
+  return true;
+}
+
+void Simulation::reconnectStage(long long step) {
   reconnect(step, false);
+  if (mech_ && mech_->settings().correctedGradients) {
+    PhaseTimer::Scope scope(timer_, "gradient correction");
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(1e-8, 2000);
+    mechCorrection_->compute(disc_, *connectivity_);
+  }
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
+}
+
+void Simulation::lumpMomentum(double dt) {
+  // Eq. 29: l_a = sum_p N_a(x_p,n+1) m_p (x_p,n+1 - x_p,n) / dt on the new connectivity, v_a = l_a / m_a. Sums
+  // to the points' momentum exactly (partition of unity), which is the nodes' before the step.
+  PhaseTimer::Scope scope(timer_, "momentum");
+  if (!fields_->has("momentum")) fields_->add("momentum", 3, false);
+  const auto& off = connectivity_->offsets();
+  const auto& nodes = connectivity_->nodes();
+  const auto& N = connectivity_->shape();
+  {
+    auto l = fields_->overlap("momentum").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
+      for (int c = 0; c < 3; ++c) l(i, c) = 0.0;
+    for (LO p = 0; p < disc_.numPoints(); ++p) {
+      double lp[3];
+      for (int c = 0; c < 3; ++c) lp[c] = disc_.mpMass[p] * (disc_.mpX[3 * p + c] - Xold_[3 * p + c]) / dt;
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+        for (int c = 0; c < 3; ++c) l(nodes[e], c) += N[e] * lp[c];
+    }
+  }
+  fields_->sumIntoOwners("momentum");
+  {
+    auto l = fields_->owned("momentum").getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
+      for (int c = 0; c < 3; ++c) v(i, c) = m(i, 0) > 0 ? l(i, c) / m(i, 0) : 0.0;
+  }
+  applyVelocityConditions();
+}
+
+void Simulation::updateStress(long long step, double dt) {
+  PhaseTimer::Scope scope(timer_, "stress update");
+  const StressReport r = mech_->updateStress(disc_, points_, dF_.data(), dt);
+  long long bad = r.badPoint < 0 ? std::numeric_limits<long long>::max() : r.badPoint, first = bad;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, bad, Teuchos::outArg(first));
+  if (first != std::numeric_limits<long long>::max()) {
+    int body = -1;
+    for (LO p = 0; p < disc_.numPoints(); ++p)
+      if (static_cast<long long>(disc_.mpGid[p]) == first) body = disc_.mpBody[p];
+    int gb = body;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, body, Teuchos::outArg(gb));
+    throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": the stress of material point " +
+                                        std::to_string(first) + " (body " + std::to_string(gb) +
+                                        ") is not a finite number (last good output kept)");
+  }
+  // Dissipated energy per point, for the next thermal step (eq. A7) and the energy balance.
+  const double* D = points_.data("dissipation_power");
+  double local = 0, global = 0;
+  for (LO p = 0; p < disc_.numPoints(); ++p) {
+    const double e = D[p] * disc_.mpVolume[p] * (step > 0 ? dt : 0.0);
+    mechHeat_[p] += e;
+    local += e;
+  }
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  dissipated_ += global;
+}
+
+void Simulation::applyForces(long long step, double dt) {
+  // f_a = f_ext - f_int (A5, A6): internal forces from the stresses, gravity m_a g, tractions on the surface
+  // nodes; a_a = f_a / m_a; v_n+3/2 = v_n+1/2 + (dt_n + dt_n+1)/2 a_n+1 (central difference with variable steps).
+  PhaseTimer::Scope scope(timer_, "forces");
+  if (!fields_->has("force")) fields_->add("force", 3, false);
+  const LO nl = disc_.numOverlapNodes();
+  std::vector<double> f(3 * static_cast<std::size_t>(nl), 0.0);
+  const double* grad = (mech_->settings().correctedGradients && mechCorrection_) ? mechCorrection_->gradients().data()
+                                                                                  : connectivity_->gradient().data();
+  mech_->addInternalForces(disc_, points_, connectivity_->offsets().data(), connectivity_->nodes().data(), grad, f.data());
+  {
+    auto fo = fields_->overlap("force").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < nl; ++i)
+      for (int c = 0; c < 3; ++c) fo(i, c) = f[3 * i + c];
+  }
+  fields_->sumIntoOwners("force");
+  const double dtNext = (step == 0) ? nextMechDt_ : nextMechDt_;
+  const double h = step == 0 ? 0.5 * dtNext : 0.5 * (dt + dtNext);
+  double trWork = 0;
+  {
+    auto fo = fields_->owned("force").getLocalViewHost(Tpetra::Access::ReadWrite);
+    if (!tractions_.empty()) {
+      const std::size_t ns = disc_.surfaceNode.size();
+      std::vector<double> xs, ft(3 * ns, 0.0);
+      const SurfaceState ss = surfaceState(tNow_, xs, tNow_);
+      for (const auto& tr : tractions_) tr->addNodalForces(ss, ft.data());
+      auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t k = 0; k < ns; ++k)
+        for (int c = 0; c < 3; ++c) {
+          fo(disc_.surfaceNode[k], c) += ft[3 * k + c];
+          trWork += ft[3 * k + c] * v(disc_.surfaceNode[k], c);
+        }
+    }
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto& g = mech_->settings().gravity;
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
+      for (int c = 0; c < 3; ++c) {
+        fo(i, c) += m(i, 0) * g[c];
+        if (m(i, 0) > 0) v(i, c) += h * fo(i, c) / m(i, 0);
+      }
+  }
+  double gw = 0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, trWork, Teuchos::outArg(gw));
+  tractionWork_ += gw * dt;
+  applyVelocityConditions();
+  // A node that is not finite or faster than Maximum Speed stops the run.
+  long long bad = std::numeric_limits<long long>::max(), first = bad;
+  double speed = 0;
+  {
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+    const double vmax = mech_->settings().maxSpeed;
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
+      const double s = std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
+      if (!(s <= vmax) && static_cast<long long>(disc_.nodeGid[i]) < bad) {
+        bad = static_cast<long long>(disc_.nodeGid[i]);
+        speed = s;
+      }
+    }
+  }
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, bad, Teuchos::outArg(first));
+  if (first != std::numeric_limits<long long>::max()) {
+    double sp = first == bad ? speed : 0.0, gs = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, sp, Teuchos::outArg(gs));
+    throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": node " + std::to_string(first) +
+                                        " moves at " + sci(gs) + " m/s, above Mechanics/Maximum Speed = " +
+                                        sci(mech_->settings().maxSpeed) + " m/s or not finite (last good output kept; a "
+                                        "smaller CFL Safety Factor or more artificial viscosity may help)");
+  }
+  fields_->updateGhosts("velocity");
+}
+
+bool Simulation::thermalDue(double t, long long step) const {
+  if (!thermal_) return false;
+  if (!mech_) return true;
+  if (t >= finalTime_ * (1 - 1e-12)) return t > tThermal_;
+  if (mech_->settings().thermalEvery > 0) return sinceThermal_ >= mech_->settings().thermalEvery;
+  const double interval = adaptive_ ? nextDt_ : timeStep_;
+  return t - tThermal_ >= interval * (1 - 1e-9);
+}
+
+std::vector<double> Simulation::mechanicsQuantities() {
+  // Stored energy, dissipated energy, gravity's potential -sum_p m_p g . x_p, the tractions' work, and their
+  // balance with the kinetic energy (J).
+  const double W = mech_->storedEnergy(disc_, points_, *comm_);
+  const auto& g = mech_->settings().gravity;
+  double pot = 0, gp = 0;
+  for (LO p = 0; p < disc_.numPoints(); ++p)
+    for (int c = 0; c < 3; ++c) pot -= disc_.mpMass[p] * g[c] * disc_.mpX[3 * p + c];
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, pot, Teuchos::outArg(gp));
+  return {W, dissipated_, gp, tractionWork_};
 }
 
 void Simulation::updateLoadGeometry(double t) {
@@ -904,6 +1347,12 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   std::vector<double> row = {double(step), t,         dt,        global[0], global[1], global[2], global[3],
                              global[4],    global[5], gmin,      heatW,     global[7], global[8], global[9],
                              H,            heatInputIntegral_};
+  if (mech_) {
+    const auto mq = mechanicsQuantities();
+    row.insert(row.end(), mq.begin(), mq.end());
+    // KE + W + potential + dissipated - work done by tractions: constant for a closed system.
+    row.push_back(global[2] + mq[0] + mq[2] + mq[1] - mq[3]);
+  }
   if (thermal_) {
     row.insert(row.end(), moduleHeatIntegral_.begin(), moduleHeatIntegral_.end());
     if (prescribedT_) row.push_back(constraintHeatIntegral_);
@@ -926,7 +1375,7 @@ double Simulation::maxTemperature() const {
 double Simulation::moltenVolume() const {
   double v = 0, g = 0;
   for (LO p = 0; p < disc_.numPoints(); ++p)
-    if (mpPhase_[p] >= 0.5) v += disc_.mpVolume[p];
+    if (points_.data("phase")[p] >= 0.5) v += disc_.mpVolume[p];
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, v, Teuchos::outArg(g));
   return g;
 }
@@ -965,19 +1414,12 @@ void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>
   nodes.position = pos.data();
   for (std::size_t i = 1; i < names.size(); ++i)  // position is the geometry, not an attribute
     nodes.fields.push_back({names[i], fields_->components(names[i]), nodeData[i].data()});
-  std::vector<double> region(disc_.mpRegion.begin(), disc_.mpRegion.end()),
-      body(disc_.mpBody.begin(), disc_.mpBody.end()), material(disc_.mpMaterial.begin(), disc_.mpMaterial.end());
   PointSetView points;
   points.name = "material_points";
   points.count = static_cast<std::size_t>(disc_.numPoints());
   points.globalIds = disc_.mpGid.data();
   points.position = disc_.mpX.data();
-  points.fields = {{"volume", 1, disc_.mpVolume.data()},   {"density", 1, disc_.mpDensity.data()},
-                   {"mass", 1, disc_.mpMass.data()},       {"temperature", 1, mpTemperature_.data()},
-                   {"phase", 1, mpPhase_.data()},          {"region", 1, region.data()},
-                   {"body_id", 1, body.data()},            {"material", 1, material.data()},
-                   {"spacing", 1, disc_.mpSpacing.data()}, {"support_nodes", 1, mpNeighbors_.data()},
-                   {"deformation_gradient", 9, disc_.mpF.data()}};
+  for (const auto& n : points_.names(kPointOutput)) points.fields.push_back({n, points_.components(n), points_.data(n)});
   s.sets = {nodes, points};
   for (std::size_t k = 0; k < outputs_.size(); ++k) {
     if (!due[k]) continue;
@@ -1044,22 +1486,25 @@ RunSummary Simulation::runLoop() {
   log_.line("  run directory: " + std::filesystem::absolute(runDir_).string());
 
   // Planned steps in floating point first: Final Time / Time Step can exceed a long long.
-  const double stepsNeeded = finalTime_ > 0 ? std::ceil(finalTime_ / timeStep_ - 1e-9) : 0.0;
-  const long long plannedSteps = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
+  // With mechanics the count is an estimate from the first stable step (the step follows the state).
+  const double stepsNeeded = finalTime_ > 0 ? std::ceil(finalTime_ / (mech_ ? nextMechDt_ : timeStep_) - 1e-9) : 0.0;
+  plannedSteps_ = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
+  const long long plannedSteps = plannedSteps_;
   const long long statusEvery = statusInterval_ > 0 ? statusInterval_ : std::max<long long>(1, plannedSteps / 20);
   const int historyEvery = input_->sublist("Output").get<int>("Time History Interval");
 
   double t = 0;
   long long step = 0;
-  advanceTo(0);
+  if (!mech_) advanceTo(0);
   const std::vector<bool> all(outputs_.size(), true);
   writeSnapshot(0, 0, all);
   std::vector<double> lastOutputTime(outputs_.size(), 0.0);
   std::vector<long long> lastOutputStep(outputs_.size(), 0);
-  if (meltPool_) meltNow_ = meltPool_->update(disc_, mpPhase_.data(), *comm_);
+  if (meltPool_) meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
   {
     auto g = globalQuantities(0, 0, 0);
     initialEnthalpy_ = g[14];
+    if (mech_) initialMechBalance_ = g[20];  // mechanical_energy_balance_J
     runOnRoot(*comm_, [&] { history.row(g); });
   }
   const auto loopStart = std::chrono::steady_clock::now();
@@ -1081,34 +1526,39 @@ RunSummary Simulation::runLoop() {
              fixed(1e6 * meltNow_.depth, 0) + " um";
     return out;
   };
-  const auto finished = [&] { return adaptive_ ? (t >= finalTime_ || step >= maxSteps_) : step >= plannedSteps; };
+  const bool timeDriven = adaptive_ || mech_;
+  const auto finished = [&] { return timeDriven ? (t >= finalTime_ || step >= maxSteps_) : step >= plannedSteps; };
   while (!finished()) {
-    // Fixed steps: t_n = n dt, not a running sum (no drift); the last step ends exactly at Final Time. Adaptive:
-    // the controller's next step, stretched to Final Time when within 1% of it.
-    double tNext;
-    if (adaptive_) {
-      tNext = t + nextDt_;
-      if (tNext > finalTime_ - 1e-2 * nextDt_) tNext = finalTime_;
-    } else {
-      tNext = (step + 1 == plannedSteps && plannedSteps < maxSteps_) ? finalTime_
-              : std::min(finalTime_, double(step + 1) * timeStep_);
-    }
+    // One step, as the paper's algorithm (sec. 3.1, appendix A): the mechanical stages at the temperature of the
+    // last thermal step, then the thermal step on the deformed configuration when it is due.
+    const double tNext = nextTime(t, step);
     const double dt = tNext - t;
     {
       PhaseTimer::Scope scope(timer_, "step");
-      advanceTo(tNext);
-      fields_->updateGhosts("position");
+      moveNodes(tNext, dt);              // central difference x += dt v, or the prescribed motion
       t = tNext;
+      tNow_ = t;
       ++step;
-      updateMaterialPoints(step);
+      ++sinceThermal_;
+      if (updatePoints(step, dt)) {      // OTM: x_p, F, V, rho, h with the previous shape functions
+        reconnectStage(step);            // neighbours, LME, lumped mass, corrected gradients, loads' geometry
+        if (mech_) {
+          lumpMomentum(dt);              // eq. 29
+          updateStress(step, dt);        // stress models and artificial viscosity
+          if (mech_->settings().fixedStep <= 0) nextMechDt_ = mech_->stableStep(disc_, points_, *comm_);
+          applyForces(step, dt);         // f_ext - f_int -> v_n+3/2; boundary conditions; instability checks
+        }
+      }
     }
-    if (thermal_) {
+    if (thermalDue(t, step)) {
       PhaseTimer::Scope scope(timer_, "thermal step");
-      thermalStep(step, t, dt);
+      thermalStep(step, t, mech_ ? t - tThermal_ : dt);
+      tThermal_ = t;
+      sinceThermal_ = 0;
     }
     if (meltPool_) {
       PhaseTimer::Scope scope(timer_, "melt pool");
-      meltNow_ = meltPool_->update(disc_, mpPhase_.data(), *comm_);
+      meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
     }
     {
       PhaseTimer::Scope scope(timer_, "history");
@@ -1131,10 +1581,10 @@ RunSummary Simulation::runLoop() {
     if (anyDue) writeSnapshot(step, t, due);
     if (step % statusEvery == 0 || finished()) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
-      const double eta = adaptive_ ? (t > 0 ? wall * (finalTime_ - t) / t : 0.0)
+      const double eta = timeDriven ? (t > 0 ? wall * (finalTime_ - t) / t : 0.0)
                                    : wall * double(plannedSteps - step) / double(step);
       const double pts = std::max<double>(1.0, double(lastDiag_.points));
-      log_.line("step " + std::to_string(step) + (adaptive_ ? std::string() : "/" + std::to_string(plannedSteps)) + "  t = " + sci(t) +
+      log_.line("step " + std::to_string(step) + (timeDriven ? std::string() : "/" + std::to_string(plannedSteps)) + "  t = " + sci(t) +
                 " s  dt = " + sci(dt, 2) + " s  wall " + fixed(wall) + " s  ETA " + fixed(eta) + " s  | LME " +
                 fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, " +
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " its/pt (max " +
@@ -1154,6 +1604,12 @@ RunSummary Simulation::runLoop() {
   const auto g = globalQuantities(t, 0, step);
   log_.line("summary: " + std::to_string(step) + " steps to t = " + sci(t) + " s; mass " + sci(g[3], 6) +
             " kg; volume " + sci(g[4], 6) + " m^3; kinetic energy " + sci(g[5], 6) + " J; min V/V0 " + fixed(g[9], 6));
+  if (mech_) {
+    const auto mq = mechanicsQuantities();
+    log_.line("mechanics: stored energy " + sci(mq[0], 6) + " J, dissipated " + sci(mq[1], 6) + " J, gravity potential " +
+              sci(mq[2], 6) + " J, traction work " + sci(mq[3], 6) + " J; balance KE + W + potential + dissipated - work " +
+              sci(g[5] + mq[0] + mq[2] + mq[1] - mq[3], 6) + " J (initial " + sci(initialMechBalance_, 6) + " J)");
+  }
   log_.line("meshfree: " + std::to_string(ghostRebuilds_) + " ghost-layer rebuilds; " + std::to_string(totalEnlarged_) +
             " support enlargements; " + std::to_string(totalNotConverged_) + " LME evaluations not converged");
   if (thermal_) {

@@ -13,6 +13,7 @@
 
 #include "core/Hotm_ParameterSchema.hpp"
 #include "core/Hotm_PhaseTimer.hpp"
+#include "core/Hotm_PointFields.hpp"
 #include "boundary/Hotm_SurfaceState.hpp"
 #include "core/Hotm_PluginLoader.hpp"
 #include "io/Hotm_RunLog.hpp"
@@ -31,6 +32,8 @@ class NodalFields;
 class MeshfreeConnectivity;
 class ThermalSolver;
 class MeltPoolAnalysis;
+class StressModel;
+class ExplicitMechanics;
 
 struct RunSummary {
   long long steps = 0;
@@ -52,13 +55,25 @@ class Simulation {
   RunSummary run();
 
   const LocalDiscretization& discretization() const { return disc_; }
+  const PointFields& pointFields() const { return points_; }
   NodalFields& nodalFields() { return *fields_; }
   void setQuiet(bool q) { log_.setQuiet(q); }
 
  private:
   struct Motion;
+  // The stages of one step, in the order runLoop calls them (paper sec. 3.1 and appendix A).
+  double nextTime(double t, long long step);          // t + the mechanical stable step, or the thermal/fixed step
+  void moveNodes(double tNext, double dt);            // x_a += dt v_a (central difference) or the prescribed motion
+  bool updatePoints(long long step, double dt);       // OTM: x_p, F, V, rho, h with the previous shape functions
+  void reconnectStage(long long step);                // LME in the current configuration, lumped mass, loads' geometry
+  void lumpMomentum(double dt);                       // eq. 29: nodal momentum re-lumped from the points
+  void updateStress(long long step, double dt);       // stress models and artificial viscosity
+  void applyForces(long long step, double dt);        // forces -> acceleration -> velocity (central difference)
+  bool thermalDue(double t, long long step) const;
   void advanceTo(double t);
-  void updateMaterialPoints(long long step);
+  void setupMechanics();
+  void applyVelocityConditions();
+  std::vector<double> mechanicsQuantities();
   void reconnect(long long step, bool forceGhostRebuild);
   void updatePointTemperatures();
   void gatherOverlapPositions();
@@ -108,14 +123,28 @@ class Simulation {
   std::vector<double> moduleHeatIntegral_;
   std::vector<std::string> historyExtraColumns() const;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
-  std::vector<double> ghostReference_, overlapX_, connectedX_, mpNeighbors_;
+  std::vector<double> ghostReference_, overlapX_, connectedX_;
   double ghostRadius_ = 0;
   long long ghostRebuilds_ = 0, totalEnlarged_ = 0, totalNotConverged_ = 0;
   ConnectivityDiagnostics lastDiag_;  // global sums of the last reconnection
 
   LocalDiscretization disc_;
   std::unique_ptr<NodalFields> fields_;
-  std::vector<double> mpTemperature_, mpPhase_;
+  PointFields points_;  // per material point state: output and restart iterate it
+  std::vector<double> regionD_, bodyD_, materialD_;  // the discretization's integer point data as doubles (views)
+  // Mechanics.
+  std::unique_ptr<ExplicitMechanics> mech_;
+  std::vector<std::unique_ptr<StressModel>> stressModels_;
+  std::vector<std::string> stressModelNames_;
+  std::vector<const StressModel*> pointStressModel_;
+  std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
+  std::vector<LO> bcNode_;
+  std::vector<int> bcMask_;
+  std::vector<double> bcVelocity_;
+  double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
+  long long sinceThermal_ = 0, plannedSteps_ = 0;
+  double tNow_ = 0, initialMechBalance_ = 0;
+  std::unique_ptr<class SymmetricCorrection> mechCorrection_;
   std::vector<int> nodeMaterial_;  // material of each owned node (from its region)
   std::vector<const Material*> pointMaterial_;  // material of each material point
   double finalTime_ = 0, timeStep_ = 0;

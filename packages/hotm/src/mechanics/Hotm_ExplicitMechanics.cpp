@@ -1,0 +1,239 @@
+#include "mechanics/Hotm_ExplicitMechanics.hpp"
+
+#include <Teuchos_Array.hpp>
+#include <Teuchos_CommHelpers.hpp>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "materials/Hotm_StressModel.hpp"
+#include "parallel/Hotm_Distribution.hpp"
+
+namespace hotm {
+
+ParameterSchema MechanicsSettings::schema() {
+  ParameterSchema s(
+      "Explicit OTM mechanics (paper sec. 3.1, 3.3, appendix A1-A6): central differences with the lumped LME mass, "
+      "internal forces from the stress models of \"Stress Models\", artificial viscosity, gravity and velocity "
+      "boundary conditions. Its presence turns mechanics on: every region then names a \"Stress Model\", the "
+      "global step is the mechanical stable step, and the thermal solver steps over its own interval (Time/Time "
+      "Step, or Thermal Every Steps mechanical steps).");
+  s.addDoubleArray("Gravity", {0, 0, 0}, "Body force per unit mass (eq. A6), e.g. 0 0 -9.81.", "m/s^2").lengthAtLeast(3);
+  s.addDouble("CFL Safety Factor", 0.3,
+              "The step is this times the stable step min_p h_p / (c_p + 2 nu_p / (rho_p h_p)) (h: point size, c: "
+              "wave speed, nu: physical plus artificial shear viscosity).", "-")
+      .positive()
+      .atMost(1.0);
+  s.addDouble("Fixed Time Step", "A fixed mechanical step instead of the stable one; refused when above the stable "
+              "step of the initial state.", "s").positive();
+  s.addBool("Artificial Viscosity", true, "Add the Lew-Ortiz artificial viscosity of eqs. 32-34 in compression.");
+  s.addDouble("Artificial Viscosity C1", 0.1, "c1 of eq. 33 (the paper's value).", "-").nonNegative();
+  s.addDouble("Artificial Viscosity C2", 1.0, "c2 of eq. 33 (the paper's value).", "-").nonNegative();
+  s.addDouble("Wave Speed Ceiling", 0.0,
+              "A cap on the wave speed sqrt((K + 4/3 mu)/rho): where a point's moduli give more, K and mu are scaled "
+              "down by one factor (weakly compressible liquid, softened solid), which lengthens the stable step. Set "
+              "it to about 10 times the expected flow speed. 0: physical moduli.", "m/s")
+      .nonNegative();
+  s.addDouble("Maximum Speed", 1e4, "A node faster than this stops the run as unstable (exit 6).", "m/s").positive();
+  s.addBool("Corrected Gradients", true,
+            "Internal forces with the symmetric integration correction's gradients, which pass the mechanical patch "
+            "test (a uniform stress loads only boundary nodes); false: the plain LME gradients.");
+  s.addInt("Thermal Every Steps", 0, "Take the thermal step every this many mechanical steps (0: when Time/Time "
+           "Step has elapsed since the last one).").nonNegative();
+  auto bc = std::make_shared<ParameterSchema>(
+      "A velocity boundary condition on surface nodes: the selected components of the velocity are prescribed "
+      "(0 0 0 with all components fixes the nodes).");
+  bc->addDoubleArray("Velocity", {0, 0, 0}, "The prescribed velocity (only the fixed components are used).", "m/s")
+      .lengthAtLeast(3);
+  bc->addString("Components", "xyz", "Which components are prescribed: any of x, y, z, e.g. 'z' or 'xyz'.").nonEmpty();
+  bc->addDoubleArray("Box Lower", "Lower corner of the box that selects surface nodes (all surface nodes if no box "
+                     "is given).", "m").lengthAtLeast(3);
+  bc->addDoubleArray("Box Upper", "Upper corner of the box.", "m").lengthAtLeast(3);
+  bc->addString("Node Set", "A Gmsh physical surface whose nodes are selected (with a box: both must hold).");
+  auto bcs = std::make_shared<ParameterSchema>("Velocity boundary conditions, one named sublist each.");
+  bcs->allowNamedSublists("one per boundary condition", bc);
+  s.addSublist("Boundary Conditions", bcs);
+  return s;
+}
+
+MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, const InputContext& ctx) {
+  MechanicsSettings m;
+  const auto& g = p.get<Teuchos::Array<double>>("Gravity");
+  if (g.size() != 3) throw InputError(ctx, "Gravity", "has " + std::to_string(g.size()) + " entries", "exactly 3 (x, y, z)");
+  m.gravity.assign(g.begin(), g.end());
+  m.safety = p.get<double>("CFL Safety Factor");
+  m.fixedStep = p.isParameter("Fixed Time Step") ? p.get<double>("Fixed Time Step") : 0.0;
+  m.artificialViscosity = p.get<bool>("Artificial Viscosity");
+  m.c1 = p.get<double>("Artificial Viscosity C1");
+  m.c2 = p.get<double>("Artificial Viscosity C2");
+  m.waveSpeedCeiling = p.get<double>("Wave Speed Ceiling");
+  m.maxSpeed = p.get<double>("Maximum Speed");
+  m.correctedGradients = p.get<bool>("Corrected Gradients");
+  m.thermalEvery = p.get<int>("Thermal Every Steps");
+  return m;
+}
+
+void ExplicitMechanics::setup(const LocalDiscretization& d, PointFields& pf,
+                              const std::vector<const StressModel*>& pointModel) {
+  const unsigned out = kPointOutput | kPointRestart;
+  pf.add({"stress", 9, {0.0}, out, "Pa", "Cauchy stress, row-major"});
+  pf.add({"wave_speed", 1, {0.0}, kPointOutput, "m/s", "wave speed sqrt((K + 4/3 mu)/rho) of the moduli used"});
+  pf.add({"viscosity", 1, {0.0}, kPointOutput, "Pa s", "shear viscosity, physical plus artificial"});
+  pf.add({"dissipation_power", 1, {0.0}, kPointOutput, "W/m^3", "plastic, viscous and artificial dissipation"});
+  pf.add({"stored_energy_density", 1, {0.0}, 0u, "J/m^3", "stored energy per reference volume"});
+  // Contiguous runs of points with the same model: the batches of update().
+  batches_.clear();
+  stateNames_.clear();
+  const std::size_t np = static_cast<std::size_t>(d.numPoints());
+  for (std::size_t p = 0; p < np;) {
+    std::size_t q = p;
+    while (q < np && pointModel[q] == pointModel[p]) ++q;
+    batches_.push_back({p, q, pointModel[p]});
+    std::vector<std::string> names;
+    for (PointFieldSpec spec : pointModel[p]->stateFields()) {
+      spec.flags |= kPointKeepOld | kPointRestart;
+      pf.add(spec);
+      names.push_back(spec.name);
+    }
+    stateNames_.push_back(names);
+    p = q;
+  }
+}
+
+namespace {
+// log(dF dF^T) / 2 = the incremental logarithmic (Hencky) strain, symmetric; its rate is d (eq. 34).
+void halfLogLeftStretch(const double* dF, double out[9]) {
+  Eigen::Matrix3d A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A(i, j) = dF[3 * i + j];
+  const Eigen::Matrix3d B = A * A.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(B);
+  Eigen::Vector3d l = es.eigenvalues();
+  for (int k = 0; k < 3; ++k) l(k) = 0.5 * std::log(std::max(l(k), 1e-300));
+  const Eigen::Matrix3d L = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[3 * i + j] = L(i, j);
+}
+}  // namespace
+
+StressReport ExplicitMechanics::updateStress(const LocalDiscretization& d, PointFields& pf, const double* dF, double dt) {
+  double* sigma = pf.data("stress");
+  double* c = pf.data("wave_speed");
+  double* nu = pf.data("viscosity");
+  double* diss = pf.data("dissipation_power");
+  double* W = pf.data("stored_energy_density");
+  const double* T = pf.data("temperature");
+  const double* fl = pf.data("liquid_fraction");
+  for (std::size_t b = 0; b < batches_.size(); ++b) {
+    const Batch& bt = batches_[b];
+    StressUpdateInput in;
+    in.count = bt.end - bt.begin;
+    in.F = d.mpF.data() + 9 * bt.begin;
+    in.dF = dF + 9 * bt.begin;
+    in.temperature = T + bt.begin;
+    in.liquidFraction = fl + bt.begin;
+    in.density = d.mpDensity.data() + bt.begin;
+    in.spacing = d.mpSpacing.data() + bt.begin;
+    in.dt = dt;
+    in.waveSpeedCeiling = s_.waveSpeedCeiling;
+    StressModelState st;
+    for (const auto& n : stateNames_[b]) {
+      const std::size_t k = static_cast<std::size_t>(pf.components(n));
+      st.old.push_back(pf.old(n) + k * bt.begin);
+      st.now.push_back(pf.data(n) + k * bt.begin);
+    }
+    StressUpdateOutput o;
+    o.stress = sigma + 9 * bt.begin;
+    o.waveSpeed = c + bt.begin;
+    o.viscosity = nu + bt.begin;
+    o.dissipation = diss + bt.begin;
+    o.energy = W + bt.begin;
+    bt.model->update(in, st, o);
+  }
+  // Artificial viscosity (eqs. 32-34): in compression, Delta nu = max(0, 3/4 h rho (c1 c - c2 Delta u) - nu) with
+  // Delta u = h tr(d) = h log(det dF) / dt, added as the viscous stress 2 Delta nu d (all of d: it must damp the
+  // volumetric ringing that compression excites).
+  StressReport rep;
+  const std::size_t np = static_cast<std::size_t>(d.numPoints());
+  for (std::size_t p = 0; p < np; ++p) {
+    if (s_.artificialViscosity) {
+      const double* f = dF + 9 * p;
+      const double J = f[0] * (f[4] * f[8] - f[5] * f[7]) - f[1] * (f[3] * f[8] - f[5] * f[6]) +
+                       f[2] * (f[3] * f[7] - f[4] * f[6]);
+      const double h = d.mpSpacing[p];
+      const double du = h * std::log(J) / dt;
+      if (du < 0) {
+        const double dnu = std::max(0.0, 0.75 * h * d.mpDensity[p] * (s_.c1 * c[p] - s_.c2 * du) - nu[p]);
+        if (dnu > 0) {
+          double e[9];
+          halfLogLeftStretch(f, e);
+          double dd = 0;
+          for (int k = 0; k < 9; ++k) {
+            sigma[9 * p + k] += 2.0 * dnu * e[k] / dt;
+            dd += e[k] * e[k];
+          }
+          nu[p] += dnu;
+          diss[p] += 2.0 * dnu * dd / (dt * dt);
+        }
+      }
+    }
+    bool ok = std::isfinite(c[p]) && c[p] > 0;
+    for (int k = 0; k < 9 && ok; ++k) ok = std::isfinite(sigma[9 * p + k]);
+    if (!ok && rep.badPoint < 0) rep.badPoint = static_cast<long long>(d.mpGid[p]);
+  }
+  return rep;
+}
+
+double ExplicitMechanics::stableStep(const LocalDiscretization& d, const PointFields& pf, const Teuchos::Comm<int>& comm,
+                                     double* bound, long long* limitingPoint) const {
+  const double* c = pf.data("wave_speed");
+  const double* nu = pf.data("viscosity");
+  double best = std::numeric_limits<double>::max();
+  long long who = -1;
+  for (LO p = 0; p < d.numPoints(); ++p) {
+    const double h = d.mpSpacing[p];
+    const double dtp = h / (c[p] + 2.0 * nu[p] / (d.mpDensity[p] * h));
+    if (dtp < best) {
+      best = dtp;
+      who = static_cast<long long>(d.mpGid[p]);
+    }
+  }
+  double g = best;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, best, Teuchos::outArg(g));
+  long long w = (best == g) ? who : std::numeric_limits<long long>::max(), gw = w;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, w, Teuchos::outArg(gw));
+  if (bound) *bound = g;
+  if (limitingPoint) *limitingPoint = gw;
+  return s_.safety * g;
+}
+
+void ExplicitMechanics::addInternalForces(const LocalDiscretization& d, const PointFields& pf, const std::int64_t* off,
+                                          const LO* nodes, const double* grad, double* force) const {
+  const double* sigma = pf.data("stress");
+  for (LO p = 0; p < d.numPoints(); ++p) {
+    const double V = d.mpVolume[p];
+    const double* s = sigma + 9 * p;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double* g = grad + 3 * e;
+      double* f = force + 3 * static_cast<std::size_t>(nodes[e]);
+      f[0] -= V * (s[0] * g[0] + s[1] * g[1] + s[2] * g[2]);
+      f[1] -= V * (s[3] * g[0] + s[4] * g[1] + s[5] * g[2]);
+      f[2] -= V * (s[6] * g[0] + s[7] * g[1] + s[8] * g[2]);
+    }
+  }
+}
+
+double ExplicitMechanics::storedEnergy(const LocalDiscretization& d, const PointFields& pf,
+                                       const Teuchos::Comm<int>& comm) const {
+  const double* W = pf.data("stored_energy_density");
+  double e = 0, g = 0;
+  for (LO p = 0; p < d.numPoints(); ++p) e += d.mpVolume0[p] * W[p];
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, e, Teuchos::outArg(g));
+  return g;
+}
+
+}  // namespace hotm
