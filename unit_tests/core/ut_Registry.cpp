@@ -28,7 +28,7 @@ TEST(Registry, AllBuiltInTypesRegistered) {
             sorted({"Convection", "Evaporation", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
                     "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
   EXPECT_EQ(sorted(Registry<hotm::Output>::instance().typeNames()), sorted({"Probes", "XDMF"}));
-  EXPECT_EQ(hotm::RegistryBase::all().size(), 5u);
+  EXPECT_EQ(hotm::RegistryBase::all().size(), 6u);
   EXPECT_TRUE(hotm::RegistryBase::registrationErrors().empty());
 }
 

@@ -1106,12 +1106,56 @@ bool Simulation::updatePoints(long long step, double dt) {
 
 void Simulation::reconnectStage(long long step) {
   reconnect(step, false);
+  if (mech_) moveSurfaceGeometry();
   if (mech_ && mech_->settings().correctedGradients) {
     PhaseTimer::Scope scope(timer_, "gradient correction");
     if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(1e-8, 2000);
     mechCorrection_->compute(disc_, *connectivity_);
   }
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
+}
+
+void Simulation::moveSurfaceGeometry() {
+  // Surface area vectors follow the motion by the incremental Piola (Nanson) transform b <- det(dF_a) dF_a^-T b
+  // (paper eq. 58), with the incremental deformation gradient carried to each node as the mass-weighted mean of
+  // its points' dF over the new connectivity; areas and normals follow from b.
+  PhaseTimer::Scope scope(timer_, "surface geometry");
+  if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false);
+  const auto& off = connectivity_->offsets();
+  const auto& nodes = connectivity_->nodes();
+  const auto& N = connectivity_->shape();
+  {
+    auto g = fields_->overlap("incremental_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
+      for (int k = 0; k < 9; ++k) g(i, k) = 0.0;
+    for (LO p = 0; p < disc_.numPoints(); ++p)
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+        for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * dF_[9 * p + k];
+  }
+  fields_->sumIntoOwners("incremental_F");
+  auto g = fields_->owned("incremental_F").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (std::size_t k = 0; k < disc_.surfaceNode.size(); ++k) {
+    const LO i = disc_.surfaceNode[k];
+    if (!(m(i, 0) > 0)) continue;
+    double A[9];
+    for (int q = 0; q < 9; ++q) A[q] = g(i, q) / m(i, 0);
+    // cof(A) = det(A) A^-T.
+    const double cof[9] = {A[4] * A[8] - A[5] * A[7], A[5] * A[6] - A[3] * A[8], A[3] * A[7] - A[4] * A[6],
+                           A[2] * A[7] - A[1] * A[8], A[0] * A[8] - A[2] * A[6], A[1] * A[6] - A[0] * A[7],
+                           A[1] * A[5] - A[2] * A[4], A[2] * A[3] - A[0] * A[5], A[0] * A[4] - A[1] * A[3]};
+    double* b = &disc_.surfaceAreaVector[3 * k];
+    const double nb[3] = {cof[0] * b[0] + cof[1] * b[1] + cof[2] * b[2], cof[3] * b[0] + cof[4] * b[1] + cof[5] * b[2],
+                          cof[6] * b[0] + cof[7] * b[1] + cof[8] * b[2]};
+    const double ratio = disc_.surfaceArea[k] > 0 ? std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) / disc_.surfaceArea[k] : 1.0;
+    const double len = std::sqrt(nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
+    for (int c = 0; c < 3; ++c) b[c] = nb[c];
+    // The tributary area keeps its ratio to |b| (|b| < area at edges, where the normal is an average).
+    if (len > 0) {
+      disc_.surfaceArea[k] = len / ratio;
+      for (int c = 0; c < 3; ++c) disc_.surfaceNormal[3 * k + c] = nb[c] / len;
+    }
+  }
 }
 
 void Simulation::lumpMomentum(double dt) {
@@ -1543,7 +1587,7 @@ RunSummary Simulation::runLoop() {
       if (updatePoints(step, dt)) {      // OTM: x_p, F, V, rho, h with the previous shape functions
         reconnectStage(step);            // neighbours, LME, lumped mass, corrected gradients, loads' geometry
         if (mech_) {
-          lumpMomentum(dt);              // eq. 29
+          if (mech_->settings().relumpMomentum) lumpMomentum(dt);  // eq. 29
           updateStress(step, dt);        // stress models and artificial viscosity
           if (mech_->settings().fixedStep <= 0) nextMechDt_ = mech_->stableStep(disc_, points_, *comm_);
           applyForces(step, dt);         // f_ext - f_int -> v_n+3/2; boundary conditions; instability checks

@@ -66,6 +66,7 @@ class Simulation {
   void moveNodes(double tNext, double dt);            // x_a += dt v_a (central difference) or the prescribed motion
   bool updatePoints(long long step, double dt);       // OTM: x_p, F, V, rho, h with the previous shape functions
   void reconnectStage(long long step);                // LME in the current configuration, lumped mass, loads' geometry
+  void moveSurfaceGeometry();                         // area vectors, areas, normals by eq. 58
   void lumpMomentum(double dt);                       // eq. 29: nodal momentum re-lumped from the points
   void updateStress(long long step, double dt);       // stress models and artificial viscosity
   void applyForces(long long step, double dt);        // forces -> acceleration -> velocity (central difference)

@@ -41,6 +41,12 @@ ParameterSchema MechanicsSettings::schema() {
   s.addBool("Corrected Gradients", true,
             "Internal forces with the symmetric integration correction's gradients, which pass the mechanical patch "
             "test (a uniform stress loads only boundary nodes); false: the plain LME gradients.");
+  s.addBool("Momentum Relumping", false,
+            "Re-lump the nodal momentum from the material points after each reconnection (paper eq. 29; what gives "
+            "the OTM contact its force). It conserves linear momentum exactly but acts like a PIC transfer: measured "
+            "on an elastic column under gravity it dissipated about half of the mechanical energy exchanged (see "
+            "docs/mechanics.md). false (the default): the nodes keep their own velocities (central differences, "
+            "energy conserved to about 1% there).");
   s.addInt("Thermal Every Steps", 0, "Take the thermal step every this many mechanical steps (0: when Time/Time "
            "Step has elapsed since the last one).").nonNegative();
   auto bc = std::make_shared<ParameterSchema>(
@@ -73,6 +79,7 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   m.maxSpeed = p.get<double>("Maximum Speed");
   m.correctedGradients = p.get<bool>("Corrected Gradients");
   m.thermalEvery = p.get<int>("Thermal Every Steps");
+  m.relumpMomentum = p.get<bool>("Momentum Relumping");
   return m;
 }
 

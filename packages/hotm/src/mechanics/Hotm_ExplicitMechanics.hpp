@@ -33,6 +33,7 @@ struct MechanicsSettings {
   double waveSpeedCeiling = 0;            // m/s, 0: none
   double maxSpeed = 1e4;                  // m/s: a node faster than this stops the run
   bool correctedGradients = true;
+  bool relumpMomentum = false;
   int thermalEvery = 0;                   // thermal step every N mechanical steps (0: by the thermal interval)
   static ParameterSchema schema();
   static MechanicsSettings fromList(const Teuchos::ParameterList& p, const InputContext& ctx);
