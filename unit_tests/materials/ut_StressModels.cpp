@@ -374,7 +374,8 @@ TEST(StressModels, NewtonianLiquidSimpleShear) {
     EXPECT_NEAR(r.sigma(1, 0), r.sigma(0, 1), 1e-12 * nu * rate);
     EXPECT_NEAR(r.dissipation / (nu * rate * rate), 1.0, 1e-6);
     EXPECT_LE(std::abs(r.sigma(0, 0)) + std::abs(r.sigma(1, 1)), nu * rate * (rate * dt));
-    EXPECT_LT(std::abs(r.sigma(2, 2)), 1e-12 * nu * rate);
+    // sigma_33 = -2 nu tr(d)/3 is round-off: eps / dt in d, eps / (gammadot dt) = 2e-12 relative.
+    EXPECT_LT(std::abs(r.sigma(2, 2)), 1e-10 * nu * rate);
     EXPECT_DOUBLE_EQ(r.viscosity, nu);
   }
   EXPECT_TRUE(d.model().supportsLiquid());
