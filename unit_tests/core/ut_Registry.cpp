@@ -8,6 +8,7 @@
 #include "boundary/Hotm_Traction.hpp"
 #include "io/Hotm_Output.hpp"
 #include "materials/Hotm_Material.hpp"
+#include "materials/Hotm_StressModel.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 
 namespace {
@@ -23,12 +24,14 @@ TEST(Registry, AllBuiltInTypesRegistered) {
             sorted({"Box", "Filleted Cube", "Gmsh File", "Sphere"}));
   EXPECT_EQ(sorted(Registry<hotm::Material>::instance().typeNames()),
             sorted({"Constant Properties", "Temperature Dependent"}));
+  EXPECT_EQ(sorted(Registry<hotm::StressModel>::instance().typeNames()),
+            sorted({"J2 Thermo Visco Plastic", "Newtonian Liquid", "Phase Aware", "Thermo Elastic"}));
   EXPECT_EQ(Registry<hotm::Traction>::instance().typeNames(), std::vector<std::string>({"Uniform Pressure"}));
   EXPECT_EQ(sorted(Registry<hotm::HeatFlux>::instance().typeNames()),
             sorted({"Convection", "Evaporation", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
                     "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
   EXPECT_EQ(sorted(Registry<hotm::Output>::instance().typeNames()), sorted({"Probes", "XDMF"}));
-  EXPECT_EQ(hotm::RegistryBase::all().size(), 5u);
+  EXPECT_EQ(hotm::RegistryBase::all().size(), 6u);
   EXPECT_TRUE(hotm::RegistryBase::registrationErrors().empty());
 }
 

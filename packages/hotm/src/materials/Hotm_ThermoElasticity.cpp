@@ -28,7 +28,7 @@ void ThermoElasticity::addSchema(ParameterSchema& s, bool shear) {
                    "Pa", true);
   if (shear) {
     addPropertyForms(s, "Shear Modulus",
-                     "shear modulus mu(T) of eqs. 40 and 49. Give either it or 'Poisson's Ratio'", "Pa", false);
+                     "shear modulus mu(T) of eqs. 40 and 49 (or give 'Poisson's Ratio' instead)", "Pa", false);
     s.addDouble("Poisson's Ratio",
                 "Poisson's ratio nu, constant in T; the shear modulus is then mu(T) = 3 K(T) (1 - 2 nu) / "
                 "(2 (1 + nu)). Give either it or a 'Shear Modulus' form.",
