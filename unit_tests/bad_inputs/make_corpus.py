@@ -134,6 +134,34 @@ cases = {
                                '<Parameter name="Run Directory" type="string" value="existing_run"/><Parameter name="Overwrite" type="bool" value="true"/>')),
 }
 
+# Mechanics: a "Mechanics" list, a stress model per region. MECH(model parameters, mechanics parameters, region
+# extra) builds the input.
+def mech(model='<Parameter name="Type" type="string" value="Thermo Elastic"/><Parameter name="Bulk Modulus" type="double" value="1.6e11"/><Parameter name="Poisson\'s Ratio" type="double" value="0.3"/>',
+         mechanics='', region='<Parameter name="Stress Model" type="string" value="Elastic"/>', temperature=''):
+    t = sub('<ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>',
+            '<ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/>' + region + temperature + '</ParameterList>')
+    return sub('<ParameterList name="Time">', '<ParameterList name="Stress Models"><ParameterList name="Elastic">' + model +
+               '</ParameterList></ParameterList>\n  <ParameterList name="Mechanics">' + mechanics + '</ParameterList>\n  <ParameterList name="Time">', t)
+
+J2 = ('<Parameter name="Type" type="string" value="J2 Thermo Visco Plastic"/><Parameter name="Bulk Modulus" type="double" value="1.6e11"/>'
+      '<Parameter name="Poisson\'s Ratio" type="double" value="0.3"/><Parameter name="Yield Stress" type="double" value="{}"/>')
+cases.update({
+    "mech_negative_bulk_modulus": (2, "value -160000000000 is out of range", mech(model='<Parameter name="Type" type="string" value="Thermo Elastic"/><Parameter name="Bulk Modulus" type="double" value="-1.6e11"/><Parameter name="Poisson\'s Ratio" type="double" value="0.3"/>')),
+    "mech_zero_bulk_modulus": (2, "value 0 is out of range", mech(model='<Parameter name="Type" type="string" value="Thermo Elastic"/><Parameter name="Bulk Modulus" type="double" value="0"/><Parameter name="Poisson\'s Ratio" type="double" value="0.3"/>')),
+    "mech_poisson_above_half": (2, "value 0.5 is out of range", mech(model='<Parameter name="Type" type="string" value="Thermo Elastic"/><Parameter name="Bulk Modulus" type="double" value="1.6e11"/><Parameter name="Poisson\'s Ratio" type="double" value="0.5"/>')),
+    "mech_poisson_below_minus_one": (2, "value -1 is out of range", mech(model='<Parameter name="Type" type="string" value="Thermo Elastic"/><Parameter name="Bulk Modulus" type="double" value="1.6e11"/><Parameter name="Poisson\'s Ratio" type="double" value="-1"/>')),
+    "mech_negative_yield_stress": (2, "value -100000000 is out of range", mech(model=J2.format("-1e8"))),
+    "mech_fixed_step_above_cfl": (2, "is above the stable (CFL) step", mech(mechanics='<Parameter name="Fixed Time Step" type="double" value="1e-6"/>')),
+    "mech_region_without_stress_model": (2, "missing: \"Mechanics\" is on, so every region needs a stress model", mech(region='')),
+    "mech_region_unknown_stress_model": (2, "no stress model named 'Elastc' in \"Stress Models\" (did you mean 'Elastic'?)", mech(region='<Parameter name="Stress Model" type="string" value="Elastc"/>')),
+    "mech_liquid_without_viscosity": (2, "above the solidus", mech(temperature='<Parameter name="Initial Temperature" type="double" value="2000"/>').replace('<Parameter name="Type" type="string" value="Constant Properties"/>\n      <Parameter name="Density" type="double" value="8000"/>\n      <Parameter name="Specific Heat" type="double" value="500"/>',
+        '<Parameter name="Type" type="string" value="Temperature Dependent"/>\n      <Parameter name="Density" type="double" value="8000"/>\n      <Parameter name="Specific Heat" type="double" value="500"/><Parameter name="Latent Heat" type="double" value="2e5"/><Parameter name="Melting Temperature" type="double" value="1700"/><Parameter name="Melting Smoothing Width" type="double" value="10"/>')),
+    "mech_stress_models_without_mechanics": (2, "stress models are given but there is no \"Mechanics\" list", mech().replace('<ParameterList name="Mechanics"></ParameterList>\n', '').replace('<Parameter name="Stress Model" type="string" value="Elastic"/>', '')),
+    "mech_gravity_two_entries": (2, "has 2 entries", mech(mechanics='<Parameter name="Gravity" type="Array(double)" value="{0, -9.81}"/>')),
+    "mech_bc_misses": (2, "selects no surface node", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Box Lower" type="Array(double)" value="{0, 0, 1}"/><Parameter name="Box Upper" type="Array(double)" value="{1, 1, 2}"/></ParameterList></ParameterList>')),
+    "mech_bc_bad_component": (2, "has 'w'", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Components" type="string" value="xw"/></ParameterList></ParameterList>')),
+})
+
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".xml"), "w") as f:
