@@ -104,3 +104,8 @@ add_test(NAME laser_example_np1_np2
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py
           ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder.xml $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROCESSORS 2)
+
+# Explicit mechanics: an elastic column under gravity on 1 and 2 ranks (energy balance, rank agreement).
+add_test(NAME mechanics_gravity_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mechanics/check_column.py
+         $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(mechanics_gravity_column PROPERTIES LABELS "runs;mpi;np2;mechanics" PROCESSORS 2 TIMEOUT 900)

@@ -514,7 +514,7 @@ void Simulation::setup() {
   reconnect(0, true);
   if (mech_) {
     if (mech_->settings().correctedGradients) {
-      mechCorrection_ = std::make_unique<SymmetricCorrection>(1e-8, 2000);
+      mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
       mechCorrection_->compute(disc_, *connectivity_);
     }
     setupMechanics();
@@ -573,6 +573,7 @@ void Simulation::reconnect(long long step, bool force) {
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, r, Teuchos::outArg(r));
     ghostRadius_ = r + skin;
     rebuildGhostLayer(disc_, *fields_, ghostRadius_);
+    surfaceFlag_.clear();  // overlap indices changed
     auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::ReadOnly);
     ghostReference_.resize(3 * static_cast<std::size_t>(disc_.numOwnedNodes));
     for (LO i = 0; i < disc_.numOwnedNodes; ++i)
@@ -1109,8 +1110,12 @@ void Simulation::reconnectStage(long long step) {
   if (mech_) moveSurfaceGeometry();
   if (mech_ && mech_->settings().correctedGradients) {
     PhaseTimer::Scope scope(timer_, "gradient correction");
-    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(1e-8, 2000);
-    mechCorrection_->compute(disc_, *connectivity_);
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
+    const SymmetricCorrectionStats cs = mechCorrection_->compute(disc_, *connectivity_);
+    correctionIterations_ += cs.iterations;
+    ++correctionSolves_;
+    if (std::getenv("HOTM_DEBUG_CORRECTION"))
+      std::fprintf(stderr, "step %lld: correction %d iterations, residual %.2e, converged %d\n", step, cs.iterations, cs.finalResidual, int(cs.converged));
   }
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
 }
@@ -1125,12 +1130,19 @@ void Simulation::moveSurfaceGeometry() {
   const auto& nodes = connectivity_->nodes();
   const auto& N = connectivity_->shape();
   {
+    // Only surface nodes need it; a ghost may be another rank's surface node, so ghosts are all summed.
+    if (surfaceFlag_.size() != static_cast<std::size_t>(disc_.numOverlapNodes())) {
+      surfaceFlag_.assign(static_cast<std::size_t>(disc_.numOverlapNodes()), 0);
+      for (LO i = disc_.numOwnedNodes; i < disc_.numOverlapNodes(); ++i) surfaceFlag_[i] = 1;
+      for (LO i : disc_.surfaceNode) surfaceFlag_[i] = 1;
+    }
     auto g = fields_->overlap("incremental_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
       for (int k = 0; k < 9; ++k) g(i, k) = 0.0;
     for (LO p = 0; p < disc_.numPoints(); ++p)
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
-        for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * dF_[9 * p + k];
+        if (surfaceFlag_[nodes[e]])
+          for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * dF_[9 * p + k];
   }
   fields_->sumIntoOwners("incremental_F");
   auto g = fields_->owned("incremental_F").getLocalViewHost(Tpetra::Access::ReadOnly);

@@ -140,10 +140,11 @@ class Simulation {
   std::vector<const StressModel*> pointStressModel_;
   std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
   std::vector<LO> bcNode_;
+  std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;
   double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
-  long long sinceThermal_ = 0, plannedSteps_ = 0;
+  long long sinceThermal_ = 0, plannedSteps_ = 0, correctionIterations_ = 0, correctionSolves_ = 0;
   double tNow_ = 0, initialMechBalance_ = 0;
   std::unique_ptr<class SymmetricCorrection> mechCorrection_;
   std::vector<int> nodeMaterial_;  // material of each owned node (from its region)

@@ -41,6 +41,12 @@ ParameterSchema MechanicsSettings::schema() {
   s.addBool("Corrected Gradients", true,
             "Internal forces with the symmetric integration correction's gradients, which pass the mechanical patch "
             "test (a uniform stress loads only boundary nodes); false: the plain LME gradients.");
+  s.addDouble("Correction Tolerance", 1e-6,
+              "Relative tolerance of the symmetric correction's CG solve (warm-started from the last step; a step whose "
+              "residual is already below it costs no iteration). The mechanical patch test holds to about this "
+              "fraction: a uniform stress loads interior nodes by ~tolerance times the boundary nodes' force.", "-")
+      .positive()
+      .lessThan(1.0);
   s.addBool("Momentum Relumping", false,
             "Re-lump the nodal momentum from the material points after each reconnection (paper eq. 29; what gives "
             "the OTM contact its force). It conserves linear momentum exactly but acts like a PIC transfer: measured "
@@ -80,6 +86,7 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   m.correctedGradients = p.get<bool>("Corrected Gradients");
   m.thermalEvery = p.get<int>("Thermal Every Steps");
   m.relumpMomentum = p.get<bool>("Momentum Relumping");
+  m.correctionTolerance = p.get<double>("Correction Tolerance");
   return m;
 }
 
