@@ -26,18 +26,18 @@ for np in (1, 2):
     err = open(os.path.join(work, f"err_np{np}.txt")).read()
     pts = int(re.search(r"mesh: (\d+) nodes, (\d+) material points", log).group(2))
     steps = int(re.search(r"summary: (\d+) steps", log).group(1))
-    phases = dict((m.group(1).strip(), float(m.group(2))) for m in re.finditer(r"^  (\S[^:]*): ([0-9.]+) s$", log, re.M))
+    phases = dict((m.group(1).strip(), float(m.group(2))) for m in re.finditer(r"^ {2,4}(\S[^:]*): ([0-9.]+) s$", log, re.M))
     rss = [int(x) for x in re.findall(r"peak_rss_kb (\d+)", err)]
     res[np] = (pts, steps, phases, rss)
     print(f"-- {np} rank(s): {pts} material points, {steps} steps; peak memory {sum(rss)/1024:.0f} MiB in all, "
           f"{1024*sum(rss)/pts:.0f} bytes per material point")
     us = 1e6 * np / pts / steps
-    stages = ["kinematic update", "ghost layer", "neighbour search + LME", "  of which neighbour search",
-              "  of which LME shape functions", "surface geometry", "gradient correction", "momentum",
+    stages = ["kinematic update", "ghost layer", "neighbour search + LME", "of which neighbour search",
+              "of which LME shape functions", "surface geometry", "gradient correction", "momentum",
               "stress update", "forces", "step"]
     for s in stages:
         if s in phases:
-            print(f"   {s.strip():32s} {us * phases[s]:8.3f} core-us per material point per step")
+            print(f"   {s:32s} {us * phases[s]:8.3f} core-us per material point per step")
 t1 = res[1][2]["step"]; t2 = res[2][2]["step"]
 print(f"-- 2-rank parallel efficiency (step phase): {t1 / (2 * t2):.3f}  (1 rank {t1:.2f} s, 2 ranks {t2:.2f} s)")
 PY

@@ -2,10 +2,19 @@
 // Errors a user can act on. Each names the file, the list path, the parameter, the problem and what is allowed,
 // and carries the documented exit code of the driver (docs/input_reference.md, "Exit codes").
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace hotm {
+
+// A number as messages print it: up to 10 significant digits, no trailing zeros.
+inline std::string numberText(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
 
 enum class ExitCode : int {
   Success = 0,

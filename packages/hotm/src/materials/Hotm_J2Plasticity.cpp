@@ -7,12 +7,7 @@
 namespace hotm {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return numberText(v); }
 
 // Both of a pair, or neither.
 void requirePair(const Teuchos::ParameterList& p, const InputContext& ctx, const std::string& a,

@@ -29,12 +29,7 @@ constexpr double kPi = 3.14159265358979323846;
 const double kSqrt2 = std::sqrt(2.0);
 const double kSqrt2Pi = std::sqrt(2.0 * kPi);
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return numberText(v); }
 
 // In u = T - Tm: Phi(u) = f_l is the normal CDF of standard deviation s, phi(u) = exp(-u^2/(2 s^2)) / (sqrt(2 pi) s)
 // its density; antiPhi and antiUPhi are antiderivatives of Phi(u) and of u Phi(u) (differentiate to check).

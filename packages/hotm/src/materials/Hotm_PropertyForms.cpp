@@ -10,12 +10,7 @@
 namespace hotm {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return numberText(v); }
 
 ParamSpec& withRange(ParamSpec& spec, PropertyRange range) {
   if (range == PropertyRange::Positive) return spec.positive();

@@ -1,5 +1,7 @@
 #include "materials/Hotm_PropertyTable.hpp"
 
+#include "core/Hotm_Error.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -14,12 +16,7 @@ namespace hotm {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return numberText(v); }
 
 // Checks a table; `where(i)` names entry i for the messages ("entry 3", or "line 7 of 'cp.csv'").
 template <class Where>
