@@ -41,7 +41,7 @@ ParameterSchema MechanicsSettings::schema() {
   s.addBool("Corrected Gradients", true,
             "Internal forces with the symmetric integration correction's gradients, which pass the mechanical patch "
             "test (a uniform stress loads only boundary nodes); false: the plain LME gradients.");
-  s.addDouble("Correction Tolerance", 1e-6,
+  s.addDouble("Correction Tolerance", 1e-4,
               "Relative tolerance of the symmetric correction's CG solve (warm-started from the last step; a step whose "
               "residual is already below it costs no iteration). The mechanical patch test holds to about this "
               "fraction: a uniform stress loads interior nodes by ~tolerance times the boundary nodes' force.", "-")

@@ -33,7 +33,7 @@ struct MechanicsSettings {
   double waveSpeedCeiling = 0;            // m/s, 0: none
   double maxSpeed = 1e4;                  // m/s: a node faster than this stops the run
   bool correctedGradients = true;
-  double correctionTolerance = 1e-6;      // relative CG tolerance of the symmetric correction
+  double correctionTolerance = 1e-4;      // relative CG tolerance of the symmetric correction
   bool relumpMomentum = false;
   int thermalEvery = 0;                   // thermal step every N mechanical steps (0: by the thermal interval)
   static ParameterSchema schema();
