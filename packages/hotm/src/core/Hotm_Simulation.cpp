@@ -1075,8 +1075,13 @@ bool Simulation::updatePoints(long long step, double dt) {
       Fold_ = disc_.mpF;
       Xold_ = disc_.mpX;
     }
+    // With the corrected gradients in the forces, dF uses them too: the same B in f = B^T sigma and in the strain
+    // keeps the linearised stiffness symmetric (conservative); with plain dF and corrected forces it was not, and
+    // undamped runs gained energy until they blew up. Both reproduce affine motions exactly.
+    const double* gradF = (mech_ && mech_->settings().correctedGradients && mechCorrection_)
+                              ? mechCorrection_->gradients().data() : connectivity_->gradient().data();
     kr = ::hotm::updateMaterialPoints(disc_.mpGid.size(), connectivity_->offsets().data(), connectivity_->nodes().data(),
-                              connectivity_->shape().data(), connectivity_->gradient().data(), overlapX_.data(),
+                              connectivity_->shape().data(), gradF, overlapX_.data(),
                               disc_.mpMass.data(), disc_.mpX.data(), disc_.mpF.data(), disc_.mpVolume.data(),
                               disc_.mpDensity.data(), disc_.mpSpacing.data(), connectivity_->multipliers().data());
   }
@@ -1106,7 +1111,22 @@ bool Simulation::updatePoints(long long step, double dt) {
 }
 
 void Simulation::reconnectStage(long long step) {
+  // The lumped masses change with the new shape functions; without re-lumping, each node keeps its momentum
+  // m_a v_a (not its velocity), so that the total linear and angular momentum carry over exactly.
+  std::vector<double> massBefore;
+  if (mech_ && !mech_->settings().relumpMomentum) {
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    massBefore.assign(m.data(), m.data() + disc_.numOwnedNodes);
+  }
   reconnect(step, false);
+  if (!massBefore.empty()) {
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
+      if (m(i, 0) > 0)
+        for (int c = 0; c < 3; ++c) v(i, c) *= massBefore[i] / m(i, 0);
+    applyVelocityConditions();
+  }
   if (mech_) moveSurfaceGeometry();
   if (mech_ && mech_->settings().correctedGradients) {
     PhaseTimer::Scope scope(timer_, "gradient correction");
@@ -1121,11 +1141,16 @@ void Simulation::reconnectStage(long long step) {
 }
 
 void Simulation::moveSurfaceGeometry() {
-  // Surface area vectors follow the motion by the incremental Piola (Nanson) transform b <- det(dF_a) dF_a^-T b
-  // (paper eq. 58), with the incremental deformation gradient carried to each node as the mass-weighted mean of
-  // its points' dF over the new connectivity; areas and normals follow from b.
+  // Surface area vectors follow the motion by the Piola (Nanson) transform b = det(F_a) F_a^-T b_0 of the
+  // reference ones (paper eq. 58 applied from the reference, so that no error accumulates step by step), with
+  // the deformation gradient carried to each node as the mass-weighted mean of its points' F over the current
+  // connectivity; areas and normals follow from b.
+  if (surfaceAreaVector0_.empty()) {
+    surfaceAreaVector0_ = disc_.surfaceAreaVector;
+    surfaceArea0_ = disc_.surfaceArea;
+  }
   PhaseTimer::Scope scope(timer_, "surface geometry");
-  if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false);
+  if (!fields_->has("nodal_F")) fields_->add("nodal_F", 9, false);
   const auto& off = connectivity_->offsets();
   const auto& nodes = connectivity_->nodes();
   const auto& N = connectivity_->shape();
@@ -1136,16 +1161,16 @@ void Simulation::moveSurfaceGeometry() {
       for (LO i = disc_.numOwnedNodes; i < disc_.numOverlapNodes(); ++i) surfaceFlag_[i] = 1;
       for (LO i : disc_.surfaceNode) surfaceFlag_[i] = 1;
     }
-    auto g = fields_->overlap("incremental_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto g = fields_->overlap("nodal_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
       for (int k = 0; k < 9; ++k) g(i, k) = 0.0;
     for (LO p = 0; p < disc_.numPoints(); ++p)
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
         if (surfaceFlag_[nodes[e]])
-          for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * dF_[9 * p + k];
+          for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * disc_.mpF[9 * p + k];
   }
-  fields_->sumIntoOwners("incremental_F");
-  auto g = fields_->owned("incremental_F").getLocalViewHost(Tpetra::Access::ReadOnly);
+  fields_->sumIntoOwners("nodal_F");
+  auto g = fields_->owned("nodal_F").getLocalViewHost(Tpetra::Access::ReadOnly);
   auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
   for (std::size_t k = 0; k < disc_.surfaceNode.size(); ++k) {
     const LO i = disc_.surfaceNode[k];
@@ -1157,9 +1182,10 @@ void Simulation::moveSurfaceGeometry() {
                            A[2] * A[7] - A[1] * A[8], A[0] * A[8] - A[2] * A[6], A[1] * A[6] - A[0] * A[7],
                            A[1] * A[5] - A[2] * A[4], A[2] * A[3] - A[0] * A[5], A[0] * A[4] - A[1] * A[3]};
     double* b = &disc_.surfaceAreaVector[3 * k];
-    const double nb[3] = {cof[0] * b[0] + cof[1] * b[1] + cof[2] * b[2], cof[3] * b[0] + cof[4] * b[1] + cof[5] * b[2],
-                          cof[6] * b[0] + cof[7] * b[1] + cof[8] * b[2]};
-    const double ratio = disc_.surfaceArea[k] > 0 ? std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) / disc_.surfaceArea[k] : 1.0;
+    const double* b0 = &surfaceAreaVector0_[3 * k];
+    const double nb[3] = {cof[0] * b0[0] + cof[1] * b0[1] + cof[2] * b0[2], cof[3] * b0[0] + cof[4] * b0[1] + cof[5] * b0[2],
+                          cof[6] * b0[0] + cof[7] * b0[1] + cof[8] * b0[2]};
+    const double ratio = surfaceArea0_[k] > 0 ? std::sqrt(b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2]) / surfaceArea0_[k] : 1.0;
     const double len = std::sqrt(nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
     for (int c = 0; c < 3; ++c) b[c] = nb[c];
     // The tributary area keeps its ratio to |b| (|b| < area at edges, where the normal is an average).

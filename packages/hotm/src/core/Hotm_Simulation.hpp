@@ -140,7 +140,8 @@ class Simulation {
   std::vector<const StressModel*> pointStressModel_;
   std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
   std::vector<LO> bcNode_;
-  std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
+  std::vector<char> surfaceFlag_;
+  std::vector<double> surfaceAreaVector0_, surfaceArea0_;  // the reference configuration's  // overlap nodes whose incremental F the surface update needs
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;
   double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
