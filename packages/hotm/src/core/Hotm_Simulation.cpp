@@ -3,6 +3,8 @@
 #include <Teuchos_Array.hpp>
 #include <Teuchos_CommHelpers.hpp>
 
+#include <Eigen/Dense>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -1110,21 +1112,65 @@ bool Simulation::updatePoints(long long step, double dt) {
   return true;
 }
 
-void Simulation::reconnectStage(long long step) {
-  // The lumped masses change with the new shape functions; without re-lumping, each node keeps its momentum
-  // m_a v_a (not its velocity), so that the total linear and angular momentum carry over exactly.
-  std::vector<double> massBefore;
-  if (mech_ && !mech_->settings().relumpMomentum) {
-    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
-    massBefore.assign(m.data(), m.data() + disc_.numOwnedNodes);
+void Simulation::nodalMomenta(double out[6]) {
+  // Collective: sum m_a v_a and sum m_a x_a x v_a over the owned nodes.
+  double loc[6] = {0, 0, 0, 0, 0, 0};
+  auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
+    const double p[3] = {m(i, 0) * v(i, 0), m(i, 0) * v(i, 1), m(i, 0) * v(i, 2)};
+    for (int c = 0; c < 3; ++c) loc[c] += p[c];
+    loc[3] += x(i, 1) * p[2] - x(i, 2) * p[1];
+    loc[4] += x(i, 2) * p[0] - x(i, 0) * p[2];
+    loc[5] += x(i, 0) * p[1] - x(i, 1) * p[0];
   }
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 6, loc, out);
+}
+
+void Simulation::reconnectStage(long long step) {
+  // The lumped masses change with the new shape functions. Without re-lumping each node keeps its velocity, and
+  // the change of the total linear and angular momentum that the new masses make is given back by a uniform
+  // velocity and a rigid rotation about the centre of mass (both global, tiny): the reconnection then moves no
+  // momentum. (Keeping each node's momentum instead conserves both too, but a node whose points flow away
+  // speeds up without bound: measured, the slump example blew up at 32 us.)
+  double before[6] = {0, 0, 0, 0, 0, 0};
+  const bool restore = mech_ && !mech_->settings().relumpMomentum;
+  if (restore) nodalMomenta(before);
   reconnect(step, false);
-  if (!massBefore.empty()) {
-    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadWrite);
-    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
-      if (m(i, 0) > 0)
-        for (int c = 0; c < 3; ++c) v(i, c) *= massBefore[i] / m(i, 0);
+  if (restore) {
+    double after[6], extra[13] = {0};
+    nodalMomenta(after);
+    {
+      auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
+        extra[0] += m(i, 0);
+        for (int c = 0; c < 3; ++c) extra[1 + c] += m(i, 0) * x(i, c);
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) extra[4 + 3 * r + c] += m(i, 0) * x(i, r) * x(i, c);
+      }
+    }
+    double g[13];
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 13, extra, g);
+    if (g[0] > 0) {
+      const double M = g[0];
+      const Eigen::Vector3d xc(g[1] / M, g[2] / M, g[3] / M);
+      Eigen::Matrix3d S;  // sum m r r^T about the centre of mass
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) S(r, c) = g[4 + 3 * r + c] - M * xc(r) * xc(c);
+      const Eigen::Matrix3d I = S.trace() * Eigen::Matrix3d::Identity() - S;
+      const Eigen::Vector3d dv = Eigen::Vector3d(before[0] - after[0], before[1] - after[1], before[2] - after[2]) / M;
+      const Eigen::Vector3d dL = Eigen::Vector3d(before[3] - after[3], before[4] - after[4], before[5] - after[5]) - M * xc.cross(dv);
+      const Eigen::Vector3d dw = I.fullPivLu().solve(dL);
+      auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
+        const Eigen::Vector3d r(x(i, 0) - xc(0), x(i, 1) - xc(1), x(i, 2) - xc(2));
+        const Eigen::Vector3d w = dw.cross(r);
+        for (int c = 0; c < 3; ++c) v(i, c) += dv(c) + w(c);
+      }
+    }
     applyVelocityConditions();
   }
   if (mech_) moveSurfaceGeometry();
@@ -1141,16 +1187,13 @@ void Simulation::reconnectStage(long long step) {
 }
 
 void Simulation::moveSurfaceGeometry() {
-  // Surface area vectors follow the motion by the Piola (Nanson) transform b = det(F_a) F_a^-T b_0 of the
-  // reference ones (paper eq. 58 applied from the reference, so that no error accumulates step by step), with
-  // the deformation gradient carried to each node as the mass-weighted mean of its points' F over the current
-  // connectivity; areas and normals follow from b.
-  if (surfaceAreaVector0_.empty()) {
-    surfaceAreaVector0_ = disc_.surfaceAreaVector;
-    surfaceArea0_ = disc_.surfaceArea;
-  }
+  // Surface area vectors follow the motion by the incremental Piola (Nanson) transform b <- det(dF_a) dF_a^-T b
+  // (paper eq. 58), with the step's incremental deformation gradient carried to each node as the mass-weighted
+  // mean of its points' dF over the new connectivity; areas and normals follow from b. (Applying the total F_a
+  // to the reference b_0 instead was measured worse: in the slumping liquid the points' F differ so much that
+  // their mean is a poor nodal F, and the thermal correction's CG diverged at 32 us.)
   PhaseTimer::Scope scope(timer_, "surface geometry");
-  if (!fields_->has("nodal_F")) fields_->add("nodal_F", 9, false);
+  if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false);
   const auto& off = connectivity_->offsets();
   const auto& nodes = connectivity_->nodes();
   const auto& N = connectivity_->shape();
@@ -1161,16 +1204,16 @@ void Simulation::moveSurfaceGeometry() {
       for (LO i = disc_.numOwnedNodes; i < disc_.numOverlapNodes(); ++i) surfaceFlag_[i] = 1;
       for (LO i : disc_.surfaceNode) surfaceFlag_[i] = 1;
     }
-    auto g = fields_->overlap("nodal_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto g = fields_->overlap("incremental_F").getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
       for (int k = 0; k < 9; ++k) g(i, k) = 0.0;
     for (LO p = 0; p < disc_.numPoints(); ++p)
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
         if (surfaceFlag_[nodes[e]])
-          for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * disc_.mpF[9 * p + k];
+          for (int k = 0; k < 9; ++k) g(nodes[e], k) += N[e] * disc_.mpMass[p] * dF_[9 * p + k];
   }
-  fields_->sumIntoOwners("nodal_F");
-  auto g = fields_->owned("nodal_F").getLocalViewHost(Tpetra::Access::ReadOnly);
+  fields_->sumIntoOwners("incremental_F");
+  auto g = fields_->owned("incremental_F").getLocalViewHost(Tpetra::Access::ReadOnly);
   auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
   for (std::size_t k = 0; k < disc_.surfaceNode.size(); ++k) {
     const LO i = disc_.surfaceNode[k];
@@ -1182,10 +1225,9 @@ void Simulation::moveSurfaceGeometry() {
                            A[2] * A[7] - A[1] * A[8], A[0] * A[8] - A[2] * A[6], A[1] * A[6] - A[0] * A[7],
                            A[1] * A[5] - A[2] * A[4], A[2] * A[3] - A[0] * A[5], A[0] * A[4] - A[1] * A[3]};
     double* b = &disc_.surfaceAreaVector[3 * k];
-    const double* b0 = &surfaceAreaVector0_[3 * k];
-    const double nb[3] = {cof[0] * b0[0] + cof[1] * b0[1] + cof[2] * b0[2], cof[3] * b0[0] + cof[4] * b0[1] + cof[5] * b0[2],
-                          cof[6] * b0[0] + cof[7] * b0[1] + cof[8] * b0[2]};
-    const double ratio = surfaceArea0_[k] > 0 ? std::sqrt(b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2]) / surfaceArea0_[k] : 1.0;
+    const double nb[3] = {cof[0] * b[0] + cof[1] * b[1] + cof[2] * b[2], cof[3] * b[0] + cof[4] * b[1] + cof[5] * b[2],
+                          cof[6] * b[0] + cof[7] * b[1] + cof[8] * b[2]};
+    const double ratio = disc_.surfaceArea[k] > 0 ? std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) / disc_.surfaceArea[k] : 1.0;
     const double len = std::sqrt(nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
     for (int c = 0; c < 3; ++c) b[c] = nb[c];
     // The tributary area keeps its ratio to |b| (|b| < area at edges, where the normal is an average).

@@ -66,7 +66,8 @@ class Simulation {
   void moveNodes(double tNext, double dt);            // x_a += dt v_a (central difference) or the prescribed motion
   bool updatePoints(long long step, double dt);       // OTM: x_p, F, V, rho, h with the previous shape functions
   void reconnectStage(long long step);                // LME in the current configuration, lumped mass, loads' geometry
-  void moveSurfaceGeometry();                         // area vectors, areas, normals by eq. 58
+  void moveSurfaceGeometry();
+  void nodalMomenta(double out[6]);                   // collective: total linear and angular momentum of the nodes                         // area vectors, areas, normals by eq. 58
   void lumpMomentum(double dt);                       // eq. 29: nodal momentum re-lumped from the points
   void updateStress(long long step, double dt);       // stress models and artificial viscosity
   void applyForces(long long step, double dt);        // forces -> acceleration -> velocity (central difference)
@@ -140,8 +141,7 @@ class Simulation {
   std::vector<const StressModel*> pointStressModel_;
   std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
   std::vector<LO> bcNode_;
-  std::vector<char> surfaceFlag_;
-  std::vector<double> surfaceAreaVector0_, surfaceArea0_;  // the reference configuration's  // overlap nodes whose incremental F the surface update needs
+  std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;
   double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
