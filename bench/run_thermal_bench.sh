@@ -14,7 +14,7 @@
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
 # "temperature-dependent"), PARTS ("1 2"), CONFIGS and SERIES_CONFIGS (part 1's and part 2's lists, see below),
-# STEPS (2) time steps of 2 us, MOTION=v moves the nodes at v m/s along x (see below),
+# STEPS (2) time steps of 2 us, MOTION=v moves the nodes at v m/s along x and STRETCH deforms them (see below),
 # KEEP=1 keeps the run directories, REPEAT=n runs part 1 n times (interleaved) and adds the minimum, median and
 # maximum of each configuration's last step over the runs (this VM's speed varies by up to 2x between runs).
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
@@ -30,10 +30,17 @@ REPEAT=${REPEAT:-1}
 STEPS=${STEPS:-2}
 FINAL_TIME=$(python3 -c "print(f'{2e-6 * $STEPS:g}')")
 # MOTION=v (m/s): the nodes move at v along x, so every step makes the connectivity, the correction and the copy
-# of the gradients again (a run whose nodes move); use with STEPS=3 or more.
+# of the gradients again (a run whose nodes move); use with STEPS=3 or more. A translation leaves the shape
+# functions as they were (the correction's CG, warm-started, then has nothing to do); STRETCH="G11,...,G33" (1/s,
+# row-major, the "Prescribed Motion" "Stretch Rate") deforms the box as well, so that the supports, the shape
+# functions and the correction change from step to step, as they do when mechanics moves the nodes.
 MOTION_XML=""
-if [ -n "${MOTION:-}" ]; then
-  MOTION_XML="<ParameterList name=\"Prescribed Motion\"><Parameter name=\"Velocity\" type=\"Array(double)\" value=\"{$MOTION, 0, 0}\"/></ParameterList>"
+if [ -n "${MOTION:-}${STRETCH:-}" ]; then
+  MOTION_XML="<ParameterList name=\"Prescribed Motion\"><Parameter name=\"Velocity\" type=\"Array(double)\" value=\"{${MOTION:-0}, 0, 0}\"/>"
+  if [ -n "${STRETCH:-}" ]; then
+    MOTION_XML="$MOTION_XML<Parameter name=\"Stretch Rate\" type=\"Array(double)\" value=\"{$STRETCH}\"/>"
+  fi
+  MOTION_XML="$MOTION_XML</ParameterList>"
 fi
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
@@ -90,13 +97,20 @@ if mode == "big":
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
               f"load average {r['load']}")
         print("   step | pattern | assembly |  solve |  p+a+s | residual | products | Newton | Krylov | Newton residual | "
-              "core-us per node; p+a+s from the CPU time of rank 0")
+              "core-us per node; p+a+s from the CPU time of rank 0; the correction's CG iterations in the step (-: none)")
         for i, s in enumerate(r["steps"]):
             tot = us(s["pattern_s"] + s["assembly_s"] + s["solve_s"])
             cpu = us(s["pattern_cpu"] + s["assembly_cpu"] + s["solve_cpu"])
             print(f"   {i + 1:4d} | {us(s['pattern_s']):7.2f} | {us(s['assembly_s']):8.2f} | {us(s['solve_s']):6.2f} | "
                   f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {us(s.get('apply_s', 0)):8.2f} | {int(s['newton']):6d} | "
-                  f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f}")
+                  f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f} | "
+                  f"{int(s['correction_iterations']) if s.get('correction_iterations', -1) >= 0 else '-'}")
+        if len(r["steps"]) > 2:  # moving nodes: the steps after the first remake the connectivity alike
+            later = r["steps"][1:]
+            mean = lambda key: sum(us(s[key]) for s in later) / len(later)
+            print(f"   steps 2-{len(r['steps'])}, mean: pattern {mean('pattern_s'):.2f} | assembly {mean('assembly_s'):.2f} | "
+                  f"solve {mean('solve_s'):.2f} (products {mean('apply_s'):.2f}) | p+a+s "
+                  f"{mean('pattern_s') + mean('assembly_s') + mean('solve_s'):.2f} | residual {mean('residual_s'):.2f}")
         if s0.get("correction_iterations", -1) >= 0:
             print(f"   integration correction (in step 1's pattern time): {int(s0['correction_iterations'])} CG iterations, "
                   f"relative residual {s0['correction_residual']:.1e}, {int(s0.get('correction_aggregates', 0))} coarse "

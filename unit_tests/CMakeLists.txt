@@ -75,14 +75,11 @@ foreach(np 1 2)
                        ENVIRONMENT "EXPECT_LOG=rejected (the thermal solve failed: the linear solver (CG) did not converge in 12 iterations")
 endforeach()
 
-# Two operators against the default run (thermal/run_compare.sh): the factored gradients ("Matrix-Free
-# Gradients" "Factored") against the compressed ones, and the assembled Jacobian with Ifpack2 (symmetric
-# Gauss-Seidel, CG) against the matrix-free one (both without the integration correction). Each must give the
-# other's history to the Newton tolerance and conserve energy, on 1 and 2 ranks. And the surface loads selected
-# by Gmsh node sets against the same loads selected by boxes; and the symmetric integration correction,
-# matrix-free against assembled.
-foreach(variant Factored:factored_gradients:energy_balance.xml:energy_run
-                Assembled:assembled_operator:energy_balance.xml:energy_run
+# Two operators against each other (thermal/run_compare.sh): the assembled Jacobian with Ifpack2 (symmetric
+# Gauss-Seidel, CG) against the matrix-free one, without the integration correction and with the symmetric one
+# (the default). Each must give the other's history to the Newton tolerance and conserve energy, on 1 and 2 ranks.
+# And the surface loads selected by Gmsh node sets against the same loads selected by boxes.
+foreach(variant Assembled:assembled_operator:energy_balance.xml:energy_run
                 SymmetricAssembled:symmetric_correction:energy_balance.xml:energy_run
                 NodeSets:node_sets:node_sets.xml:node_sets_run)
   string(REPLACE ":" ";" parts ${variant})

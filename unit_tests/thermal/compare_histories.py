@@ -1,9 +1,9 @@
 """Two runs of the same problem with different matrix-free operators inside the Krylov solver (the residual is the
 same): their time histories must agree to the Newton tolerance. Each Newton iteration stops at a relative residual of
 1e-8, so temperatures and enthalpies may differ by about 1e-8 of the step's change; 1e-6 (relative to each column's
-largest magnitude) leaves room for that. This checks the solver's use of the operator (its copy, fallback, ranks);
-an operator that is wrong but still lets Newton converge would pass: the operator itself is checked against the
-double kernels in the unit tests (ut_FactoredGradients).
+largest magnitude) leaves room for that. This checks the solver's use of the operator (its copy, ranks); an
+operator that is wrong but still lets Newton converge would pass: the operators themselves are checked against the
+double kernels in the unit tests (ut_ConductionKernels).
 usage: compare_histories.py <run dir a> <run dir b> [tolerance]"""
 import csv
 import sys

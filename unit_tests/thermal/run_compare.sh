@@ -3,7 +3,6 @@
 # versions of the input (its "Thermal Solver" list must be empty), then checks that their time histories agree
 # (compare_histories.py) and that the second conserves energy. The copies are run from a scratch directory, so the
 # input must not name files relative to itself. Variants:
-#   Factored   the input as it is, and with "Matrix-Free Gradients" "Factored";
 #   Assembled  both with "Integration Correction" "None" (the discretization the assembled Jacobian has), the
 #              matrix-free operator (Jacobi, GMRES with the k'(T) term) against "Operator" "Assembled" (Ifpack2
 #              symmetric Gauss-Seidel, CG): the same residual, so the same temperatures to the Newton tolerance;
@@ -19,9 +18,6 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
 case "$VARIANT" in
-  Factored)
-    A='<ParameterList name="Thermal Solver"/>'
-    B='<ParameterList name="Thermal Solver"><ParameterList name="Linear Solver"><Parameter name="Matrix-Free Gradients" type="string" value="Factored"/></ParameterList></ParameterList>' ;;
   Assembled)
     A='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="None"/></ParameterList>'
     B='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="None"/><ParameterList name="Linear Solver"><Parameter name="Operator" type="string" value="Assembled"/></ParameterList></ParameterList>' ;;
@@ -37,7 +33,7 @@ s#<Parameter name="Normal Direction" type="Array(double)" value="{0, 0, 1}"/><Pa
 s#<Parameter name="Normal Direction" type="Array(double)" value="{0, 0, 2}"/><Parameter name="Projected Area" type="bool" value="true"/>#<Parameter name="Node Set" type="string" value="Lid"/>#
 SED
     ;;
-  *) echo "run_compare.sh: unknown variant '$VARIANT' (Factored, Assembled, SymmetricAssembled or NodeSets)"; exit 2 ;;
+  *) echo "run_compare.sh: unknown variant '$VARIANT' (Assembled, SymmetricAssembled or NodeSets)"; exit 2 ;;
 esac
 MESH_DIR=$(cd "$HERE/../data/mesh" && pwd)
 sed -e "s#<ParameterList name=\"Thermal Solver\"/>#$A#" -e "s#@MESH_DIR@#$MESH_DIR#" "$HERE/$INPUT" > a.xml

@@ -1,6 +1,6 @@
 #pragma once
-// Blocks of consecutive material points with their node lists, the layout of the matrix-free copies
-// (thermal/Hotm_CompressedGradients, thermal/Hotm_FactoredGradients): an entry's node is named by its place in its
+// Blocks of consecutive material points with their node lists, the layout of the matrix-free copy
+// (thermal/Hotm_CompressedGradients): an entry's node is named by its place in its
 // block's list (16 bits), so a product gathers x into a block buffer and accumulates y in another, both in L1/L2,
 // and adds the buffer into y once per block node. The mesh's point order is already local: a block of 1,024
 // points touches about 1,100 distinct nodes.

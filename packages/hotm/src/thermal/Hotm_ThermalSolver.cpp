@@ -27,7 +27,6 @@
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
-#include "thermal/Hotm_FactoredGradients.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
 #include "thermal/Hotm_SymmetricCorrection.hpp"
 
@@ -77,7 +76,7 @@ class MatrixFreeJacobian : public op_t {
   MatrixFreeJacobian(const LocalDiscretization& d, MatrixFreeGradients kind)
       : owned_(d.ownedNodeMap), overlap_(d.overlapNodeMap), importer_(d.nodeImporter), xOv_(d.overlapNodeMap, 1),
         yOv_(d.overlapNodeMap, 2), y_(d.ownedNodeMap, 2), shift_(d.ownedNodeMap, 1),
-        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))), kind_(kind),
+        inverseDiagonal_(Teuchos::rcp(new Diagonal(d.ownedNodeMap))),
         compressed_(kind != MatrixFreeGradients::Double) {}
   bool sameMaps(const LocalDiscretization& d) const {
     return owned_.get() == d.ownedNodeMap.get() && overlap_.get() == d.overlapNodeMap.get() &&
@@ -93,9 +92,8 @@ class MatrixFreeJacobian : public op_t {
     c_ = &c;
     generation_ = c.generation();
     copyPending_ = compressed_;  // made by the next update()
-    factored_ = false;
   }
-  std::size_t copyBytes() const { return factored_ ? factoredCopy_.bytes() : compressed_ ? copy_.bytes() : 0; }
+  std::size_t copyBytes() const { return compressed_ ? copy_.bytes() : 0; }
   // The integration correction and/or the k'(T) term: the non-symmetric kernels (on the compressed copy, with its
   // corrected test gradients and, for the k'(T) term, its single-precision shape functions; or on the double
   // gradients). Call before update().
@@ -115,22 +113,7 @@ class MatrixFreeJacobian : public op_t {
       for (LO a = 0; a < nl; ++a) y(a, 0) = y(a, 1) = capacity[a];
       double* d1 = y.data() + y.stride(1);
       const bool corrected = ex_.xi && ex_.xibar;
-      if (copyPending_ && kind_ == MatrixFreeGradients::Factored) {
-        factored_ = factoredCopy_.assign(c_->offsets().data(), c_->numPoints(), G_,
-                                         c_->shape().data(), c_->nodes().data(), c_->nodePositions().data());
-        if (!factored_) {
-          static bool told = false;
-          if (!told)
-            std::cerr << "hotm: thermal solver: the gradients of local point " << factoredCopy_.worstPoint()
-                      << " are not of the LME form (relative fit error " << factoredCopy_.fitError()
-                      << "): the matrix-free operator uses the compressed copy (\"Matrix-Free Gradients\" "
-                         "\"Compressed\") for this connectivity (later fallbacks of this process are not reported)\n";
-          told = true;
-        }
-        copyPending_ = !factored_;
-        if (factored_) copy_ = CompressedGradients();  // the memory of an earlier fallback
-      }
-      if (!factored_ && compressed_ && (copyPending_ || (corrected && !copy_.hasCorrected()))) {
+      if (compressed_ && (copyPending_ || (corrected && !copy_.hasCorrected()))) {
         CompressedGradients::Correction corr;
         corr.N = c_->shape().data();
         corr.xi = ex_.xi;
@@ -139,10 +122,8 @@ class MatrixFreeJacobian : public op_t {
                      corrected ? &corr : nullptr, ex_.sigma ? c_->shape().data() : nullptr);
         copyPending_ = false;
       }
-      if (!factored_ && compressed_ && ex_.sigma && !copy_.hasShape()) copy_.assignShape(c_->shape().data());
-      if (factored_)
-        factoredCopy_.diagonalGeneral(w, ex_, d1);
-      else if (general_ && compressed_)
+      if (compressed_ && ex_.sigma && !copy_.hasShape()) copy_.assignShape(c_->shape().data());
+      if (general_ && compressed_)
         copy_.diagonalGeneral(w, ex_, d1);
       else if (general_)
         conductionDiagonalGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), G_, w,
@@ -182,9 +163,7 @@ class MatrixFreeJacobian : public op_t {
           if (isFixed(a)) x(a, 0) = 0.0;  // no column entries for prescribed nodes
           y(a, 0) = 0.0;
         }
-        if (factored_)
-          factoredCopy_.applyGeneral(w_, ex_, x.data(), y.data());
-        else if (general_ && compressed_)
+        if (general_ && compressed_)
           copy_.applyGeneral(w_, ex_, x.data(), y.data());
         else if (general_)
           conductionApplyGeneral(c_->offsets().data(), c_->numPoints(), c_->nodes().data(), G_, w_,
@@ -237,10 +216,7 @@ class MatrixFreeJacobian : public op_t {
   mutable mv_t xOv_, yOv_, y_;
   mv_t shift_;
   Teuchos::RCP<Diagonal> inverseDiagonal_;
-  MatrixFreeGradients kind_;
-  bool compressed_;  // reads a copy: factoredCopy_ when factored_, else copy_
-  bool factored_ = false;  // factoredCopy_ holds this connectivity
-  FactoredGradients factoredCopy_;
+  bool compressed_;  // reads the copy copy_, not the connectivity's double gradients
   bool copyPending_ = false;
   bool general_ = false;  // non-symmetric kernels with ex_
   std::uint64_t generation_ = 0;  // of the connectivity c_ whose copy copy_ holds
@@ -323,12 +299,8 @@ ParameterSchema ThermalSolver::schema() {
                 "default, the fastest measured): the three gradient components in 32-bit fixed point with 16-bit "
                 "block-local node indices, 14 bytes per support entry (26 with the integration correction's test "
                 "gradients), exact to 2^-31 of each point's largest; made when the shape functions change. "
-                "'Factored': each LME gradient as its shape function (double) times an affine function of the node "
-                "position, 10 bytes per entry for every variant plus a 3 x 4 matrix per point: 43% of the compressed "
-                "copy's memory with the correction, and 1.2 to 1.4 times slower products on the benchmark machine "
-                "(docs/thermal.md); a connectivity whose gradients are not of that form falls back to 'Compressed' "
-                "with a message. 'Double': the connectivity's own gradients, 28 bytes per entry, no copy.")
-      .oneOf({"Factored", "Compressed", "Double"});
+                "'Double': the connectivity's own gradients, 28 bytes per entry, no copy.")
+      .oneOf({"Compressed", "Double"});
   ls->addPassThroughSublist("Solver Parameters",
                             "passed to the Belos solver (e.g. \"Convergence Tolerance\", \"Maximum Iterations\"). "
                             "Without \"Convergence Tolerance\", each Newton iteration solves to the relative "
@@ -364,8 +336,7 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   matrixFree_ = op == "Matrix-Free" || (op == "Automatic" && (precType_.empty() || precType_ == "DIAGONAL"));
   if (precType_.empty()) precType_ = matrixFree_ ? "DIAGONAL" : "RELAXATION";
   const std::string grad = ls.get<std::string>("Matrix-Free Gradients");
-  gradients_ = grad == "Factored" ? MatrixFreeGradients::Factored
-               : grad == "Compressed" ? MatrixFreeGradients::Compressed : MatrixFreeGradients::Double;
+  gradients_ = grad == "Compressed" ? MatrixFreeGradients::Compressed : MatrixFreeGradients::Double;
   if (matrixFree_ && precType_ != "DIAGONAL")
     throw std::invalid_argument("'Operator' 'Matrix-Free' has no matrix for the Ifpack2 preconditioner '" + precType_ +
                                 "'; set 'Preconditioner Type' to 'DIAGONAL' (Jacobi), or use 'Operator' 'Assembled'");

@@ -39,7 +39,7 @@ class MatrixFreeJacobian;
 class IntegrationCorrection;
 class SymmetricCorrection;
 // What the matrix-free operator reads ("Matrix-Free Gradients").
-enum class MatrixFreeGradients { Factored, Compressed, Double };
+enum class MatrixFreeGradients { Compressed, Double };
 struct LocalDiscretization;
 class MeshfreeConnectivity;
 class Material;
