@@ -27,9 +27,9 @@ need("identical lists: yes" in meshfree, "meshfree: the cell grid and the kd-tre
 need(len(re.findall(r"meshfree: \d+ ghost-layer rebuilds; \d+ support enlargements; 0 LME evaluations not converged",
                     meshfree)) == 2, "meshfree: the summary of the 1- and 2-rank hotm runs")
 need(len(re.findall(r"cost per material point \(core-us", meshfree)) == 2, "meshfree: the cost lines of both runs")
-# Thermal part 1: 5 configurations x 2 rank counts, 2 steps each, Newton converged to its tolerance.
+# Thermal part 1: 4 configurations x 2 rank counts, 2 steps each, Newton converged to its tolerance.
 blocks = re.findall(r"^-- (\d) rank\(s\), ([^:]+):.*?\n(.*?)(?=^--|^==)", thermal, re.S | re.M)
-need(len(blocks) == 10, f"thermal: {len(blocks)} configuration blocks in part 1, expected 10")
+need(len(blocks) == 8, f"thermal: {len(blocks)} configuration blocks in part 1, expected 8")
 for ranks, name, body in blocks:
     rows = [l.split("|") for l in body.splitlines() if re.match(r"\s+\d+ \|", l)]
     need(len(rows) == 2, f"thermal: {name} on {ranks} rank(s): {len(rows)} step rows")
@@ -43,16 +43,16 @@ need(len(series) == 2, "thermal: no refinement series")
 if len(series) == 2:
     rows = [l for l in series[1].splitlines()
             if re.match(r"\s+(Assembled|Matrix-Free) ", l) and "correction's CG" not in l]
-    need(len(rows) == 9, f"thermal: {len(rows)} preconditioner rows in the series, expected 9")
+    need(len(rows) == 8, f"thermal: {len(rows)} preconditioner rows in the series, expected 8")
     for l in rows:
         need(len(re.findall(r"\d+\.\d+ us", l)) == 3, f"thermal: series row without 3 sizes: {l.strip()}")
     cg = [l for l in series[1].splitlines() if "correction's CG" in l]
-    need(len(cg) == 2 and all(len(re.findall(r"\d+ iterations at \d+ nodes", l)) == 3 for l in cg),
-         "thermal: the two corrections' CG iteration counts at the 3 sizes")
+    need(len(cg) == 1 and all(len(re.findall(r"\d+ iterations at \d+ nodes", l)) == 3 for l in cg),
+         "thermal: the correction's CG iteration counts at the 3 sizes")
 if errors:
     print("bench smoke test FAILED:\n  " + "\n  ".join(errors))
     print("---- meshfree\n" + meshfree + "\n---- thermal\n" + thermal)
     sys.exit(1)
 print("bench smoke test passed: the meshfree benchmark (8 kernel lines, 2 hotm runs) and the thermal benchmark "
-      "(5 configurations x 2 rank counts in part 1, 9 preconditioners x 3 sizes in part 2) ran and converged")
+      "(4 configurations x 2 rank counts in part 1, 8 preconditioners x 3 sizes in part 2) ran and converged")
 EOF

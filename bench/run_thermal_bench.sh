@@ -3,12 +3,13 @@
 # gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
 #  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
 #     Gauss-Seidel) and the matrix-free one (Jacobi, the default) with its gradients compressed (32-bit fixed
-#     point, the default) and in double: nodes, material points, mean support size,
+#     point, the default) and in double, without the integration correction, and the default (matrix-free,
+#     compressed, "Variationally Consistent"): nodes, material points, mean support size,
 #     matrix entries per row, per step the pattern / assembly / solve / residual time per node (core-us = rank 0
 #     wall time x ranks / nodes), the time in the matrix-free products, Newton and Krylov iterations, the final
 #     relative Newton residual, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
-#     preconditioner the solver offers (and the matrix-free one with each integration correction, whose own CG
+#     preconditioner the solver offers (and the matrix-free one with the integration correction, whose own CG
 #     iteration count is printed too), to show how the iteration count grows as h shrinks at fixed dt.
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
@@ -44,8 +45,8 @@ if [ -n "${MOTION:-}${STRETCH:-}" ]; then
 fi
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
-SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Consistent_Symmetric Matrix-Free:DIAGONAL:Variationally_Consistent"}
-CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Consistent_Symmetric Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
+SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
+CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
 WORK=$(mktemp -d)
@@ -90,8 +91,7 @@ if mode == "big":
         s0 = r["steps"][0]
         us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
         op, pc, grad = name.split("_")[1:4]
-        corr = (", correction 'Variationally Consistent'" if "Variationally" in name else
-                ", correction 'Consistent Symmetric' (the default)" if "Symmetric" in name else ", no correction")
+        corr = ", correction 'Variationally Consistent' (the default)" if "Variationally" in name else ", no correction"
         entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
         print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}{corr}: {r['nodes']} nodes, {r['points']} material points, "
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
@@ -139,7 +139,6 @@ else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
     for name in names:
         _, k, op, pc = name.split("_")[:4]
         if name.endswith("_VC"): pc += " + VC correction"
-        if name.endswith("_CS"): pc += " + symmetric correction"
         r = parse(name)
         sizes[int(k)] = r["nodes"]
         its = [s["krylov"] / max(1, s["newton"]) for s in r["steps"]]
@@ -187,7 +186,7 @@ case " $PARTS " in *" 2 "*)
     for cfg in $SERIES_CONFIGS; do
       set -- $(echo "$cfg" | tr : ' ')
       suffix=""
-      case "${3:-}" in Variationally*) suffix=_VC ;; Consistent*) suffix=_CS ;; esac
+      case "${3:-}" in Variationally*) suffix=_VC ;; esac
       name="ser_${k}_$1_$2$suffix"
       run "$name" 1 "$h" "$1" "$2" Compressed "${3:-None}"
       names="$names $name"

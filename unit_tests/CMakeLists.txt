@@ -32,7 +32,7 @@ set_tests_properties(docs_input_reference_current PROPERTIES LABELS docs)
 
 # Runs that must stop with exit 6, one message naming the step and the cause, and the output written before
 # kept (runs/run_stopped.sh): a prescribed motion that collapses the block in its second step (the states of
-# steps 0 and 1 kept), and a thermal step the adaptive time-step control cannot rescue (CG allowed one
+# steps 0 and 1 kept), and a thermal step the adaptive time-step control cannot rescue (GMRES allowed one
 # iteration; the step halved six times down to the minimum; the initial state kept).
 foreach(np 1 2)
   add_test(NAME unstable_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
@@ -40,7 +40,7 @@ foreach(np 1 2)
            ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
   add_test(NAME thermal_failure_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
            thermal_failure.xml thermal_failure_run 1
-           "run stopped at step 1 (t = 0.000e+00 s): the thermal solve failed: the linear solver (CG) did not converge in 1 iterations"
+           "run stopped at step 1 (t = 0.000e+00 s): the thermal solve failed: the linear solver (GMRES) did not converge in 1 iterations"
            "with a sub-step of 1.563e-06 s, and a smaller one would be below Minimum Time Step = 1.000e-06 s" --
            ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
 endforeach()
@@ -72,15 +72,14 @@ foreach(np 1 2)
                        ENVIRONMENT "EXPECT_LOG=thermal sub-step of .* rejected (the temperature changed by")
   set_tests_properties(thermal_flux_plugins_np${np} PROPERTIES ENVIRONMENT "EXTRA_CHECK=check_flux_plugins.py")
   set_tests_properties(thermal_krylov_recovery_np${np} PROPERTIES
-                       ENVIRONMENT "EXPECT_LOG=rejected (the thermal solve failed: the linear solver (CG) did not converge in 12 iterations")
+                       ENVIRONMENT "EXPECT_LOG=rejected (the thermal solve failed: the linear solver (GMRES) did not converge in 12 iterations")
 endforeach()
 
 # Two operators against each other (thermal/run_compare.sh): the assembled Jacobian with Ifpack2 (symmetric
-# Gauss-Seidel, CG) against the matrix-free one, without the integration correction and with the symmetric one
-# (the default). Each must give the other's history to the Newton tolerance and conserve energy, on 1 and 2 ranks.
+# Gauss-Seidel, CG) against the matrix-free one, both without the integration correction (the assembled Jacobian
+# has none). Each must give the other's history to the Newton tolerance and conserve energy, on 1 and 2 ranks.
 # And the surface loads selected by Gmsh node sets against the same loads selected by boxes.
 foreach(variant Assembled:assembled_operator:energy_balance.xml:energy_run
-                SymmetricAssembled:symmetric_correction:energy_balance.xml:energy_run
                 NodeSets:node_sets:node_sets.xml:node_sets_run)
   string(REPLACE ":" ";" parts ${variant})
   list(GET parts 0 mode)

@@ -6,8 +6,6 @@
 #   Assembled  both with "Integration Correction" "None" (the discretization the assembled Jacobian has), the
 #              matrix-free operator (Jacobi, GMRES with the k'(T) term) against "Operator" "Assembled" (Ifpack2
 #              symmetric Gauss-Seidel, CG): the same residual, so the same temperatures to the Newton tolerance;
-#   SymmetricAssembled  both with "Integration Correction" "Consistent Symmetric", matrix-free against
-#              assembled: the corrected gradients reach both operators and the residual;
 #   NodeSets   node_sets.xml's loads selected by a box and projected areas, and by the node sets of the same
 #              faces.
 set -eu
@@ -21,9 +19,6 @@ case "$VARIANT" in
   Assembled)
     A='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="None"/></ParameterList>'
     B='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="None"/><ParameterList name="Linear Solver"><Parameter name="Operator" type="string" value="Assembled"/></ParameterList></ParameterList>' ;;
-  SymmetricAssembled)
-    A='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="Consistent Symmetric"/></ParameterList>'
-    B='<ParameterList name="Thermal Solver"><Parameter name="Integration Correction" type="string" value="Consistent Symmetric"/><ParameterList name="Linear Solver"><Parameter name="Operator" type="string" value="Assembled"/></ParameterList></ParameterList>' ;;
   NodeSets)
     A='<ParameterList name="Thermal Solver"/>'
     B=$A
@@ -33,7 +28,7 @@ s#<Parameter name="Normal Direction" type="Array(double)" value="{0, 0, 1}"/><Pa
 s#<Parameter name="Normal Direction" type="Array(double)" value="{0, 0, 2}"/><Parameter name="Projected Area" type="bool" value="true"/>#<Parameter name="Node Set" type="string" value="Lid"/>#
 SED
     ;;
-  *) echo "run_compare.sh: unknown variant '$VARIANT' (Assembled, SymmetricAssembled or NodeSets)"; exit 2 ;;
+  *) echo "run_compare.sh: unknown variant '$VARIANT' (Assembled or NodeSets)"; exit 2 ;;
 esac
 MESH_DIR=$(cd "$HERE/../data/mesh" && pwd)
 sed -e "s#<ParameterList name=\"Thermal Solver\"/>#$A#" -e "s#@MESH_DIR@#$MESH_DIR#" "$HERE/$INPUT" > a.xml

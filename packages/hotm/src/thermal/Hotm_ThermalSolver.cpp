@@ -28,7 +28,6 @@
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
-#include "thermal/Hotm_SymmetricCorrection.hpp"
 
 namespace hotm {
 
@@ -85,9 +84,8 @@ class MatrixFreeJacobian : public op_t {
   // The connectivity of this step (its gradients are copied in fixed point, if compressed). The copy is remade
   // only when the shape functions changed (another connectivity or a rebuild of it): the correction's xi, which
   // the copy's corrected gradients hold, is computed once per connectivity too.
-  // G: the gradients to use (the symmetric correction's), or null for the connectivity's own.
-  void setConnectivity(const MeshfreeConnectivity& c, const double* G = nullptr) {
-    G_ = G ? G : c.gradient().data();
+  void setConnectivity(const MeshfreeConnectivity& c) {
+    G_ = c.gradient().data();
     if (c_ == &c && generation_ == c.generation()) return;
     c_ = &c;
     generation_ = c.generation();
@@ -246,18 +244,15 @@ ParameterSchema ThermalSolver::schema() {
             "and C_a its derivative. An update that crosses the latent-heat peak then stops inside it instead of "
             "overshooting. The converged solution is the same; melting and solidifying take fewer Newton "
             "iterations (docs/thermal.md).");
-  s.addString("Integration Correction", "Consistent Symmetric",
+  s.addString("Integration Correction", "Variationally Consistent",
               "Makes the one-point quadrature at the material points satisfy the discrete divergence theorem "
               "sum_p V_p grad N_a(x_p) = b_a (b_a the node's outward area vector), which makes the scheme exact for "
               "linear temperatures and restores second-order convergence at boundaries (after Chen, Hillman & "
-              "Rueter 2013; docs/thermal.md). Energy stays exactly conserved with every choice. 'Consistent "
-              "Symmetric' (the default): corrected gradients, with their part linear in x removed so that they still "
-              "reproduce linear fields, used as test and trial functions: the Jacobian stays symmetric (CG for a "
-              "constant conductivity, the faster kernel, also 'Operator' 'Assembled'); the temperature gradient is "
-              "the corrected one. 'Variationally Consistent': only the test-function gradients are corrected "
-              "(Petrov-Galerkin): the Jacobian is non-symmetric (GMRES) and needs 'Operator' 'Matrix-Free'. 'None': "
-              "the plain one-point quadrature (symmetric; CG).")
-      .oneOf({"Consistent Symmetric", "Variationally Consistent", "None"});
+              "Rueter 2013; docs/thermal.md). Energy stays exactly conserved with either choice. 'Variationally "
+              "Consistent' (the default): the test-function gradients are corrected (Petrov-Galerkin), once per "
+              "connectivity; the Jacobian is non-symmetric (GMRES) and needs 'Operator' 'Matrix-Free'. 'None': the "
+              "plain one-point quadrature (symmetric: CG for a constant conductivity, also 'Operator' 'Assembled').")
+      .oneOf({"Variationally Consistent", "None"});
   s.addDouble("Integration Correction Tolerance", 1e-4,
               "Relative residual at which the correction's CG stops. The linear patch test then holds to about this "
               "times the uncorrected error (case h: 3e-6 of the rise at 1e-4, 2e-8 at 1e-6, 1e-12 at 1e-12); the "
@@ -265,11 +260,9 @@ ParameterSchema ThermalSolver::schema() {
               "exactly. Smaller values cost more CG iterations once per connectivity.", "-")
       .positive().lessThan(1);
   s.addString("Integration Correction Preconditioner", "Two-Level",
-              "The preconditioner of the correction's CG: 'Two-Level' (Jacobi plus a coarse level on aggregates of "
-              "about 4 x 4 x 4 node spacings, factored on every rank: piecewise-linear functions on at most 1,500 "
-              "aggregates for 'Consistent Symmetric', whose system acts like a fourth-order operator; piecewise "
-              "constants on at most 8,000 for 'Variationally Consistent', a graph Laplacian. The iteration count then "
-              "no longer grows with L/h; docs/thermal.md) or 'Jacobi' alone.")
+              "The preconditioner of the correction's CG: 'Two-Level' (Jacobi plus a coarse level of piecewise "
+              "constants on aggregates of about 4 x 4 x 4 node spacings, at most 8,000, factored on every rank; the "
+              "iteration count then no longer grows with L/h; docs/thermal.md) or 'Jacobi' alone.")
       .oneOf({"Two-Level", "Jacobi"});
   s.addBool("Conductivity Derivative", true,
             "Newton's Jacobian includes the term of dk/dT (the conduction flux's change with the temperature): full "
@@ -327,7 +320,6 @@ ThermalSolver::ThermalSolver(const Teuchos::ParameterList& p)
   const Teuchos::ParameterList& ls = p.sublist("Linear Solver");
   solverType_ = ls.get<std::string>("Solver Type");
   correction_ = p.get<std::string>("Integration Correction") == "Variationally Consistent";
-  symmetricCorrection_ = p.get<std::string>("Integration Correction") == "Consistent Symmetric";
   correctionTolerance_ = p.get<double>("Integration Correction Tolerance");
   correctionTwoLevel_ = p.get<std::string>("Integration Correction Preconditioner") == "Two-Level";
   conductivityDerivative_ = p.get<bool>("Conductivity Derivative");
@@ -791,7 +783,7 @@ void ThermalSolver::assemble(const MeshfreeConnectivity& c, const double* w, con
   const LO nl = static_cast<LO>(diagonal_.size());
   const std::int64_t* off = c.offsets().data();
   const LO* nodes = c.nodes().data();
-  const double* G = stepGradients_ ? stepGradients_ : c.gradient().data();
+  const double* G = c.gradient().data();
   const LO* rowPoint = rowPoint_.data();
   const std::uint16_t* rowSlot = rowSlot_.data();
   auto lcl = matrix_->getLocalMatrixHost();
@@ -903,28 +895,22 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     res.patternSeconds = since(t0);
     res.cpuSeconds[0] = cpuNow() - cpu0;
   }
-  // The integration correction, once per connectivity (its cost counts with the pattern): the variationally
-  // consistent one gives xi and xibar for the test gradients; the symmetric one, gradients that replace the LME
-  // ones everywhere.
+  // The integration correction, once per connectivity (its cost counts with the pattern): xi and xibar for the
+  // test gradients.
   const double* xi = nullptr;
   const double* xibar = nullptr;
   const double* G = c.gradient().data();
-  if (correction_ || symmetricCorrection_) {
+  if (correction_) {
     const auto t0 = clock::now();
     const double cpu0 = cpuNow();
-    if (correction_ && !vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
-    if (symmetricCorrection_ && !symVci_) symVci_ = std::make_unique<SymmetricCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
+    if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
-      bool converged = false;
-      const auto take = [&](const auto& st) {  // either correction's statistics (the same fields)
-        res.correctionIterations = st.iterations;
-        res.correctionResidual = st.finalResidual;
-        res.correctionAggregates = st.aggregates;
-        res.correctionCoarseSeconds = st.coarseSeconds;
-        converged = st.converged;
-      };
-      if (correction_) take(vci_->compute(d, c));
-      else take(symVci_->compute(d, c));
+      const auto st = vci_->compute(d, c);
+      res.correctionIterations = st.iterations;
+      res.correctionResidual = st.finalResidual;
+      res.correctionAggregates = st.aggregates;
+      res.correctionCoarseSeconds = st.coarseSeconds;
+      const bool converged = st.converged;
       vciGeneration_ = c.generation();
       vciDisc_ = &d;
       // Any xi keeps the energy balance exact; an unconverged one only satisfies the constraint less well.
@@ -933,13 +919,8 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
                              "iterations (asked %.1e); the linear patch test then holds to about that level\n",
                      res.correctionResidual, res.correctionIterations, correctionTolerance_);
     }
-    if (correction_) {
-      xi = vci_->xi().data();
-      xibar = vci_->xibar().data();
-    } else {
-      G = symVci_->gradients().data();
-      stepGradients_ = G;
-    }
+    xi = vci_->xi().data();
+    xibar = vci_->xibar().data();
     res.patternSeconds += since(t0);
     res.cpuSeconds[0] += cpuNow() - cpu0;
   }
@@ -1220,7 +1201,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         if (globalSigma && !anySigma) ex.sigma = sc.sigma.data();
         if (it == 0) {
           mfJacobian_->setExtras(ex);
-          mfJacobian_->setConnectivity(c, symmetricCorrection_ ? G : nullptr);  // the connectivity is that of this step
+          mfJacobian_->setConnectivity(c);  // the connectivity is that of this step
         } else {
           mfJacobian_->setExtras(ex);
         }

@@ -37,7 +37,6 @@ namespace hotm {
 
 class MatrixFreeJacobian;
 class IntegrationCorrection;
-class SymmetricCorrection;
 // What the matrix-free operator reads ("Matrix-Free Gradients").
 enum class MatrixFreeGradients { Compressed, Double };
 struct LocalDiscretization;
@@ -120,9 +119,6 @@ class ThermalSolver {
   double correctionTolerance_ = 1e-4;
   bool correctionTwoLevel_ = true;     // the correction's CG with the coarse level (thermal/Hotm_CoarseSpace)
   std::unique_ptr<IntegrationCorrection> vci_;
-  bool symmetricCorrection_ = false;  // "Consistent Symmetric" (thermal/Hotm_SymmetricCorrection)
-  std::unique_ptr<SymmetricCorrection> symVci_;
-  const double* stepGradients_ = nullptr;  // the symmetric correction's gradients for assemble() (null: the LME ones)
   std::uint64_t vciGeneration_ = 0;
   const LocalDiscretization* vciDisc_ = nullptr;
   Teuchos::RCP<mv_t> previous_;  // T^n-1 (owned) for BDF2
