@@ -4,8 +4,8 @@
      A Gmsh box of 200 x 100 x 100 um with a uniform flux of 2e8 W/m^2 on its top face, gamma 1.8, two backward
      Euler steps of 2 us (sqrt(alpha dt) is about one element at the benchmark size). Two materials: Ti-6Al-4V-like
      with constant properties (the step is linear: one Newton iteration, as in laplacianFoam) or with
-     temperature-dependent specific heat and conductivity (a few Newton iterations per step). The nodes do not
-     move: the pattern is built in the first step and reused in the second. "Element Size" 1.95e-6 gives about
+     temperature-dependent specific heat and conductivity (a few Newton iterations per step). Without a
+     "Prescribed Motion" the nodes do not move: the pattern is built in the first step and reused after. "Element Size" 1.95e-6 gives about
      211,000 nodes and 1.2 million material points. Output: only the initial and final states, no material points. -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">
