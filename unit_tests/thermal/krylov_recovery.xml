@@ -1,5 +1,5 @@
-<!-- Krylov failures the adaptive time-step control recovers from: CG is allowed 12 iterations, a full step of
-     1e-4 s needs 14-15 and half of it fewer, so the control halves the failed steps and lets them grow again; the run must
+<!-- Krylov failures the adaptive time-step control recovers from: GMRES (the automatic choice with the default
+     integration correction) is allowed 12 iterations, a full step of 1e-4 s needs more and half of it fewer, so the control halves the failed steps and lets them grow again; the run must
      finish, with the failures in run.log, and conserve energy (run_energy.sh). -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">
