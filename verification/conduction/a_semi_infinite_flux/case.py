@@ -52,13 +52,13 @@ PARAMETERS = {
 
 JUSTIFICATION = """\
 Tolerance 1% for each quantity at the finest CI resolution h = 10 um (h / sqrt(alpha t) = 0.14, seven elements
-per diffusion length), where 0.21% (`rise_l2`), 0.24% (`rise_l2_interior`) and 0.14% (`surface_rise`) are
-measured with the default symmetric correction (0.20%, 0.24%, 0.12% with the variationally consistent one): a second-order method leaves a few tenths of a percent at this h/sqrt(alpha t), so 1% fails a wrong
+per diffusion length), where 0.20% (`rise_l2`), 0.24% (`rise_l2_interior`) and 0.12% (`surface_rise`) are
+measured with the default (variationally consistent) correction: a second-order method leaves a few tenths of a percent at this h/sqrt(alpha t), so 1% fails a wrong
 flux, capacity or conductivity (each is a percent-level error) but not the discretisation. The BDF2 time error is
 2.4e-4 at h = 20 um and 6.0e-5 at 10 um (L2, against dt/4; measured before the integration correction): of
 the same order h^2 and 3% of the spatial error.
-Orders (least squares over 20/14/10 um): 2.06 over all points, 2.06 over the interior (depth >= 20 um), 2.16 for
-the top-layer mean (2.10, 2.07, 2.41 with the variationally consistent correction); the two norms are asserted at >= 1.8 (the smooth solution, second-order expectation). The
+Orders (least squares over 20/14/10 um): 2.10 over all points, 2.07 over the interior (depth >= 20 um), 2.41 for
+the top-layer mean; the two norms are asserted at >= 1.8 (the smooth solution, second-order expectation). The
 top-layer mean's order is reported only: it is a mean over a layer whose thickness is h/2.
 Before the integration correction ("Integration Correction" "None") the norm over all points converged at only
 1.40 (0.52% at 10 um): the one-point quadrature does not satisfy the discrete divergence theorem, so a layer

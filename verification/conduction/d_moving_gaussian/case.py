@@ -65,12 +65,11 @@ other end: 6.5% of the beam missed the body in HOTM, while the image-source refe
 adiabatic face back into the box (at x = 265 um the reference read 1033 K of rise, 678 K for a long box, HOTM
 783 K). The box now reaches 4.5 sigma beyond both beam ends. (2) BDF2 steps took the loads averaged over
 [t_n, t_n+1], i.e. at t_n+1/2, an O(dt) lag of the moving source (the field too hot behind the beam); BDF2 steps
-now average over [t_n+1 - dt/2, t_n+1 + dt/2] (docs/thermal.md). Now (the symmetric correction, the default; the
-variationally consistent one in parentheses): surface RMS 3.2%, 1.26%, 0.69% at 10, 7.1, 5 um (the same),
-least-squares order 2.22 (2.23), asserted at 1% and order >= 1.8; width 0.40%, 0.13%, 0.15% (0.48%, 0.18%, 0.13%);
-tail 1.9%, 0.44%, 0.28% (1.8%, 0.41%, 0.24%). The width and tail are still not order-asserted: they are
-interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 3.2/-0.4 (2.9/0.7)
-for the width, 4.2/1.3 (4.3/1.5) for the tail)."""
+now average over [t_n+1 - dt/2, t_n+1 + dt/2] (docs/thermal.md). Now (the variationally consistent correction, the
+default): surface RMS 3.2%, 1.26%, 0.69% at 10, 7.1, 5 um, least-squares order 2.23, asserted at 1% and order
+>= 1.8; width 0.48%, 0.18%, 0.13%; tail 1.8%, 0.41%, 0.24%. The width and tail are still not order-asserted: they
+are interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 2.9/0.7
+for the width, 4.3/1.5 for the tail)."""
 
 
 def resolutions(level):
