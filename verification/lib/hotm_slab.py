@@ -94,15 +94,13 @@ axis (HOTM probes: the LME field) is compared with the Fourier series (`hotm_ana
 
 
 JUSTIFICATION = """\
-Tolerance 1% at the finest CI resolution h = 5 um (L / h = 20): measured errors there are 0.02-0.27% (both
-boundary conditions, both Fourier numbers; with the symmetric correction, the default; 0.01-0.27% with the
-variationally consistent one, whose figures follow in parentheses). The order is asserted (>= 1.8) on the RMS
-profile error at Fo = 0.1, measured 1.97 (Dirichlet) and 1.93 (convection) (1.96 and 1.87) least squares over
-10/7.1/5 um. It is reported, not asserted, for the mid-plane point value at Fo = 0.1 (pairwise 2.11 then 1.26
-(Dirichlet), 2.04 then 1.35 (convection): 1.68 and 1.69 least squares (2.04 then 1.34, 1.99 then 1.40: 1.69 and
-1.70)), and for both quantities at Fo = 0.5, where the errors are 0.01-0.3% (0.01-0.2%) already at h = 10 um and
-move by the mesh-to-mesh scatter of the unstructured Gmsh meshes (pairwise orders between -3.7 and 6.8 (-7.8 and
-7.8)). Before the integration correction the mid-plane value converged at 1.84
+Tolerance 1% at the finest CI resolution h = 5 um (L / h = 20): measured errors there are 0.01-0.27% (both
+boundary conditions, both Fourier numbers; the variationally consistent correction, the default). The order is
+asserted (>= 1.8) on the RMS profile error at Fo = 0.1, measured 1.96 (Dirichlet) and 1.88 (convection) least
+squares over 10/7.1/5 um. It is reported, not asserted, for the mid-plane point value at Fo = 0.1 (pairwise 2.04
+then 1.34 (Dirichlet), 1.99 then 1.40 (convection): 1.69 and 1.70 least squares), and for both quantities at
+Fo = 0.5, where the errors are 0.02-0.21% already at h = 10 um and move by the mesh-to-mesh scatter of the
+unstructured Gmsh meshes (pairwise orders between -7.7 and 7.8). Before the integration correction the mid-plane value converged at 1.84
 and the Fo = 0.5 errors were 10-50 times larger (0.2-0.5% at 5 um, stagnating); the correction removed that floor
 but not the scatter of a single point value. The column's width is fixed (40 um): with a 4h-wide column (similar
 meshes) the lateral LME discretization is never refined and an error floor of 0.4% at Fo = 0.5 was measured.
