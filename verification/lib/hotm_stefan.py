@@ -101,8 +101,8 @@ JUSTIFICATION = """\
 Tolerance 1% at the finest CI resolution h = 5 um, where sigma_T = 0.01 (Tw - Tm). The model converges to the
 sharp one-phase problem as h and sigma_T shrink together; the smoothing (and the subcooling of 3 sigma_T that
 keeps the initial state out of the transition) is a first-order perturbation in sigma_T, so first order is the
-expectation. Measured (CI, 10 / 7.1 / 5 um, with the symmetric correction, the default): St = 0.1: +1.28%, +1.05%,
-+0.83% (order 0.63); St = 1: -0.96%, -0.41%, -0.11% (order 3.1). Before the integration correction: St = 0.1:
+expectation. Measured (CI, 10 / 7.1 / 5 um, with the variationally consistent correction, the default;
+2026-12-22): St = 0.1: +1.29%, +1.06%, +0.83% (order 0.63); St = 1: -0.96%, -0.39%, -0.11% (order 3.1). Before the integration correction: St = 0.1:
 +1.14%, +0.96%, +0.73% (order about 0.65); St = 1: +1.04%, +0.53%, +0.19% (order about 2). Asserted: 1% at 5 um
 and a least-squares order >= 0.5 (the issue asks that the front converge as the smoothing shrinks; the St = 0.1
 case converges more slowly than first order over this range, which is reported as measured). The front is the

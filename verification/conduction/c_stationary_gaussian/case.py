@@ -48,10 +48,10 @@ PARAMETERS = {
 JUSTIFICATION = """\
 Tolerance 1% at the finest CI resolution h = 7.1 um (a / h = 7), at times from 0.2 ms, when the diffusion length
 sqrt(alpha t) = 32 um is more than 3 h; earlier times (the first steps, where the rise grows like sqrt(t) and the
-peak is under-resolved) are in the plot, not asserted. Measured (2026-12-16, with the variationally consistent
+peak is under-resolved) are in the plot, not asserted. Measured (2026-12-22, with the variationally consistent
 correction, the default), at 14.1 / 10 / 7.1 um: centre rise at 0.2 ms 1.39% / 0.026% / 0.041%, at 0.5 ms 1.75% /
 0.40% / 0.23%, at 1 ms 1.74% / 0.47% / 0.25%; `rise_l2_1ms`, the volume-weighted L2 error of the whole field at
-1 ms, 0.85% at 14.1 um, pairwise orders 2.04 and 2.47, least squares 2.25, asserted >= 1.8. The time error is negligible: four
+1 ms, 0.85% / 0.42% / 0.18%, pairwise orders 2.04 and 2.47, least squares 2.25, asserted >= 1.8. The time error is negligible: four
 times more steps changed these errors by less than 0.01% (of the rise; measured on the earlier box below). The centre value is a point value at a
 corner of an unstructured mesh, where three boundary faces meet and the surface load is lumped to the nodes by
 their tributary areas: it scatters from mesh to mesh (at 14.1 um it is 1.5%; with the variationally consistent

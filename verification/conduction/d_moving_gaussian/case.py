@@ -68,7 +68,7 @@ adiabatic face back into the box (at x = 265 um the reference read 1033 K of ris
 now average over [t_n+1 - dt/2, t_n+1 + dt/2] (docs/thermal.md). Now (the variationally consistent correction, the
 default): surface RMS 3.2%, 1.26%, 0.69% at 10, 7.1, 5 um, least-squares order 2.23, asserted at 1% and order
 >= 1.8; width 0.48%, 0.18%, 0.13%; tail 1.8%, 0.41%, 0.24%. The width and tail are still not order-asserted: they
-are interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 2.9/0.7
+are interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 2.9/0.75
 for the width, 4.3/1.5 for the tail)."""
 
 
