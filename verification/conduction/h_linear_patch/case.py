@@ -39,7 +39,7 @@ JUSTIFICATION = """\
 Tolerance 1e-8 of the rise at every resolution: with the integration correction the scheme is exact for linear
 fields, so what is left is the solvers' (GMRES 1e-13, Newton 1e-11; the correction's CG, run here to 1e-12
 relative with "Integration Correction Tolerance", leaves the constraint violated by ~1e-12 of its size) and
-round-off: 4e-13 to 2e-12 of the rise is measured on 1 and 2 ranks. At the default correction tolerance 1e-4
+round-off: 7.2e-14 to 1.0e-13 of the rise is measured on 1 and 2 ranks (2026-12-22; 4e-13 to 2e-12 on 2026-12-16). At the default correction tolerance 1e-4
 the same block measured 1.3e-6, 1.8e-6, 3.0e-6 (2e-8 at 1e-6, 2.5e-5 at 1e-3, 1e-3 at 1e-2).
 Without the correction ("Integration Correction" "None") the same block measured a maximum error of 1.9%, 1.3%, 1.6% of
 the rise (h = 20, 14, 10 um), and a Dirichlet-Dirichlet column 0.82%, 0.27%, 0.11% in L2 (verification/README.md).
