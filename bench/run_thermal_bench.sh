@@ -3,18 +3,19 @@
 # gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
 #  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
 #     Gauss-Seidel) and the matrix-free one (Jacobi, the default) with its gradients compressed (32-bit fixed
-#     point, the default) and in double: nodes, material points, mean support size,
+#     point, the default) and in double, without the integration correction, and the default (matrix-free,
+#     compressed, "Variationally Consistent"): nodes, material points, mean support size,
 #     matrix entries per row, per step the pattern / assembly / solve / residual time per node (core-us = rank 0
 #     wall time x ranks / nodes), the time in the matrix-free products, Newton and Krylov iterations, the final
 #     relative Newton residual, and the peak resident memory of each rank.
 #  2. A refinement series (three smaller meshes, 1 rank): Krylov iterations per Newton iteration for every
-#     preconditioner the solver offers (and the matrix-free one with each integration correction, whose own CG
+#     preconditioner the solver offers (and the matrix-free one with the integration correction, whose own CG
 #     iteration count is printed too), to show how the iteration count grows as h shrinks at fixed dt.
 # usage: bench/run_thermal_bench.sh [np]    (np = 1 or 2: only that rank count in part 1; default both)
 # Environment: BUILD (build directory, default build), H (element size of part 1, default 1.95e-6 m: ~211,000
 # nodes), SERIES (element sizes of part 2, default "8e-6 5.66e-6 4e-6"), MATERIAL ("constant", the default, or
 # "temperature-dependent"), PARTS ("1 2"), CONFIGS and SERIES_CONFIGS (part 1's and part 2's lists, see below),
-# STEPS (2) time steps of 2 us, MOTION=v moves the nodes at v m/s along x (see below),
+# STEPS (2) time steps of 2 us, MOTION=v moves the nodes at v m/s along x and STRETCH deforms them (see below),
 # KEEP=1 keeps the run directories, REPEAT=n runs part 1 n times (interleaved) and adds the minimum, median and
 # maximum of each configuration's last step over the runs (this VM's speed varies by up to 2x between runs).
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
@@ -30,15 +31,22 @@ REPEAT=${REPEAT:-1}
 STEPS=${STEPS:-2}
 FINAL_TIME=$(python3 -c "print(f'{2e-6 * $STEPS:g}')")
 # MOTION=v (m/s): the nodes move at v along x, so every step makes the connectivity, the correction and the copy
-# of the gradients again (a run whose nodes move); use with STEPS=3 or more.
+# of the gradients again (a run whose nodes move); use with STEPS=3 or more. A translation leaves the shape
+# functions as they were (the correction's CG, warm-started, then has nothing to do); STRETCH="G11,...,G33" (1/s,
+# row-major, the "Prescribed Motion" "Stretch Rate") deforms the box as well, so that the supports, the shape
+# functions and the correction change from step to step, as they do when mechanics moves the nodes.
 MOTION_XML=""
-if [ -n "${MOTION:-}" ]; then
-  MOTION_XML="<ParameterList name=\"Prescribed Motion\"><Parameter name=\"Velocity\" type=\"Array(double)\" value=\"{$MOTION, 0, 0}\"/></ParameterList>"
+if [ -n "${MOTION:-}${STRETCH:-}" ]; then
+  MOTION_XML="<ParameterList name=\"Prescribed Motion\"><Parameter name=\"Velocity\" type=\"Array(double)\" value=\"{${MOTION:-0}, 0, 0}\"/>"
+  if [ -n "${STRETCH:-}" ]; then
+    MOTION_XML="$MOTION_XML<Parameter name=\"Stretch Rate\" type=\"Array(double)\" value=\"{$STRETCH}\"/>"
+  fi
+  MOTION_XML="$MOTION_XML</ParameterList>"
 fi
 # Part 1's configurations, operator:preconditioner:gradients:correction ('_' for ' ' in the correction).
 # Part 2's, operator:preconditioner[:correction].
-SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Consistent_Symmetric Matrix-Free:DIAGONAL:Variationally_Consistent"}
-CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Consistent_Symmetric Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
+SERIES_CONFIGS=${SERIES_CONFIGS:-"Assembled:RELAXATION Assembled:CHEBYSHEV Assembled:DIAGONAL Assembled:RILUK Assembled:ILUT Assembled:SCHWARZ Matrix-Free:DIAGONAL Matrix-Free:DIAGONAL:Variationally_Consistent"}
+CONFIGS=${CONFIGS:-"Assembled:RELAXATION:Compressed:None Matrix-Free:DIAGONAL:Compressed:None Matrix-Free:DIAGONAL:Double:None Matrix-Free:DIAGONAL:Compressed:Variationally_Consistent"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export HOTM_THERMAL_REPORT=1  # the solver prints one line per step (sizes, phase times) on stderr
 WORK=$(mktemp -d)
@@ -83,20 +91,26 @@ if mode == "big":
         s0 = r["steps"][0]
         us = lambda sec: 1e6 * sec * r["np"] / r["nodes"]
         op, pc, grad = name.split("_")[1:4]
-        corr = (", correction 'Variationally Consistent'" if "Variationally" in name else
-                ", correction 'Consistent Symmetric' (the default)" if "Symmetric" in name else ", no correction")
+        corr = ", correction 'Variationally Consistent' (the default)" if "Variationally" in name else ", no correction"
         entries = f"{s0['entries'] / s0['rows']:.1f} entries per row" if s0["entries"] else "no matrix"
         print(f"-- {r['np']} rank(s), {op}, {pc}{', gradients ' + grad if op == 'Matrix-Free' else ''}{corr}: {r['nodes']} nodes, {r['points']} material points, "
               f"{s0['support_entries'] / r['points']:.1f} support nodes per point, {entries}; "
               f"load average {r['load']}")
         print("   step | pattern | assembly |  solve |  p+a+s | residual | products | Newton | Krylov | Newton residual | "
-              "core-us per node; p+a+s from the CPU time of rank 0")
+              "core-us per node; p+a+s from the CPU time of rank 0; the correction's CG iterations in the step (-: none)")
         for i, s in enumerate(r["steps"]):
             tot = us(s["pattern_s"] + s["assembly_s"] + s["solve_s"])
             cpu = us(s["pattern_cpu"] + s["assembly_cpu"] + s["solve_cpu"])
             print(f"   {i + 1:4d} | {us(s['pattern_s']):7.2f} | {us(s['assembly_s']):8.2f} | {us(s['solve_s']):6.2f} | "
                   f"{tot:6.2f} | {us(s['residual_s']):8.2f} | {us(s.get('apply_s', 0)):8.2f} | {int(s['newton']):6d} | "
-                  f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f}")
+                  f"{int(s['krylov']):6d} | {s.get('relative_residual', 0):15.2e} | {cpu:.2f} | "
+                  f"{int(s['correction_iterations']) if s.get('correction_iterations', -1) >= 0 else '-'}")
+        if len(r["steps"]) > 2:  # moving nodes: the steps after the first remake the connectivity alike
+            later = r["steps"][1:]
+            mean = lambda key: sum(us(s[key]) for s in later) / len(later)
+            print(f"   steps 2-{len(r['steps'])}, mean: pattern {mean('pattern_s'):.2f} | assembly {mean('assembly_s'):.2f} | "
+                  f"solve {mean('solve_s'):.2f} (products {mean('apply_s'):.2f}) | p+a+s "
+                  f"{mean('pattern_s') + mean('assembly_s') + mean('solve_s'):.2f} | residual {mean('residual_s'):.2f}")
         if s0.get("correction_iterations", -1) >= 0:
             print(f"   integration correction (in step 1's pattern time): {int(s0['correction_iterations'])} CG iterations, "
                   f"relative residual {s0['correction_residual']:.1e}, {int(s0.get('correction_aggregates', 0))} coarse "
@@ -125,7 +139,6 @@ else:  # series: names are <prefix>_<h index>_<operator>_<preconditioner>
     for name in names:
         _, k, op, pc = name.split("_")[:4]
         if name.endswith("_VC"): pc += " + VC correction"
-        if name.endswith("_CS"): pc += " + symmetric correction"
         r = parse(name)
         sizes[int(k)] = r["nodes"]
         its = [s["krylov"] / max(1, s["newton"]) for s in r["steps"]]
@@ -173,7 +186,7 @@ case " $PARTS " in *" 2 "*)
     for cfg in $SERIES_CONFIGS; do
       set -- $(echo "$cfg" | tr : ' ')
       suffix=""
-      case "${3:-}" in Variationally*) suffix=_VC ;; Consistent*) suffix=_CS ;; esac
+      case "${3:-}" in Variationally*) suffix=_VC ;; esac
       name="ser_${k}_$1_$2$suffix"
       run "$name" 1 "$h" "$1" "$2" Compressed "${3:-None}"
       names="$names $name"

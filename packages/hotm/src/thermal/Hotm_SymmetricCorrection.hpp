@@ -1,7 +1,9 @@
 #pragma once
-// A symmetric integration correction ("Integration Correction" "Consistent Symmetric"): corrected gradients used
-// as test *and* trial functions, so the conduction operator sum_p V_p k_p G^_a(x_p) . G^_b(x_p) stays symmetric
-// (CG, the 14-byte compressed kernel) and still
+// A symmetric integration correction: corrected gradients used as test *and* trial functions. The mechanics uses
+// them ("Mechanics" "Corrected Gradients") for the strain increment and the internal forces alike, which keeps the
+// stiffness symmetric and passes the mechanical patch test. (The thermal step used it as "Integration Correction"
+// "Consistent Symmetric" until its moving-node benchmark, run before the right-hand side's null-space part was
+// removed, diverged; bench/thermal_history.md.) The gradients
 //   (i)   sums to zero over the nodes at each point (energy is conserved exactly),
 //   (ii)  reproduces linear fields exactly: sum_a G^_a(x_p) x_a^T = I (the temperature gradient of a linear field),
 //   (iii) satisfies the discrete divergence theorem sum_p V_p G^_a(x_p) = b_a (the linear patch test).
