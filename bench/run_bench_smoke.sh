@@ -1,16 +1,16 @@
-#!/bin/sh
+#!/bin/bash
 # Smoke test of the two benchmarks (ctest bench_smoke): runs bench/run_meshfree_bench.sh as it is and
 # bench/run_thermal_bench.sh on small meshes (every configuration, parts 1 and 2, 1 and 2 ranks), then checks that
 # each printed every table it documents and that every run converged. It keeps the scripts working as the
 # inputs and the solver change; the figures themselves are not checked (timings are not tests).
 # usage: bench/run_bench_smoke.sh [build dir]   (default build)
-set -eu
+set -euo pipefail  # a failing hotm inside a pipeline (hotm ... | grep) must fail the script
 HERE=$(cd "$(dirname "$0")" && pwd)
 BUILD=$(cd "${1:-$HERE/../build}" && pwd)
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
-sh "$HERE/run_meshfree_bench.sh" "$BUILD" > "$OUT/meshfree.txt" 2>&1 || { cat "$OUT/meshfree.txt"; exit 1; }
-BUILD="$BUILD" H=1e-5 SERIES="1.6e-5 1.13e-5 8e-6" sh "$HERE/run_thermal_bench.sh" > "$OUT/thermal.txt" 2>&1 ||
+bash "$HERE/run_meshfree_bench.sh" "$BUILD" > "$OUT/meshfree.txt" 2>&1 || { cat "$OUT/meshfree.txt"; exit 1; }
+BUILD="$BUILD" H=1e-5 SERIES="1.6e-5 1.13e-5 8e-6" bash "$HERE/run_thermal_bench.sh" > "$OUT/thermal.txt" 2>&1 ||
   { cat "$OUT/thermal.txt"; exit 1; }
 python3 - "$OUT/meshfree.txt" "$OUT/thermal.txt" <<'EOF'
 import re, sys

@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/bin/bash
 # Meshfree benchmark: prints problem size, ranks, and core-microseconds per material point for the neighbour
 # search and the LME shape functions with gradients, with mean support size and Newton iterations.
 #  1. the LME kernel and the search alone (drivers/hotm_bench_lme: perturbed lattice, 105,456 points, serial), with
@@ -7,7 +7,7 @@
 #     on 1 and 2 MPI ranks, with the automatically chosen kernel (HOTM_LME_KERNEL=baseline|avx2 overrides it).
 # The 1-minute load average is printed before each run: the figures mean little on a busy machine.
 # usage: bench/run_meshfree_bench.sh [build dir]   (default build)
-set -eu
+set -euo pipefail  # a failing hotm inside a pipeline (hotm ... | grep) must fail the script
 HERE=$(cd "$(dirname "$0")" && pwd)
 BUILD=$(cd "${1:-$HERE/../build}" && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

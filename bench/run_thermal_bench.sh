@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/bin/bash
 # Thermal-step benchmark (docs/thermal.md, "Benchmark"): the cost per node of one implicit thermal step at
 # gamma 1.8, from bench/thermal_bench.xml (a Gmsh box, flux on the top, two steps of 2 us).
 #  1. The large case (>= 200,000 nodes) on 1 and 2 MPI ranks, for the assembled Jacobian (Ifpack2 symmetric
@@ -18,7 +18,7 @@
 # KEEP=1 keeps the run directories, REPEAT=n runs part 1 n times (interleaved) and adds the minimum, median and
 # maximum of each configuration's last step over the runs (this VM's speed varies by up to 2x between runs).
 # Part 1 takes about 30 minutes on 2 cores and up to ~9 GB of memory (assembled, 1 rank); part 2 about 10.
-set -eu
+set -euo pipefail  # a failing hotm inside a pipeline (hotm ... | grep) must fail the script
 HERE=$(cd "$(dirname "$0")" && pwd)
 BUILD=$(cd "${BUILD:-$HERE/../build}" && pwd)
 H=${H:-1.95e-6}

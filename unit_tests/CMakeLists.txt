@@ -27,7 +27,7 @@ set_tests_properties(xdmf_paraview_np1_vs_np2 PROPERTIES LABELS "io;mpi;np2" PRO
 
 # docs/input_reference.md is generated from the registries: it must match what this build prints.
 add_test(NAME docs_input_reference_current
-  COMMAND sh -c "'$<TARGET_FILE:hotm_exe>' --list-types-markdown | diff -u '${PROJECT_SOURCE_DIR}/docs/input_reference.md' - && echo 'docs/input_reference.md is current'")
+  COMMAND bash -c "set -o pipefail; '$<TARGET_FILE:hotm_exe>' --list-types-markdown | diff -u '${PROJECT_SOURCE_DIR}/docs/input_reference.md' - && echo 'docs/input_reference.md is current'")
 set_tests_properties(docs_input_reference_current PROPERTIES LABELS docs)
 
 # Runs that must stop with exit 6, one message naming the step and the cause, and the output written before
@@ -35,10 +35,10 @@ set_tests_properties(docs_input_reference_current PROPERTIES LABELS docs)
 # steps 0 and 1 kept), and a thermal step the adaptive time-step control cannot rescue (CG allowed one
 # iteration; the step halved six times down to the minimum; the initial state kept).
 foreach(np 1 2)
-  add_test(NAME unstable_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
+  add_test(NAME unstable_run_np${np} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
            unstable_motion.xml unstable_run 2 "run stopped at step 2: material point [0-9]* has det(dF) = " --
            ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:hotm_exe>)
-  add_test(NAME thermal_failure_run_np${np} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
+  add_test(NAME thermal_failure_run_np${np} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stopped.sh
            thermal_failure.xml thermal_failure_run 1
            "run stopped at step 1 (t = 0.000e+00 s): the thermal solve failed: the linear solver (CG) did not converge in 1 iterations"
            "with a sub-step of 1.563e-06 s, and a smaller one would be below Minimum Time Step = 1.000e-06 s" --

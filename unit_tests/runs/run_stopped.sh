@@ -1,9 +1,9 @@
-#!/bin/sh
+#!/bin/bash
 # usage: run_stopped.sh <input in this directory> <run directory it names> <output times> <pattern>... -- <launcher
 # and hotm...>: the run must stop with exit 6 and exactly one "hotm:" message on stderr matching every pattern
 # (grep basic regular expressions), run.log must have that message, and fields.xmf must list the given number of
 # output times (the states written before the stop).
-set -u
+set -uo pipefail  # not -e: the run's exit code is checked below
 HERE=$(cd "$(dirname "$0")" && pwd)
 INPUT=$1; RUN=$2; TIMES=$3
 shift 3

@@ -2,7 +2,8 @@
 // synthetic supports (points in a grid of nodes, ~90 support nodes each, random gradients that sum to zero per
 // point like the LME ones), the compressed (32-bit fixed point) operator agrees with the double one to 1e-8 of its
 // scale, maps a constant field to zero, is symmetric, has the diagonal of the double one, does not depend on the
-// blocking, and its AVX2 and portable kernels agree. Serial: every rank runs it alone.
+// blocking, and its AVX2 and portable kernels agree (a visible skip on a CPU without AVX2 and FMA). Serial: every
+// rank runs it alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "thermal/Hotm_CompressedGradients.hpp"
@@ -146,7 +148,15 @@ TEST(ConductionKernels, BlockingDoesNotChangeTheOperator) {
   }
 }
 
+// True if a vector kernel is there to compare with; otherwise the test skips visibly (the portable kernel
+// compared with itself would pass and prove nothing).
+bool vectorKernelPresent() { return std::string(hotm::conductionKernelName()) != "portable"; }
+
+const char* const kNoVectorKernel = "no vector (AVX2 + FMA) conduction kernel on this CPU: nothing to compare the "
+                                    "portable kernel with";
+
 TEST(ConductionKernels, PortableAndVectorKernelsAgree) {
+  if (!vectorKernelPresent()) GTEST_SKIP() << kNoVectorKernel;
   const Supports s = makeSupports(8);
   hotm::CompressedGradients c;
   c.blockPoints = 50;
@@ -168,41 +178,67 @@ TEST(ConductionKernels, PortableAndVectorKernelsAgree) {
 // The non-symmetric Jacobian (integration correction and k'(T) term): the compressed kernel agrees with the
 // double one, both kernels of the compressed one agree, a constant field still maps to zero (without the k'(T)
 // term), and the columns sum to zero (conservation: sum_a grad~N_a = 0 for any xi), on both versions.
-TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
-  const Supports s = makeSupports(8);
+// Inputs of the non-symmetric kernels on the supports s: positive shape functions summing to one per point, a
+// random xi per node and its point averages, sigma, and a temperature field x.
+struct GeneralInputs {
+  std::vector<double> N, xi, xibar, sigma, x;
+};
+
+GeneralInputs makeGeneralInputs(const Supports& s) {
   const std::size_t np = s.off.size() - 1;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(0, 1);
-  // Positive shape functions summing to one per point, a random xi per node and its point averages, and sigma.
-  std::vector<double> N(s.nodes.size()), xi(3 * static_cast<std::size_t>(s.numNodes)), xibar(3 * np, 0.0), sigma(3 * np);
+  GeneralInputs g;
+  g.N.resize(s.nodes.size());
+  g.xi.resize(3 * static_cast<std::size_t>(s.numNodes));
+  g.xibar.assign(3 * np, 0.0);
+  g.sigma.resize(3 * np);
   for (std::size_t p = 0; p < np; ++p) {
     double sum = 0;
-    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) sum += (N[e] = 0.05 + U(rng));
-    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) N[e] /= sum;
+    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) sum += (g.N[e] = 0.05 + U(rng));
+    for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e) g.N[e] /= sum;
   }
-  for (auto& v : xi) v = 1e3 * (U(rng) - 0.5);
+  for (auto& v : g.xi) v = 1e3 * (U(rng) - 0.5);
   for (std::size_t p = 0; p < np; ++p)
     for (std::int64_t e = s.off[p]; e < s.off[p + 1]; ++e)
-      for (int k = 0; k < 3; ++k) xibar[3 * p + k] += N[e] * xi[3 * static_cast<std::size_t>(s.nodes[e]) + k];
+      for (int k = 0; k < 3; ++k) g.xibar[3 * p + k] += g.N[e] * g.xi[3 * static_cast<std::size_t>(s.nodes[e]) + k];
   for (std::size_t p = 0; p < np; ++p)
-    for (int k = 0; k < 3; ++k) sigma[3 * p + k] = 1e-9 * (U(rng) - 0.5) * 1e3;
-  hotm::CompressedGradients c;
-  c.blockPoints = 200;
+    for (int k = 0; k < 3; ++k) g.sigma[3 * p + k] = 1e-9 * (U(rng) - 0.5) * 1e3;
+  g.x.resize(s.numNodes);
+  for (auto& v : g.x) v = 300 + 1000 * U(rng);
+  return g;
+}
+
+void assignCorrected(const Supports& s, const GeneralInputs& g, hotm::CompressedGradients& c) {
   hotm::CompressedGradients::Correction corr;
-  corr.N = N.data();
-  corr.xi = xi.data();
-  corr.xibar = xibar.data();
-  c.assign(s.off.data(), np, s.G.data(), s.nodes.data(), &corr, N.data());
+  corr.N = g.N.data();
+  corr.xi = g.xi.data();
+  corr.xibar = g.xibar.data();
+  c.blockPoints = 200;
+  c.assign(s.off.data(), s.off.size() - 1, s.G.data(), s.nodes.data(), &corr, g.N.data());
+}
+
+hotm::JacobianExtras extras(const GeneralInputs& g, bool withSigma) {
+  hotm::JacobianExtras ex;
+  ex.N = g.N.data();
+  ex.xi = g.xi.data();
+  ex.xibar = g.xibar.data();
+  ex.sigma = withSigma ? g.sigma.data() : nullptr;
+  return ex;
+}
+
+TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
+  const Supports s = makeSupports(8);
+  const std::size_t np = s.off.size() - 1;
+  const GeneralInputs g = makeGeneralInputs(s);
+  const std::vector<double>& x = g.x;
+  const std::vector<double> ones(s.numNodes, 1000.0);
+  hotm::CompressedGradients c;
+  assignCorrected(s, g, c);
   ASSERT_TRUE(c.hasCorrected());
   ASSERT_TRUE(c.hasShape());
-  std::vector<double> x(s.numNodes), ones(s.numNodes, 1000.0);
-  for (auto& v : x) v = 300 + 1000 * U(rng);
   for (int withSigma = 0; withSigma < 2; ++withSigma) {
-    hotm::JacobianExtras ex;
-    ex.N = N.data();
-    ex.xi = xi.data();
-    ex.xibar = xibar.data();
-    ex.sigma = withSigma ? sigma.data() : nullptr;
+    const hotm::JacobianExtras ex = extras(g, withSigma != 0);
     const auto run = [&](bool compressed, const std::vector<double>& in) {
       std::vector<double> y(s.numNodes, 0.0);
       if (compressed)
@@ -237,11 +273,6 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     double dp = 0;
     for (int a = 0; a < s.numNodes; ++a) dp = std::max(dp, std::abs(yp[a] - yd[a]));
     EXPECT_GT(dp, 1e-3 * scale);
-    // Portable and vector kernels of the compressed version.
-    hotm::conductionKernelForcePortable(true);
-    const auto y2 = run(true, x);
-    hotm::conductionKernelForcePortable(false);
-    for (int a = 0; a < s.numNodes; ++a) EXPECT_NEAR(y2[a], yc[a], 1e-12 * scale);
     // The double diagonal is the operator's: e_a . J e_a for a few nodes.
     std::vector<double> dg(s.numNodes, 0.0);
     hotm::conductionDiagonalGeneral(s.off.data(), np, s.nodes.data(), s.G.data(), s.w.data(), ex, dg.data());
@@ -259,6 +290,27 @@ TEST(ConductionKernels, GeneralKernelsAgreeAndConserve) {
     plain.assign(s.off.data(), np, s.G.data(), s.nodes.data());
     std::vector<double> yr(s.numNodes, 0.0);
     EXPECT_THROW(plain.applyGeneral(s.w.data(), ex, x.data(), yr.data()), std::invalid_argument);
+  }
+}
+
+// The portable and vector kernels of the compressed non-symmetric product agree (with and without the k'(T) term).
+TEST(ConductionKernels, GeneralPortableAndVectorKernelsAgree) {
+  if (!vectorKernelPresent()) GTEST_SKIP() << kNoVectorKernel;
+  const Supports s = makeSupports(8);
+  const GeneralInputs g = makeGeneralInputs(s);
+  hotm::CompressedGradients c;
+  assignCorrected(s, g, c);
+  for (int withSigma = 0; withSigma < 2; ++withSigma) {
+    const hotm::JacobianExtras ex = extras(g, withSigma != 0);
+    std::vector<double> yv(s.numNodes, 0.0), yp(s.numNodes, 0.0);
+    c.applyGeneral(s.w.data(), ex, g.x.data(), yv.data());
+    hotm::conductionKernelForcePortable(true);
+    EXPECT_STREQ(hotm::conductionKernelName(), "portable");
+    c.applyGeneral(s.w.data(), ex, g.x.data(), yp.data());
+    hotm::conductionKernelForcePortable(false);
+    const double scale = maxAbs(yv);
+    ASSERT_GT(scale, 0.0);
+    for (int a = 0; a < s.numNodes; ++a) EXPECT_NEAR(yp[a], yv[a], 1e-12 * scale) << "sigma " << withSigma;
   }
 }
 
