@@ -1,11 +1,16 @@
 #!/usr/bin/env python3
 """Runs hotm on every bad input of the corpus and checks that each one
   - exits with the expected non-zero code,
-  - prints exactly one error message (one 'hotm:' line), containing the expected fragment,
+  - prints exactly one error message (one 'hotm:' line) and the whole message, from that line to the end of
+    stderr, matches the .expect file's pattern line by line (each line a regular expression matching its whole
+    line; @INPUT@, @DIR@, @DATA@, @WORK@ stand for the input, its directory, unit_tests/data, the run's cwd),
   - shows no crash, uncaught exception, stack trace or MPI abort,
-  - writes nothing: no run directory, no file, and a pre-existing directory is left untouched.
+  - writes nothing: the directory it runs in and the input's directory have the same entries with the same
+    contents before and after (a pre-existing run directory and the user's file in it included).
 usage: run_bad_inputs.py <hotm executable> <corpus dir> [launcher words...]   (e.g. mpirun -np 2)"""
+import hashlib
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -16,17 +21,43 @@ FORBIDDEN = ["terminate called", "Aborted", "Segmentation fault", "what():", "Tr
              "Stack trace", "core dumped", "Throw number", ".cpp:"]
 
 
-def snapshot(d):
+def snapshot(dirs):
+    """Every entry under the directories: (directory, relative path, kind, SHA-256 of a file's contents)."""
     out = []
-    for root, dirs, files in os.walk(d):
-        for n in dirs + files:
-            p = os.path.join(root, n)
-            out.append((os.path.relpath(p, d), os.path.getsize(p) if os.path.isfile(p) else -1))
+    for d in dirs:
+        for root, subdirs, files in os.walk(d):
+            for n in subdirs + files:
+                p = os.path.join(root, n)
+                if os.path.islink(p):
+                    kind, digest = "link", os.readlink(p)
+                elif os.path.isfile(p):
+                    with open(p, "rb") as f:
+                        kind, digest = "file", hashlib.sha256(f.read()).hexdigest()
+                else:
+                    kind, digest = "dir", ""
+                out.append((d, os.path.relpath(p, d), kind, digest))
     return sorted(out)
 
 
-def run_case(hotm, launcher, args, work, code, fragment, label):
-    before = snapshot(work)
+def message_problems(stderr, pattern, places):
+    """What is wrong with hotm's message (from its 'hotm:' line to the end) against the pattern, or []."""
+    lines = stderr.rstrip("\n").splitlines()
+    start = next((i for i, line in enumerate(lines) if line.startswith("hotm:")), None)
+    if start is None:
+        return ["no 'hotm:' message"]
+    got = lines[start:]
+    want = pattern.split("\n")
+    for key, value in places.items():
+        want = [w.replace(f"@{key}@", re.escape(value)) for w in want]
+    if len(got) != len(want):
+        return [f"the message has {len(got)} lines, the pattern {len(want)}"]
+    return [f"message line {k + 1} '{g}' does not match '{w}'" for k, (g, w) in enumerate(zip(got, want))
+            if not re.fullmatch(w, g)]
+
+
+def run_case(hotm, launcher, args, work, code, pattern, label, places, watched):
+    dirs = [work] + [d for d in watched if d != work]
+    before = snapshot(dirs)
     proc = subprocess.Popen(launcher + [hotm] + args, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, start_new_session=True)
     try:
@@ -46,13 +77,14 @@ def run_case(hotm, launcher, args, work, code, fragment, label):
     n_msgs = sum(1 for line in r.stderr.splitlines() if line.startswith("hotm:"))
     if n_msgs != 1:
         problems.append(f"{n_msgs} 'hotm:' error messages, expected exactly 1")
-    if fragment not in text:
-        problems.append(f"message lacks '{fragment}'")
+    problems += message_problems(r.stderr, pattern, dict(places, WORK=work))
     for f in FORBIDDEN:
         if f in text:
             problems.append(f"output contains '{f}'")
-    if snapshot(work) != before:
-        problems.append("files were written: " + str(sorted(set(snapshot(work)) - set(before))))
+    after = snapshot(dirs)
+    if after != before:
+        changed = sorted(set(after) ^ set(before))
+        problems.append("something was written or changed: " + "; ".join(f"{d}/{p} ({k})" for d, p, k, _ in changed))
     status = "ok  " if not problems else "FAIL"
     print(f"{status} {label}: exit {r.returncode}")
     if problems:
@@ -64,12 +96,13 @@ def run_case(hotm, launcher, args, work, code, fragment, label):
 def main():
     hotm, corpus = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     launcher = sys.argv[3:]
+    data = os.path.normpath(os.path.join(corpus, "..", "data"))
     cases = sorted(f[:-4] for f in os.listdir(corpus) if f.endswith(".xml"))
     ok = fail = 0
     for name in cases:
         with open(os.path.join(corpus, name + ".expect")) as f:
             code = int(f.readline())
-            fragment = f.readline().rstrip("\n")
+            pattern = f.read().rstrip("\n")
         work = tempfile.mkdtemp(prefix="hotm_bad_")
         try:
             os.mkdir(os.path.join(work, "existing_run"))
@@ -77,18 +110,23 @@ def main():
                 f.write("a user's file\n")
             with open(os.path.join(work, "make_corpus.py"), "w") as f:
                 f.write("a file, not a directory\n")
-            good = run_case(hotm, launcher, [os.path.join(corpus, name + ".xml")], work, code, fragment, name)
+            places = {"INPUT": os.path.join(corpus, name + ".xml"), "DIR": corpus, "DATA": data}
+            good = run_case(hotm, launcher, [places["INPUT"]], work, code, pattern, name, places, [corpus])
         finally:
             shutil.rmtree(work)
         ok, fail = (ok + 1, fail) if good else (ok, fail + 1)
     # Command-line mistakes.
-    for label, args, code, frag in [("missing_input_file", ["no_such_input.xml"], 2, "cannot open the file"),
-                                    ("unknown_option", ["--bogus"], 1, "unknown option '--bogus'"),
-                                    ("two_inputs", ["a.xml", "b.xml"], 1, "more than one input file"),
-                                    ("unknown_list_kind", ["--list-types", "Solvers"], 1, "unknown module kind")]:
+    for label, args, code, pattern in [
+            ("missing_input_file", ["no_such_input.xml"], 2,
+             "hotm: input error in 'no_such_input\\.xml'\n"
+             "  problem:   cannot open the file \\(it does not exist or is not readable\\)\n"
+             "  allowed:   the path of a readable XML input file"),
+            ("unknown_option", ["--bogus"], 1, r"hotm: unknown option '--bogus' \(see hotm --help\)"),
+            ("two_inputs", ["a.xml", "b.xml"], 1, r"hotm: more than one input file given \('a\.xml' and 'b\.xml'\)"),
+            ("unknown_list_kind", ["--list-types", "Solvers"], 1, "hotm: unknown module kind 'Solvers' for --list-types")]:
         work = tempfile.mkdtemp(prefix="hotm_bad_")
         try:
-            good = run_case(hotm, launcher, args, work, code, frag, label)
+            good = run_case(hotm, launcher, args, work, code, pattern, label, {}, [])
         finally:
             shutil.rmtree(work)
         ok, fail = (ok + 1, fail) if good else (ok, fail + 1)
