@@ -2,6 +2,7 @@
 #
 #   verify_conduction       the conduction suite at the CI level on 1 and 2 ranks with this build's hotm
 #   verify_conduction_long  the same at the long level (finer resolutions; excluded by `ctest -LE long`)
+#   verify_driver_selftest  hotm-verify fails what it must (selftest/test_hotm_verify.py)
 #   analytic_selftest       the self-test of the analytic reference solutions (lib/test_hotm_analytic.py)
 #
 # The driver needs numpy, h5py and matplotlib: Debian's /usr/bin/python3 has them (python3-numpy, python3-h5py,
@@ -36,6 +37,14 @@ foreach(level ci long)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# The driver's own test: a launcher that ignores -np, a missing quantity, a tolerance claimed at every resolution,
+# a zero error in an order fit, signed errors through zero and a case asserting nothing must each fail it.
+add_test(NAME verify_driver_selftest
+  COMMAND ${HOTM_VERIFY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/selftest/test_hotm_verify.py $<TARGET_FILE:hotm_exe>
+          "${HOTM_VERIFY_MPIEXEC}")
+set_tests_properties(verify_driver_selftest PROPERTIES LABELS "verification" PROCESSORS 2 TIMEOUT 900
+  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
 
 # The analytic module's own tests (lib/test_hotm_analytic.py, unittest).
 add_test(NAME analytic_selftest

@@ -16,8 +16,14 @@ A case is a directory <suite>/<letter>_<name>/ holding case.py with:
         value      the simulated value
         reference  the analytic value
         rel_error  optional; default |value - reference| / |reference|
-        tolerance  largest rel_error allowed at the finest resolution, or None (informational quantity)
-        min_order  smallest least-squares order of rel_error over the resolutions, or None
+        signed_error  optional; the error with its sign (default (value - reference) / |reference| when rel_error
+                   is not given). An asserted order fails where the signs differ between resolutions: errors
+                   heading through zero are cancellation, not convergence.
+        tolerance  largest rel_error allowed, or None (informational quantity)
+        asserted_at  'finest' (default): the tolerance is asserted at the finest resolution; 'every': at every
+                   resolution (what a case claims for every resolution must be asserted at every resolution)
+        min_order  smallest least-squares order of rel_error over the resolutions, or None. Every resolution
+                   enters the fit: a zero or non-finite error fails the order row, naming the dropped point
         profile    optional dict for the profile plot (see _plot_profiles): x, y (simulated), x_ref, y_ref
                    (analytic curve), xlabel, ylabel, title, label, label_ref; quantities may share one profile
 """
@@ -50,6 +56,8 @@ import hotm_results  # noqa: E402
 SUMMARY_COLUMNS = ["case", "quantity", "resolution", "value", "reference", "rel_error", "observed_order",
                    "tolerance", "passed"]
 RANK_AGREEMENT_TOLERANCE = 1e-10
+QUANTITY_KEYS = {"quantity", "value", "reference", "rel_error", "signed_error", "tolerance", "asserted_at",
+                 "min_order", "profile"}
 MARKER = ".hotm_verify"
 OUR_ENTRIES = ("runs", "plots", "summary.csv", "report.md", MARKER)
 
@@ -129,6 +137,8 @@ def find_hotm(arg):
 def mpi_launcher(arg):
     """The launcher as an argument list, with Open MPI's --allow-run-as-root --oversubscribe added."""
     cmd = shlex.split(arg) if arg else [shutil.which("mpiexec") or shutil.which("mpirun") or "mpiexec"]
+    if os.sep in cmd[0] and os.path.exists(cmd[0]):
+        cmd[0] = os.path.abspath(cmd[0])  # hotm runs in its work directory
     try:
         ver = subprocess.run([cmd[0], "--version"], capture_output=True, text=True, timeout=30)
         text = ver.stdout + ver.stderr
@@ -165,7 +175,11 @@ def run_hotm(hotm, launcher, ranks, work, timeout):
         f.write(" ".join(shlex.quote(c) for c in cmd) + "\n")
     t0 = time.monotonic()
     with open(os.path.join(work, "hotm.out"), "w") as out, open(os.path.join(work, "hotm.err"), "w") as err:
-        proc = _CHILD = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=err, env=env, start_new_session=True)
+        try:
+            proc = _CHILD = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=err, env=env, start_new_session=True)
+        except OSError as e:
+            err.write(f"hotm-verify: cannot start {cmd[0]}: {e}\n")
+            return -1, time.monotonic() - t0
         try:
             rc = proc.wait(timeout=timeout if timeout > 0 else None)
         except subprocess.TimeoutExpired:
@@ -218,6 +232,7 @@ class Run:
         self.quantities = []
         self.facts = {}
         self.error = ""        # what went wrong (run or evaluation), for the report
+        self.notes = []        # what the driver found wrong in the results (e.g. a missing quantity)
         self.field = None      # (global_id, T_final - T_initial, T_final) at material points, finest only
 
     @property
@@ -231,15 +246,26 @@ def _normalise_quantity(q, case, h):
             raise RuntimeError(f"{case.name}: evaluate() returned a quantity without '{key}': {q}")
     if "," in q["quantity"]:
         raise RuntimeError(f"{case.name}: quantity names must not contain commas: {q['quantity']!r}")
+    unknown = sorted(set(q) - QUANTITY_KEYS)
+    if unknown:
+        raise RuntimeError(f"{case.name}: evaluate() returned unknown keys {unknown} for {q['quantity']!r} "
+                           f"(allowed: {', '.join(sorted(QUANTITY_KEYS))})")
     q = dict(q)
     q["value"] = float(q["value"])
     q["reference"] = float(q["reference"])
+    ref = q["reference"]
     if q.get("rel_error") is None:
-        ref = q["reference"]
         q["rel_error"] = abs(q["value"] - ref) / abs(ref) if ref != 0 else abs(q["value"] - ref)
+        if q.get("signed_error") is None:
+            q["signed_error"] = (q["value"] - ref) / abs(ref) if ref != 0 else q["value"] - ref
     q["rel_error"] = float(q["rel_error"])
+    q["signed_error"] = None if q.get("signed_error") is None else float(q["signed_error"])
     q.setdefault("tolerance", None)
     q.setdefault("min_order", None)
+    q.setdefault("asserted_at", "finest")
+    if q["asserted_at"] not in ("finest", "every"):
+        raise RuntimeError(f"{case.name}: asserted_at of {q['quantity']!r} must be 'finest' or 'every', "
+                           f"got {q['asserted_at']!r}")
     return q
 
 
@@ -266,6 +292,12 @@ def run_case_ranks(case, ranks, level, hotm, launcher, out_dir, keep_runs, timeo
         log(f"{tag} running ...")
         run.rc, run.wall = run_hotm(hotm, launcher, ranks, work, timeout)
         run.facts = hotm_results.run_facts(run.run_dir)
+        if run.rc == 0 and run.facts.get("ranks") != ranks:
+            # a launcher that ignored -np (or a run.log without the line) would give a bit-identical "agreement"
+            run.error = (f"asked for {ranks} MPI rank(s), run.log reports "
+                         f"{run.facts.get('ranks', 'no rank count')}")
+            log(f"{tag} FAILED: {run.error}")
+            break
         if run.rc != 0:
             run.error = f"hotm exited with code {run.rc}; end of its stderr:\n" + tail(os.path.join(work, "hotm.err"))
             log(f"{tag} FAILED: hotm exit code {run.rc} after {run.wall:.1f} s")
@@ -324,8 +356,39 @@ def observed_orders(hs, errs):
         return fit, pw
 
 
+def _order_check(hs, pts, min_order):
+    """(fit, pairwise, passed, notes) of one quantity's errors. pts: [(h, q)] in resolution order. Every
+    resolution must enter the fit of an asserted order: a missing, zero or non-finite error fails it (and is
+    named in notes), and so do signed errors that differ in sign (cancellation through zero, not convergence)."""
+    hh = [h for h, _ in pts]
+    ee = [q["rel_error"] for _, q in pts]
+    fit, pw = observed_orders(hh, ee) if len(pts) >= 2 else (float("nan"), [])
+    notes = []
+    have = {h for h in hh}
+    missing = [h for h in hs if h not in have]
+    if missing:
+        notes.append("no value at h = " + ", ".join(f"{h:.4g}" for h in missing))
+    dropped = [h for h, e in zip(hh, ee) if not (math.isfinite(e) and e > 0)]
+    if dropped:
+        notes.append("left out of the fit (zero or non-finite error): h = " +
+                     ", ".join(f"{h:.4g} ({e:.3g})" for h, e in zip(hh, ee) if h in dropped))
+    signs = {math.copysign(1.0, q["signed_error"]) for _, q in pts
+             if q["signed_error"] is not None and q["signed_error"] != 0 and math.isfinite(q["signed_error"])}
+    if len(signs) > 1:
+        notes.append("the signed errors change sign (" + ", ".join(f"{q['signed_error']:+.3g}" for _, q in pts) +
+                     "): their order is cancellation through zero, not convergence")
+    if min_order is None:
+        return fit, pw, None, notes
+    passed = not notes and len(pts) >= 2 and math.isfinite(fit) and fit >= min_order
+    return fit, pw, passed, notes
+
+
 def rows_for(case, ranks, hs, runs):
-    """Rows of one case on one rank count, plus per quantity its order information (for the report)."""
+    """Rows of one case on one rank count, plus per quantity its order information (for the report).
+
+    Asserted: each quantity's tolerance at the finest resolution (asserted_at 'finest') or at every resolution
+    ('every'); its least-squares order (min_order; see _order_check); that every resolution returned the same
+    quantities (row 'quantity_set'); that every run ran on the rank count asked for (row 'mpi_ranks')."""
     label = f"{case.name}/np{ranks}"
     rows = []
     good = [r for r in runs if r.ok]
@@ -336,32 +399,45 @@ def rows_for(case, ranks, hs, runs):
             if q["quantity"] not in names:
                 names.append(q["quantity"])
     orders = {}
+    for r in good:
+        have = [q["quantity"] for q in r.quantities]
+        lacking = [n for n in names if n not in have]
+        twice = sorted({n for n in have if have.count(n) > 1})
+        if lacking or twice:
+            what = (f"lacks {', '.join(lacking)}" if lacking else "") + ("; " if lacking and twice else "") + \
+                   (f"repeats {', '.join(twice)}" if twice else "")
+            rows.append(_row(label, "quantity_set", r.h, value=len(have), reference=len(names), passed=False))
+            r.notes.append(f"h = {r.h:.4g} m {what}: every resolution must return the same quantities")
+        elif good:
+            rows.append(_row(label, "quantity_set", r.h, value=len(have), reference=len(names), passed=True))
     for name in names:
         pts = [(r.h, next((q for q in r.quantities if q["quantity"] == name), None)) for r in good]
         pts = [(h, q) for h, q in pts if q is not None]
-        hh = [h for h, _ in pts]
-        ee = [q["rel_error"] for _, q in pts]
-        fit, pw = observed_orders(hh, ee) if len(pts) >= 2 else (float("nan"), [])
+        min_order = pts[-1][1]["min_order"] if pts else None
+        fit, pw, passed_order, notes = _order_check(hs, pts, min_order)
         for j, (h, q) in enumerate(pts):
+            at_every = q["asserted_at"] == "every"
             finest = complete and h == hs[-1]
-            tol = q["tolerance"] if finest else None
-            passed = (q["rel_error"] <= tol) if tol is not None else None
+            tol = q["tolerance"] if (finest or at_every) else None
+            passed = (math.isfinite(q["rel_error"]) and q["rel_error"] <= tol) if tol is not None else None
             rows.append(_row(label, name, h, q["value"], q["reference"], q["rel_error"],
                              pw[j - 1] if j > 0 else None, tol, passed))
-        min_order = pts[-1][1]["min_order"] if pts else None
-        if min_order is not None:
-            passed = complete and np.isfinite(fit) and fit >= min_order
-        else:
-            passed = None
-        rows.append(_row(label, name, "all", order=fit, tolerance=min_order, passed=passed))
-        orders[name] = (fit, min_order, pw)
+        rows.append(_row(label, name, "all", order=fit, tolerance=min_order,
+                         passed=(passed_order and complete) if min_order is not None else None))
+        orders[name] = (fit, min_order, pw, notes)
     for r in runs:
+        if r.rc == 0 and r.facts.get("ranks") != ranks:
+            rows.append(_row(label, "mpi_ranks", r.h, value=r.facts.get("ranks"), reference=ranks, passed=False))
+        elif r.rc == 0:
+            rows.append(_row(label, "mpi_ranks", r.h, value=r.facts["ranks"], reference=ranks, passed=True))
         if r.rc != 0 and r.rc is not None:
             rows.append(_row(label, "hotm_run", r.h, value=r.rc, reference=0, passed=False))
-        elif r.error:
+        elif r.error and r.rc == 0 and r.facts.get("ranks") == ranks:
             rows.append(_row(label, "evaluate", r.h, passed=False))
     if not complete and not any(not r.ok for r in runs):
         rows.append(_row(label, "hotm_run", "all", passed=False))
+    if good and not any(q["tolerance"] is not None or q["min_order"] is not None for r in good for q in r.quantities):
+        rows.append(_row(label, "asserts_something", "all", passed=False))  # a case that asserts nothing fails
     return rows, orders
 
 
@@ -386,6 +462,10 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
         rows.append(_row(label, qb["quantity"], "rank_agreement", qo["value"], qb["value"], d,
                          tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
         detail.append((qb["quantity"], qo["value"], qb["value"], d))
+    for qo in o.quantities:
+        if not any(q["quantity"] == qo["quantity"] for q in b.quantities):
+            rows.append(_row(label, qo["quantity"], "rank_agreement", value=qo["value"],
+                             tolerance=RANK_AGREEMENT_TOLERANCE, passed=False))
     if b.field is not None and o.field is not None:
         gb, db, _ = b.field
         go, do, _ = o.field
@@ -553,15 +633,15 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
                        f"{_PASSED[row['passed']]} |")
     out.append("")
     out.append("Least-squares order of the relative error over all resolutions:\n")
-    out.append("| ranks | quantity | pairwise orders | least-squares order | asserted minimum | passed |")
-    out.append("|---|---|---|---|---|---|")
+    out.append("| ranks | quantity | pairwise orders | least-squares order | asserted minimum | passed | notes |")
+    out.append("|---|---|---|---|---|---|---|")
     for ranks, per in orders.items():
-        for name, (fit, min_order, pw) in per.items():
+        for name, (fit, min_order, pw, notes) in per.items():
             row = next(x for x in case_rows if x["case"] == f"{case.name}/np{ranks}" and x["quantity"] == name
                        and x["resolution"] == "all")
             pws = ", ".join(_fmt(p, ".2f") for p in pw)
             out.append(f"| {ranks} | {name} | {pws} | {_fmt(fit, '.2f')} | {_fmt(min_order, '.2f') or '-'} | "
-                       f"{_PASSED[row['passed']]} |")
+                       f"{_PASSED[row['passed']]} | {'; '.join(notes) or '-'} |")
     out.append("")
     if agreement:
         out.append(f"Rank agreement at the finest resolution (tolerance {RANK_AGREEMENT_TOLERANCE:g} relative):\n")
@@ -582,6 +662,8 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
     out.append("")
     for ranks, (hs, runs) in results.items():
         for r in runs:
+            for note in r.notes:
+                out.append(f"**Failure** (np{ranks}): {note}\n")
             if r.error:
                 out.append(f"**Failure** (np{ranks}, h = {r.h:.4g} m, inputs and logs in `{r.work}`):\n")
                 out.append("```\n" + r.error.rstrip() + "\n```\n")
