@@ -19,6 +19,8 @@ SUBCOOLING = 3.0                         # initial temperature Tm - 3 sigma_T: f
 SETUPS = {0.1: dict(t_end=10.0e-3, depth=200.0e-6), 1.0: dict(t_end=2.0e-3, depth=250.0e-6)}
 INTEGRATOR = "Backward Euler"           # exact energy bookkeeping: BDF2 is not better on the non-smooth enthalpy
 FIT_FROM = 0.2                           # the front is fitted over t in [0.2, 1] t_end
+BIN = 0.5                                # depth bins of the isotherm front, in h
+MIN_ORDER = 0.8                          # first order in sigma_T (proportional to h) less a margin of 0.2
 
 
 def wall_rise(st):
@@ -39,9 +41,15 @@ Tw = Tm + St L / c = {TM + wall_rise(st):g} K (St = {st:g}; "Prescribed Temperat
 The latent heat enters through the apparent heat capacity with an erf-smoothed liquid fraction of width sigma_T
 (eqs. 42-44), sigma_T = {SIGMA_COARSE:g} (Tw - Tm) at h = {H_COARSE * 1e6:g} um and proportional to h, so that the model converges to
 the sharp one-phase Neumann problem as h -> 0: s(t) = 2 lambda sqrt(alpha t), lambda e^(lambda^2) erf(lambda) = St / sqrt(pi),
-lambda = {lam:.6f}. The melt front (the melted volume over the cross-section, from the nodal enthalpies) is tracked at
-every step and lambda is fitted by least squares to s = 2 lambda sqrt(alpha t) over t in [{FIT_FROM:g}, 1] x {s['t_end'] * 1e3:g} ms
-(the lumped nodal enthalpy melts node by node, so s(t) has an O(h) staircase that the fit averages)."""
+lambda = {lam:.6f}. The melt front s(t) is the Tm isotherm of the LME temperature field at the material points:
+their temperatures are averaged in depth bins of {BIN:g} h across the column, and s is where the bin means cross Tm
+(linear interpolation between the two bins around it). It is tracked at every step and lambda is fitted by
+least squares to s = 2 lambda sqrt(alpha t) over t in [{FIT_FROM:g}, 1] x {s['t_end'] * 1e3:g} ms.
+
+- `lambda` (asserted): the isotherm front's lambda.
+- `lambda_melted_volume` (informational): the same fit to the melted volume per cross-section
+  (sum_a m_a f_l(T_a) / (rho W^2), nodal enthalpies), the front this case used before; its errors change sign
+  between resolutions for St = 1, so its order is not a convergence order."""
     p = {"k, rho, c, L, Tm": f"{K:g} W/(m K), {RHO:g} kg/m^3, {C:g} J/(kg K), {LATENT:g} J/kg, {TM:g} K",
          "Stefan number": f"{st:g} (Tw - Tm = {wall_rise(st):g} K)",
          "smoothing width": f"sigma_T = {SIGMA_COARSE:g} (Tw - Tm) h / {H_COARSE * 1e6:g} um",
@@ -82,31 +90,82 @@ def melted_depth(run_dir, h, st):
     return np.array(times), front - front[0]  # the liquid fraction of the initial state (f_l(Tm - 3 sigma)) is not melt
 
 
-def evaluate(st, run_dir, h):
-    s = SETUPS[st]
-    times, front = melted_depth(run_dir, h, st)
-    use = (times >= FIT_FROM * s["t_end"] * (1 - 1e-9)) & np.isfinite(front)
+def isotherm_depth(run_dir, h):
+    """(times, s): the depth where the LME field at the material points crosses Tm, from their means in depth
+    bins of BIN h (linear interpolation between the deepest bin at or above Tm and the next one)."""
+    from hotm_results import read_material_points, snapshots
+    times, front = [], []
+    for idx, _, t in snapshots(run_dir):
+        mp = read_material_points(run_dir, idx, fields=["temperature"])
+        depth, T = -mp["position"][:, 2], mp["temperature"]
+        k = np.floor(depth / (BIN * h)).astype(int)
+        cnt = np.bincount(k)
+        ok = cnt > 0
+        d = np.bincount(k, depth)[ok] / cnt[ok]
+        tb = np.bincount(k, T)[ok] / cnt[ok]
+        hot = np.nonzero(tb >= TM)[0]
+        times.append(t)
+        if hot.size == 0:
+            front.append(0.0)
+        elif hot[-1] + 1 >= d.size:
+            raise RuntimeError(f"the melt front left the column at t = {t} s")
+        else:
+            i = hot[-1]
+            front.append(d[i] + (tb[i] - TM) / (tb[i] - tb[i + 1]) * (d[i + 1] - d[i]))
+    return np.array(times), np.array(front)
+
+
+def _fit_lambda(st, times, front):
+    use = (times >= FIT_FROM * SETUPS[st]["t_end"] * (1 - 1e-9)) & np.isfinite(front)
     if use.sum() < 10:
         raise RuntimeError(f"only {int(use.sum())} front positions in the fit window")
     rt = np.sqrt(times[use])
-    lam_fit = float(np.sum(front[use] * rt) / (2.0 * math.sqrt(ALPHA) * np.sum(rt * rt)))
+    return float(np.sum(front[use] * rt) / (2.0 * math.sqrt(ALPHA) * np.sum(rt * rt)))
+
+
+def first_order_bound(st, h):
+    """A priori size (relative to lambda) of the two O(sigma_T) perturbations of the sharp problem at h:
+    the smoothing spreads the front over sigma_T / |dT/dz| at the front, which relative to s is
+    sigma_T St / (2 lambda^2 (Tw - Tm)) in the Neumann solution; the subcooling of 3 sigma_T adds the sensible heat
+    3 c sigma_T to the latent heat the front absorbs, i.e. St -> c (Tw - Tm) / (L + 3 c sigma_T)."""
+    lam = A.neumann_lambda(st)
+    sg = sigma(st, h)
+    smoothing = sg * st / (2.0 * lam * lam * wall_rise(st))
+    subcooling = abs(A.neumann_lambda(C * wall_rise(st) / (LATENT + SUBCOOLING * C * sg)) - lam) / lam
+    return smoothing, subcooling
+
+
+def evaluate(st, run_dir, h):
+    s = SETUPS[st]
     lam = A.neumann_lambda(st)  # the sharp one-phase limit: smoothing and subcooling both vanish as h -> 0
+    times, front = isotherm_depth(run_dir, h)
+    lam_iso = _fit_lambda(st, times, front)
+    tv, vol = melted_depth(run_dir, h, st)
+    lam_vol = _fit_lambda(st, tv, vol)
     tt = np.linspace(0.0, s["t_end"], 200)
     profile = dict(x=times * 1e3, y=front * 1e6, x_ref=tt * 1e3, y_ref=2 * lam * np.sqrt(ALPHA * tt) * 1e6,
                    xlabel="time (ms)", ylabel="melt front depth (um)", title=f"melt front, St = {st:g}",
-                   label="HOTM (melted volume / cross-section)", label_ref="Neumann, one-phase, sharp interface")
-    return [dict(quantity="lambda", value=lam_fit, reference=lam, tolerance=0.01, min_order=0.5, profile=profile)]
+                   label="HOTM (Tm isotherm of the material points)", label_ref="Neumann, one-phase, sharp interface")
+    tol = sum(first_order_bound(st, h))
+    return [dict(quantity="lambda", value=lam_iso, reference=lam, tolerance=tol, min_order=MIN_ORDER,
+                 profile=profile),
+            dict(quantity="lambda_melted_volume", value=lam_vol, reference=lam, tolerance=None, min_order=None)]
 
-JUSTIFICATION = """\
-Tolerance 1% at the finest CI resolution h = 5 um, where sigma_T = 0.01 (Tw - Tm). The model converges to the
-sharp one-phase problem as h and sigma_T shrink together; the smoothing (and the subcooling of 3 sigma_T that
-keeps the initial state out of the transition) is a first-order perturbation in sigma_T, so first order is the
-expectation. Measured (CI, 10 / 7.1 / 5 um, with the symmetric correction, the default): St = 0.1: +1.28%, +1.05%,
-+0.83% (order 0.63); St = 1: -0.96%, -0.41%, -0.11% (order 3.1). Before the integration correction: St = 0.1:
-+1.14%, +0.96%, +0.73% (order about 0.65); St = 1: +1.04%, +0.53%, +0.19% (order about 2). Asserted: 1% at 5 um
-and a least-squares order >= 0.5 (the issue asks that the front converge as the smoothing shrinks; the St = 0.1
-case converges more slowly than first order over this range, which is reported as measured). The front is the
-melted volume per cross-section (sum_a m_a f_l(T_a) / (rho W^2),
-the lumped nodal enthalpy's own liquid fraction, less the initial f_l(Tm - 3 sigma_T)); the crossing of Tm by the
-LME field along the axis lags it by about h / 2 (it gave errors of 4-9% before). Backward Euler (exact energy
-bookkeeping): BDF2 gave the same lambda to 0.1% but a 4% energy-bookkeeping gap across the latent-heat peak."""
+JUSTIFICATION = f"""\
+The model converges to the sharp one-phase problem as h and sigma_T (proportional to h) shrink together; it is
+perturbed at first order in sigma_T in two ways, whose size is known before any run (`first_order_bound`):
+the smoothing spreads the front over sigma_T / |dT/dz|, which relative to s is sigma_T St / (2 lambda^2 (Tw - Tm))
+in the Neumann solution (1.03% for St = 0.1, 1.30% for St = 1 at h = 5 um), and the initial subcooling of
+3 sigma_T adds the sensible heat 3 c sigma_T to the latent heat the front absorbs, St -> c (Tw - Tm) / (L + 3 c sigma_T)
+(0.14% and 1.16% of lambda at 5 um). Asserted: |lambda - lambda_exact| / lambda_exact <= the sum of the two at
+the finest CI resolution (1.18% for St = 0.1, 2.46% for St = 1), and a least-squares order >= {MIN_ORDER:g}: first order
+less 0.2, which leaves room for a second-order term up to about a sixth of the first-order one at the coarsest h
+over a factor 2 in h. The signed errors must keep one sign (the driver fails an order through zero).
+The front is the Tm isotherm of the material-point field, averaged across the column in depth bins of {BIN:g} h
+(interpolating across the kink of the profile at the front is itself an O(h) error, consistent with the
+expected order). Measured on 1 rank (CI, 10 / 7.1 / 5 um): St = 0.1: +1.25%, +0.87%, +0.59% (pairwise orders 1.04, 1.14);
+St = 1: -1.74%, -1.26%, -0.88% (0.92, 1.04); the St = 1 errors are about 0.75 of the subcooling estimate, with its sign.
+The melted-volume front used before (`lambda_melted_volume`, informational) measured St = 0.1: +1.28%, +1.06%,
++0.83% (order 0.63) and St = 1: -0.96%, -0.41%, -0.11%, heading through zero: two O(h) terms of opposite sign
+cancelling, not convergence, so it is no longer asserted. Backward Euler (exact energy bookkeeping): BDF2 gave
+the same lambda to 0.1% but a 4% energy-bookkeeping gap across the latent-heat peak."""

@@ -54,10 +54,11 @@ Tolerance 1% on each drop at the finest CI resolution h = R/6 = 4.2 um, where 0.
 are measured. That error is the discrete ball's: its area-to-volume ratio is 0.45% too large at R/6
 (`area_to_volume`), and against the lumped solution for the discrete ball (`drop_vs_discrete_lumped_20ms`) the
 drop agrees to 1.1e-4. A wrong radiation law, emissivity, area or lumped capacity would show as an error of a
-percent or more; 1% leaves room for a different Gmsh version's ball. Minimum order 1.8 on each drop: the polyhedral
-ball's A/V converges at second order in h/R (1.95 and 1.80 pairwise, 1.88 least squares over R/4, R/5, R/6;
-1.99 over R/4..R/10; the mesh unit test accepts [1.6, 2.4]), and the drops follow it (1.89-1.90 CI, 2.02-2.03
-long). R/3 is left out: it is not yet asymptotic (1.70 from R/3 to R/4). What remains besides the geometry: the
+percent or more; 1% leaves room for a different Gmsh version's ball. Minimum order 1.6 on each drop: the drops follow the polyhedral ball's
+A/V, which converges at second order in h/R; the mesh unit test of the same generated ball accepts its observed
+order in [1.6, 2.4], i.e. a margin of 0.4 for the higher-order terms of a coarse polyhedral ball, and the same
+margin is used here. All CI resolutions R/3 ... R/6 are asserted (R/3 was left out before because its order to R/4,
+1.70, was below the 1.8 asserted then: a threshold set by the measurement, now replaced by the one above). What remains besides the geometry: the
 BDF2 time error (dt proportional to h; its first step is backward Euler), 6.8e-4, 3.0e-4, 1.2e-4 of the drop at
 5, 10, 20 ms for R/4 (against dt/4), and the internal temperature spread (0.06-0.08 K, Bi = 3.6e-4), which slows
 the cooling by about 5e-5 (measured by changing k) and is why `drop_vs_discrete_lumped_20ms` levels off near
@@ -67,7 +68,7 @@ ball is isothermal to 4e-5."""
 
 
 def resolutions(level):
-    ns = [4, 5, 6] + ([7, 8, 10] if level == "long" else [])
+    ns = [3, 4, 5, 6] + ([7, 8, 10] if level == "long" else [])
     return [R / n for n in ns]
 
 
@@ -123,7 +124,7 @@ def evaluate(run_dir, h):
             raise RuntimeError(f"mean temperature from the enthalpy ({tmean_hist[k]}) and from the material points "
                                f"({tmean}) differ at t = {t}")
         out.append(dict(quantity=f"mean_drop_{t * 1e3:g}ms", value=T0 - tmean, reference=T0 - _exact(t),
-                        tolerance=0.01, min_order=1.8, profile=profile))
+                        tolerance=0.01, min_order=1.6, profile=profile))
         if frac == CHECKS[-1]:
             lumped = dict(quantity=f"drop_vs_discrete_lumped_{t * 1e3:g}ms", value=T0 - tmean,
                           reference=T0 - _exact(t, r_h), tolerance=None, min_order=None)

@@ -103,4 +103,4 @@ def evaluate(run_dir, h):
                    title="steady temperature, all material points", label="HOTM material points",
                    label_ref="exact (linear)", y_exact=ref, error_label="HOTM - exact (K)")
     return [dict(quantity="top_mean", value=float(np.mean(sim[top])), reference=float(np.mean(ref[top])),
-                 rel_error=err, tolerance=1e-8, min_order=None, profile=profile)]
+                 rel_error=err, tolerance=1e-8, asserted_at="every", min_order=None, profile=profile)]
