@@ -853,6 +853,13 @@ def _main(argv=None):
             "asserted rows passed" + "".join(f"\n    failed: {r['case']} {r['quantity']} {r['resolution']} "
                                              f"(rel_error {r['rel_error'] or '-'}, order {r['observed_order'] or '-'}, "
                                              f"tolerance {r['tolerance'] or '-'})" for r in bad))
+        for ranks, per in orders.items():
+            for name, (_, _, _, notes) in per.items():
+                for note in notes:
+                    log(f"    note: {case.name}/np{ranks} {name}: {note}")
+            for r in results[ranks][1]:
+                for note in r.notes:
+                    log(f"    note: {case.name}/np{ranks}: {note}")
         if icase + 1 < len(cases):
             write_outputs(pending=cases[icase + 1:])
 
