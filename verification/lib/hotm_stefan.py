@@ -159,8 +159,9 @@ in the Neumann solution (1.03% for St = 0.1, 1.30% for St = 1 at h = 5 um), and 
 3 sigma_T adds the sensible heat 3 c sigma_T to the latent heat the front absorbs, St -> c (Tw - Tm) / (L + 3 c sigma_T)
 (0.14% and 1.16% of lambda at 5 um). Asserted: |lambda - lambda_exact| / lambda_exact <= the sum of the two at
 the finest CI resolution (1.18% for St = 0.1, 2.46% for St = 1), and a least-squares order >= {MIN_ORDER:g}: first order
-less 0.2, which leaves room for a second-order term up to about a sixth of the first-order one at the coarsest h
-over a factor 2 in h. The signed errors must keep one sign (the driver fails an order through zero).
+less 0.2: over the factor 2 in h of the CI level, e = C1 h + C2 h^2 has a slope (coarsest to finest) of
+1 + log2((1 + r) / (1 + r / 2)), r = C2 h / C1 at the coarsest h, so 0.8 allows a second-order term of the
+opposite sign up to r = -0.23. The signed errors must keep one sign (the driver fails an order through zero).
 The front is the Tm isotherm of the material-point field, averaged across the column in depth bins of {BIN:g} h
 (interpolating across the kink of the profile at the front is itself an O(h) error, consistent with the
 expected order). Measured on 1 rank (CI, 10 / 7.1 / 5 um): St = 0.1: +1.25%, +0.87%, +0.59% (pairwise orders 1.04, 1.14);
