@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Runs hotm on every bad input of the corpus and checks that each one
   - exits with the expected non-zero code,
-  - prints exactly one error message (one 'hotm:' line) and the whole message, from that line to the end of
-    stderr, matches the .expect file's pattern line by line (each line a regular expression matching its whole
+  - prints exactly one error message (one 'hotm:' line) and the whole message, that line and the indented
+    lines after it (nothing else may follow but an MPI launcher's report), matches the .expect file's pattern
+    line by line (each line a regular expression matching its whole
     line; @INPUT@, @DIR@, @DATA@, @WORK@ stand for the input, its directory, unit_tests/data, the run's cwd),
   - shows no crash, uncaught exception, stack trace or MPI abort,
   - writes nothing: the directory it runs in and the input's directory have the same entries with the same
@@ -39,13 +40,20 @@ def snapshot(dirs):
     return sorted(out)
 
 
-def message_problems(stderr, pattern, places):
-    """What is wrong with hotm's message (from its 'hotm:' line to the end) against the pattern, or []."""
+def message_problems(stderr, pattern, places, launched):
+    """What is wrong with hotm's message (its 'hotm:' line and the indented lines after it) against the pattern,
+    or []. Nothing may follow the message, except, under an MPI launcher, the launcher's own report (Open MPI
+    prints a box of dashes about the non-zero exit)."""
     lines = stderr.rstrip("\n").splitlines()
     start = next((i for i, line in enumerate(lines) if line.startswith("hotm:")), None)
     if start is None:
         return ["no 'hotm:' message"]
-    got = lines[start:]
+    end = start + 1
+    while end < len(lines) and lines[end].startswith("  "):
+        end += 1
+    got, rest = lines[start:end], lines[end:]
+    if rest and not (launched and rest[0].startswith("-----")):
+        return [f"text after the message: '{rest[0]}'"]
     want = pattern.split("\n")
     for key, value in places.items():
         want = [w.replace(f"@{key}@", re.escape(value)) for w in want]
@@ -77,7 +85,7 @@ def run_case(hotm, launcher, args, work, code, pattern, label, places, watched):
     n_msgs = sum(1 for line in r.stderr.splitlines() if line.startswith("hotm:"))
     if n_msgs != 1:
         problems.append(f"{n_msgs} 'hotm:' error messages, expected exactly 1")
-    problems += message_problems(r.stderr, pattern, dict(places, WORK=work))
+    problems += message_problems(r.stderr, pattern, dict(places, WORK=work), bool(launcher))
     for f in FORBIDDEN:
         if f in text:
             problems.append(f"output contains '{f}'")
