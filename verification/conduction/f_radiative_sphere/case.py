@@ -58,7 +58,10 @@ percent or more; 1% leaves room for a different Gmsh version's ball. Minimum ord
 A/V, which converges at second order in h/R; the mesh unit test of the same generated ball accepts its observed
 order in [1.6, 2.4], i.e. a margin of 0.4 for the higher-order terms of a coarse polyhedral ball, and the same
 margin is used here. All CI resolutions R/3 ... R/6 are asserted (R/3 was left out before because its order to R/4,
-1.70, was below the 1.8 asserted then: a threshold set by the measurement, now replaced by the one above). What remains besides the geometry: the
+1.70, was below the 1.8 asserted then: a threshold set by the measurement, now replaced by the one above). Measured
+(2026-12-22, 1 and 2 ranks identical to 2e-14) at R/3, R/4, R/5, R/6: drop at 5 ms 1.37%, 0.84%, 0.54%, 0.39%
+(pairwise orders 1.72, 1.93, 1.84; least squares 1.83), at 20 ms 1.28%, 0.78%, 0.51%, 0.36% (1.83); the ball's
+A/V 1.58%, 0.96%, 0.62%, 0.45% (1.82): the drops follow it. What remains besides the geometry: the
 BDF2 time error (dt proportional to h; its first step is backward Euler), 6.8e-4, 3.0e-4, 1.2e-4 of the drop at
 5, 10, 20 ms for R/4 (against dt/4), and the internal temperature spread (0.06-0.08 K, Bi = 3.6e-4), which slows
 the cooling by about 5e-5 (measured by changing k) and is why `drop_vs_discrete_lumped_20ms` levels off near
