@@ -951,7 +951,7 @@ void Simulation::setupMechanics() {
     int mask = 0;
     for (char ch : b.get<std::string>("Components")) {
       if (ch == 'x' || ch == 'y' || ch == 'z') mask |= 1 << (ch - 'x');
-      else throw InputError(bc, "Components", std::string("has '") + ch + "'", "letters x, y, z, e.g. 'z' or 'xyz'");
+      else throw InputError(bc, "Components", std::string("has '") + ch + "', which is not a component", "letters x, y, z, e.g. 'z' or 'xyz'");
     }
     const auto& vel = b.get<Teuchos::Array<double>>("Velocity");
     if (vel.size() != 3) throw InputError(bc, "Velocity", "has " + std::to_string(vel.size()) + " entries", "exactly 3");
