@@ -164,3 +164,43 @@ def loglinear_rate(t, y, t0, t1):
 def mode_momentum_factor():
     """sum over odd n of 8/(n pi)^2 = 1 (a check used by the cases' texts)."""
     return sum(8.0 / (n * math.pi) ** 2 for n in range(1, 20001, 2))
+
+
+# ----------------------------------------------------------------------------------------------------------
+# the suite's elastic material (soft, so that the numbers are of order one; the step count is set by h/L only)
+# ----------------------------------------------------------------------------------------------------------
+
+RHO = 1000.0        # kg/m^3
+K_BULK = 1.0e7      # Pa
+POISSON = 0.25
+MU = 3.0 * K_BULK * (1.0 - 2.0 * POISSON) / (2.0 * (1.0 + POISSON))   # 6e6 Pa
+M_PWAVE = K_BULK + 4.0 / 3.0 * MU                                       # P-wave (uniaxial strain) modulus
+E_YOUNG = 9.0 * K_BULK * MU / (3.0 * K_BULK + MU)                       # 1.5e7 Pa
+C_LONG = math.sqrt(M_PWAVE / RHO)                                       # 134.16 m/s
+
+
+def elastic_model(alpha=None, t_ref=None):
+    m = {"Type": "Thermo Elastic", "Bulk Modulus": K_BULK, "Poisson's Ratio": POISSON}
+    if alpha is not None:
+        m["Thermal Expansion Coefficient"] = alpha
+    if t_ref is not None:
+        m["Reference Temperature"] = t_ref
+    return m
+
+
+def node_angular_momentum(run_dir, snapshot):
+    """sum_a m_a x_a x v_a over the nodes of one snapshot (x at t_n, v at t_n+1/2: the central-difference pair
+    whose sum is conserved exactly when the internal forces exert no net torque), and the snapshot's time."""
+    import hotm_results
+    n = hotm_results.read_nodes(run_dir, snapshot, fields=["mass", "velocity"])
+    m = np.asarray(n["mass"], float).reshape(-1)
+    return np.sum(m[:, None] * np.cross(n["position"], n["velocity"]), axis=0), n["time"]
+
+
+def midpoint_kinetic_energy(ke):
+    """KE at t_n from the half-step values of time_history.csv (row n holds v_n+1/2): (KE_n-1/2 + KE_n+1/2)/2,
+    second order in dt; row 0 keeps its own value."""
+    ke = np.asarray(ke, float)
+    out = ke.copy()
+    out[1:] = 0.5 * (ke[:-1] + ke[1:])
+    return out

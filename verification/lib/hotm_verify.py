@@ -18,6 +18,7 @@ A case is a directory <suite>/<letter>_<name>/ holding case.py with:
         rel_error  optional; default |value - reference| / |reference|
         tolerance  largest rel_error allowed at the finest resolution, or None (informational quantity)
         min_order  smallest least-squares order of rel_error over the resolutions, or None
+        every_resolution  optional; true: the tolerance is asserted at every resolution, not only the finest
         profile    optional dict for the profile plot (see _plot_profiles): x, y (simulated), x_ref, y_ref
                    (analytic curve), xlabel, ylabel, title, label, label_ref; quantities may share one profile
 """
@@ -344,7 +345,8 @@ def rows_for(case, ranks, hs, runs):
         fit, pw = observed_orders(hh, ee) if len(pts) >= 2 else (float("nan"), [])
         for j, (h, q) in enumerate(pts):
             finest = complete and h == hs[-1]
-            tol = q["tolerance"] if finest else None
+            # every_resolution: the case claims the tolerance at every h (e.g. a patch test), so every row asserts it
+            tol = q["tolerance"] if finest or (q.get("every_resolution") and complete) else None
             passed = (q["rel_error"] <= tol) if tol is not None else None
             rows.append(_row(label, name, h, q["value"], q["reference"], q["rel_error"],
                              pw[j - 1] if j > 0 else None, tol, passed))
