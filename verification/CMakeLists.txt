@@ -2,6 +2,8 @@
 #
 #   verify_conduction       the conduction suite at the CI level on 1 and 2 ranks with this build's hotm
 #   verify_conduction_long  the same at the long level (finer resolutions; excluded by `ctest -LE long`)
+#   verify_mechanics        the mechanics suite at the CI level on 1 and 2 ranks (budget ~4 min on 2 cores)
+#   verify_mechanics_long   the same at the long level (finer resolutions; excluded by `ctest -LE long`)
 #   analytic_selftest       the self-test of the analytic reference solutions (lib/test_hotm_analytic.py)
 #
 # The driver needs numpy, h5py and matplotlib: Debian's /usr/bin/python3 has them (python3-numpy, python3-h5py,
@@ -33,6 +35,25 @@ foreach(level ci long)
     COMMAND ${_hotm_verify} --suite conduction --level ${level} --ranks 1,2
             --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
             --output ${CMAKE_CURRENT_BINARY_DIR}/results/conduction_${level})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
+    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# The mechanics suite (verification/mechanics), the same way.
+foreach(level ci long)
+  if(level STREQUAL "ci")
+    set(name verify_mechanics)
+    set(labels "verification")
+    set(timeout 600)
+  else()
+    set(name verify_mechanics_long)
+    set(labels "long;verification")
+    set(timeout 14400)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${_hotm_verify} --suite mechanics --level ${level} --ranks 1,2
+            --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
+            --output ${CMAKE_CURRENT_BINARY_DIR}/results/mechanics_${level})
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
 endforeach()

@@ -204,3 +204,29 @@ def midpoint_kinetic_energy(ke):
     out = ke.copy()
     out[1:] = 0.5 * (ke[:-1] + ke[1:])
     return out
+
+
+def time_average_point_field(run_dir, field, component, t_end, writer="fields"):
+    """Trapezoidal time average over [0, t_end] of one component of a material-point field, over all snapshots of
+    fields.h5 (one file open; entries sorted by global_id). Returns (reference positions (n x 3), average (n),
+    number of snapshots). The last snapshot must be at t_end."""
+    import h5py
+    import hotm_results
+    snaps = hotm_results.snapshots(run_dir, writer)
+    ts = np.array([s[2] for s in snaps])
+    if len(ts) < 2 or abs(ts[-1] - t_end) > 1e-9 * t_end:
+        raise RuntimeError(f"{run_dir}: the last of {len(ts)} snapshots is at {ts[-1]:g} s, not {t_end:g} s")
+    acc, prev, X0 = None, None, None
+    with h5py.File(os.path.join(run_dir, writer + ".h5"), "r") as f:
+        for i, (_, group, t) in enumerate(snaps):
+            g = f[group]["material_points"]
+            order = np.argsort(np.asarray(g["global_id"][...], dtype=np.int64), kind="stable")
+            ncomp = g[field].shape[1] if len(g[field].shape) > 1 else 1
+            s = np.asarray(g[field][...]).reshape(-1, ncomp)[order, component]
+            if X0 is None:
+                X0 = np.asarray(g["position"][...])[order]
+                acc = np.zeros_like(s)
+            else:
+                acc += 0.5 * (ts[i] - ts[i - 1]) * (s + prev)
+            prev = s
+    return X0, acc / ts[-1], len(ts)

@@ -5,7 +5,6 @@ import math
 import numpy as np
 
 import hotm_mechanics as hm
-from hotm_results import read_material_points, snapshots
 
 NAME = "f_gravity_static"
 L = 1.0e-3
@@ -47,29 +46,13 @@ def write_input(h, run_dir, path):
     bcs = hm.roller_sides(lo, up, h) + [hm.face_bc("Base", lo, up, h, "-z", "xyz")]
     hm.box_input(path, run_dir, lower=lo, upper=up, h=h, rho=hm.RHO, model=hm.elastic_model(), bcs=bcs,
                  gravity=[0.0, 0.0, -G], final_time=PERIODS * T1, fields_step_interval=1,
-                 history_interval=1000000, comment="case f_gravity_static")
-
-
-def time_average(run_dir, component, t_end):
-    snaps = snapshots(run_dir)
-    ts = np.array([s[2] for s in snaps])
-    first = read_material_points(run_dir, 0, fields=["stress"])
-    Z = first["position"][:, 2]
-    acc = np.zeros(len(Z))
-    prev = None
-    for i, t in enumerate(ts):
-        s = read_material_points(run_dir, i, fields=["stress"])["stress"].reshape(-1, 9)[:, component]
-        if prev is not None:
-            acc += 0.5 * (t - ts[i - 1]) * (s + prev)
-        prev = s
-    if abs(ts[-1] - t_end) > 1e-9 * t_end:
-        raise RuntimeError(f"the last snapshot is at {ts[-1]:g} s, not {t_end:g} s")
-    return Z, acc / ts[-1], len(ts)
+                 comment="case f_gravity_static")
 
 
 def evaluate(run_dir, h):
     hm.check_ranks(run_dir)
-    Z, szz, n = time_average(run_dir, 8, PERIODS * T1)
+    X0, szz, n = hm.time_average_point_field(run_dir, "stress", 8, PERIODS * T1)
+    Z = X0[:, 2]
     ref = -hm.RHO * G * (L - Z)
     scale = hm.RHO * G * L
     base = Z < h

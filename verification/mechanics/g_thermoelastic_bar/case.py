@@ -5,14 +5,13 @@ import math
 import numpy as np
 
 import hotm_mechanics as hm
-from hotm_results import read_material_points, snapshots
 
 NAME = "g_thermoelastic_bar"
 LX, W = 4.0e-4, 2.0e-4
 ALPHA, T_REF, DT_HEAT = 1.0e-5, 293.15, 10.0
 X = ALPHA * DT_HEAT
 SIGMA = -hm.E_YOUNG * X * (1.0 - 2.353 * X)   # docs/mechanics_materials.md: relative correction -2.35 x
-PERIODS = 2
+PERIODS = 8
 T1 = 4.0 * W / hm.C_LONG   # period of the lateral (fixed-free, uniaxial strain) vibration
 
 DESCRIPTION = f"""\
@@ -32,12 +31,14 @@ PARAMETERS = {"material": f"E {hm.E_YOUNG:g} Pa, nu {hm.POISSON:g}, alpha {ALPHA
               "time": f"{PERIODS} lateral periods 4 W / c", "h": "100, 70.7, 50 um (long: 35.4 um)"}
 
 JUSTIFICATION = """\
-Tolerance 2% at the finest resolution. The static state is homogeneous and the corrected gradients reproduce it
-exactly (case b); what remains is the time average of the vibration. The continuum modes are odd harmonics of
-1/T1 and average out exactly over whole periods; the discrete ones are slower by O((k h)^2): the fundamental's
-k1 h = pi h / (2 W) = 0.39 at h = W/4 gives a relative frequency error ~ (k1 h)^2 / 24 = 0.6%, and the average of
-its cosine over two periods then leaves ~ 0.6% of its amplitude (8/pi^2 of the swing |sigma|); 2% leaves room for
-the higher modes (weights 1/(2n - 1)^2). Expected order 2; asserted minimum 1.5."""
+Tolerance 2% at every resolution, no order. The static state is homogeneous, in the discrete space, and kept exactly
+by the corrected gradients (case b: 3e-9), so there is no discretisation error to converge; what remains is the
+time average of the vibration. Every mode contributes a_n cos(omega_n t) to a point's stress, and its average over
+[0, T] is at most |a_n| / (omega_n T) <= |a_n| / (2 pi N) for T = N T1 and omega_n >= 2 pi / T1 (no discrete mode is
+slower than the continuum's fundamental by much: case a's wave speed is within 1%). The amplitudes sum to the swing
+of the stress about its static value, which is |sigma| here (sigma_xx starts at -3 K alpha dT = 2 sigma), so with
+N = 8 periods the residual is at most |sigma| / (16 pi) = 2.0% of |sigma|. (With N = 2 the same bound is 8%; 4.5-6%
+was measured at W = 2h..4h, and the lateral period was measured 10% shorter than 4 W / c at W = 4h.)"""
 
 
 def resolutions(level):
@@ -51,29 +52,17 @@ def write_input(h, run_dir, path):
            hm.face_bc("Roller_y", lo, up, h, "-y", "y"), hm.face_bc("Roller_z", lo, up, h, "-z", "z")]
     hm.box_input(path, run_dir, lower=lo, upper=up, h=h, rho=hm.RHO, model=hm.elastic_model(ALPHA, T_REF), bcs=bcs,
                  initial_temperature=T_REF + DT_HEAT, final_time=PERIODS * T1, fields_step_interval=1,
-                 history_interval=1000000, comment="case g_thermoelastic_bar")
+                 comment="case g_thermoelastic_bar")
 
 
 def evaluate(run_dir, h):
     hm.check_ranks(run_dir)
-    snaps = snapshots(run_dir)
-    ts = np.array([s[2] for s in snaps])
-    if abs(ts[-1] - PERIODS * T1) > 1e-9 * T1:
-        raise RuntimeError(f"the last snapshot is at {ts[-1]:g} s, not {PERIODS * T1:g} s")
-    acc, prev = None, None
-    for i in range(len(ts)):
-        s = read_material_points(run_dir, i, fields=["stress"])["stress"].reshape(-1, 9)[:, 0]
-        if prev is not None:
-            acc = acc + 0.5 * (ts[i] - ts[i - 1]) * (s + prev)
-        else:
-            acc = np.zeros_like(s)
-        prev = s
-    sxx = acc / ts[-1]
-    X0 = read_material_points(run_dir, 0, fields=["stress"])["position"][:, 0]
+    X0, sxx, n = hm.time_average_point_field(run_dir, "stress", 0, PERIODS * T1)
+    X0 = X0[:, 0]
     err = float(np.sqrt(np.mean((sxx - SIGMA) ** 2))) / abs(SIGMA)
     profile = dict(x=X0 * 1e6, y=sxx, x_ref=np.array([0.0, LX * 1e6]), y_ref=np.array([SIGMA, SIGMA]),
                    y_exact=np.full_like(sxx, SIGMA), xlabel="X (um)", ylabel="time-averaged sigma_xx (Pa)",
                    title="thermal stress of the constrained bar", label="HOTM points", label_ref="exact",
                    error_label="HOTM - exact (Pa)")
     return [dict(quantity="axial_stress", value=float(np.mean(sxx)), reference=SIGMA, rel_error=err,
-                 tolerance=0.02, min_order=1.5, profile=profile)]
+                 tolerance=0.02, min_order=None, every_resolution=True, profile=profile)]
