@@ -389,10 +389,14 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
                          tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
         detail.append((qb["quantity"], qo["value"], qb["value"], d))
     if b.field is not None and o.field is not None:
-        gb, db, _ = b.field
+        gb, db, tb = b.field
         go, do, _ = o.field
         if gb.shape == go.shape and np.array_equal(gb, go):
             scale = max(float(np.max(np.abs(db))), 1e-300)
+            # A run without heat (mechanics only) changes T by re-interpolation round-off alone (~1e-13 K): compare
+            # that with T itself, not with the round-off.
+            if scale < 1e-9 * float(np.max(np.abs(tb))):
+                scale = float(np.max(np.abs(tb)))
             d = float(np.max(np.abs(do - db))) / scale
             rows.append(_row(label, "temperature_change_field", "rank_agreement", float(np.max(np.abs(do - db))),
                              scale, d, tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
