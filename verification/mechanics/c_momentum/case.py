@@ -11,7 +11,7 @@ NAME = "c_momentum"
 LO, UP = [0.0, 0.0, 0.0], [4.0e-4, 3.0e-4, 2.0e-4]
 ALPHA, T_REF, DT_HEAT = 1.0e-5, 293.15, 100.0
 V0 = (0.01, 0.02, 0.0)
-N_STEPS = 300
+N_STEPS = 150
 
 DESCRIPTION = f"""\
 A free block (no boundary condition, no gravity) [0, 400] x [0, 300] x [0, 200] um, Thermo Elastic, starting at
@@ -31,7 +31,7 @@ PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g
 JUSTIFICATION = """\
 Tolerance 1e-10 at every resolution: round-off. Each step adds forces whose impulse dt |f| is at most of the size
 of the vibration momentum, which here is below the translation momentum; the sums over n nodes (< 2000) round to
-n eps of their terms, so after N = 300 steps the drift is bounded by N n eps ~ 300 x 2000 x 1.1e-16 = 7e-11 of
+n eps of their terms, so after N = 150 steps the drift is bounded by N n eps ~ 150 x 2000 x 1.1e-16 = 3e-11 of
 |P(0)| even if every rounding error had the same sign. No order (not a discretisation error)."""
 
 

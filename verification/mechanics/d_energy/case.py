@@ -7,40 +7,46 @@ import numpy as np
 import hotm_mechanics as hm
 
 NAME = "d_energy"
-LO, UP = [0.0, 0.0, 0.0], [4.0e-4, 3.0e-4, 2.0e-4]
-ALPHA, T_REF, DT_HEAT = 1.0e-5, 293.15, 100.0
+L = 1.0e-3
+G = 1500.0
 N_STEPS = 10000
 
 DESCRIPTION = f"""\
-The free block of case c at rest, vibrating from the uniform thermal pressure of T_ref + {DT_HEAT:g} K, for
-{N_STEPS} steps (CFL 0.3) with no artificial viscosity (Thermo Elastic: no dissipation). The total energy
-E_n = KE_n + W_n is constant. time_history.csv holds KE at the half steps (row n: v_n+1/2), so KE_n is taken as
-the mean of rows n-1 and n (second order in dt); W_n is stored_energy_J.
+The column of case f, 2h wide (rollers on the sides, fixed base, free top, Thermo Elastic), under gravity {G:g}
+m/s^2 switched on at t = 0, for {N_STEPS} steps at CFL 0.3 with no artificial viscosity: it vibrates about its
+static state (mostly in its fundamental mode, about 53 L/h steps per period; the suddenly applied uniform load gives
+mode n an energy falling like (2n - 1)^-4). Nothing dissipates, so E = KE + W + gravity potential is constant.
+time_history.csv holds KE at the half steps (row n: v_n+1/2), so KE_n is the mean of rows n-1 and n (KE_0 = 0: the
+column starts at rest); W_n is stored_energy_J and the potential gravity_potential_J (-sum_p m_p g . x_p).
 
-- `energy_drift`: rel_error = max over steps |E_n - E_0| divided by the largest kinetic energy of the run (the
-  energy that the vibration exchanges; E_0 = 0 since W = 0 at F = I). value and reference are both that largest
-  kinetic energy (J): the scale, compared between rank counts."""
+- `energy_drift`: rel_error = max over the steps of |E_n - E_0| divided by the largest kinetic energy of the run
+  (the energy the vibration exchanges). value and reference are both that largest kinetic energy (J), the scale,
+  compared between rank counts."""
 
-PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g}, alpha {ALPHA:g} 1/K",
-              "steps": f"{N_STEPS}", "h": "200, 141, 100 um (long: 70.7, 50 um)"}
+PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g}", "gravity": f"{G:g} m/s^2",
+              "steps": f"{N_STEPS}", "h": "L/4, L/5.66, L/8 (long: L/11.3, L/16)"}
 
 JUSTIFICATION = """\
-Tolerance 1% at the finest resolution: the issue's requirement. Central differences on a linear(ised) system
-conserve a modified energy exactly; KE_n + W_n differs from it by O((omega dt)^2) per mode, bounded in time, so
-the error should not grow with the number of steps, and, for the smooth low modes that a uniform eigenstress
-excites (omega fixed, dt proportional to h), it falls like h^2. Asserted minimum order 1.5 (2 less 0.5 for the
-high modes, whose omega dt does not fall with h). The CI resolutions are coarse so that 10,000 steps fit the CI
-budget; the long level adds two finer ones."""
+Tolerance 1% at the finest resolution: the issue's requirement. Central differences on a linear system conserve a
+modified energy exactly; the measured KE_n + W_n differs from it by about (omega dt)^2 / 4 of the mode's energy,
+bounded in time (it does not grow with the number of steps). For the fundamental, omega_1 dt = 2 pi x 0.3 h / (4 L)
+= 0.118, 0.083, 0.059 at L/4, L/5.66, L/8, i.e. 0.35%, 0.17%, 0.09%; the higher modes carry (2n - 1)^-4 of the
+energy. So 1% holds for a conservative scheme at every CI resolution, with the error falling like h^2; asserted
+minimum order 1.5 (2 less 0.5 for the high modes, whose omega dt does not fall with h). The CI resolutions are coarse
+because 10,000 steps dominate the suite's budget; the long level adds L/11.3 and L/16."""
 
 
 def resolutions(level):
-    hs = [2.0e-4, 2.0e-4 / math.sqrt(2.0), 1.0e-4]
-    return hs + ([1.0e-4 / math.sqrt(2.0), 5.0e-5] if level == "long" else [])
+    hs = [L / 4.0, L / (4.0 * math.sqrt(2.0)), L / 8.0]
+    return hs + ([L / (8.0 * math.sqrt(2.0)), L / 16.0] if level == "long" else [])
 
 
 def write_input(h, run_dir, path):
-    hm.box_input(path, run_dir, lower=LO, upper=UP, h=h, rho=hm.RHO, model=hm.elastic_model(ALPHA, T_REF),
-                 initial_temperature=T_REF + DT_HEAT, final_time=1.0, max_steps=N_STEPS, comment="case d_energy")
+    w = 2.0 * h
+    lo, up = [0.0, 0.0, 0.0], [w, w, L]
+    bcs = hm.roller_sides(lo, up, h) + [hm.face_bc("Base", lo, up, h, "-z", "xyz")]
+    hm.box_input(path, run_dir, lower=lo, upper=up, h=h, rho=hm.RHO, model=hm.elastic_model(), bcs=bcs,
+                 gravity=[0.0, 0.0, -G], final_time=1.0, max_steps=N_STEPS, comment="case d_energy")
 
 
 def evaluate(run_dir, h):
@@ -49,7 +55,8 @@ def evaluate(run_dir, h):
     if int(th["step"][-1]) != N_STEPS:
         raise RuntimeError(f"the run took {int(th['step'][-1])} steps, {N_STEPS} were asked for")
     ke = hm.midpoint_kinetic_energy(th["kinetic_energy_J"])
-    E = ke + th["stored_energy_J"]
+    ke[0] = 0.0  # v_0 = 0 (row 0 holds v_1/2)
+    E = ke + th["stored_energy_J"] + th["gravity_potential_J"]
     scale = float(np.max(th["kinetic_energy_J"]))
     err = float(np.max(np.abs(E - E[0]))) / scale
     profile = dict(x=th["step"], y=(E - E[0]) / scale, x_ref=th["step"], y_ref=np.zeros_like(E),

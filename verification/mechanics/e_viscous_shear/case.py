@@ -21,15 +21,14 @@ v_z = 0 and those normal to y v_y = 0, which supply the shear traction sigma_zx 
 one-dimensional flow u_x(z, t), the first Stokes problem on a finite layer: u = sum_n a_n sin(k_n z)
 exp(-lambda_n t), k_n = (2n - 1) pi / (2 H), lambda_n = (nu / rho) k_n^2. The kinetic energy is sum_n c_n
 exp(-2 lambda_n t) with c_n proportional to (2n - 1)^-2, so it decays at 2 lambda_1 once the higher modes are gone.
-No artificial viscosity. CFL Safety Factor 0.1: at the default 0.3 the run went unstable at h = H/12 (2h wide) and
-H/8.5 (4h wide), /work/notes/mech-findings.md M4: the viscous bound rho h^2/(2 nu) lacks the factor 1/3 of explicit
-diffusion in three dimensions (rho h^2/(6 nu) on a grid), so 0.3 of it sits at the limit.
+No artificial viscosity, CFL 0.3. (The first runs went unstable at h = H/12, 2h wide, also at CFL 0.1, and at H/8.5
+when 4h wide: /work/notes/mech-findings.md M4-M6.)
 
 - `decay_rate`: -1/2 of the least-squares slope of log KE over lambda_1 t in [{FIT[0]:g}, {FIT[1]:g}], against
   lambda_1 = {LAMBDA1:.6g} 1/s."""
 
 PARAMETERS = {"liquid": f"rho {hm.RHO:g}, viscosity {VISC:g} Pa s, K {K_LIQ:g} Pa",
-              "time": f"{FIT[1]:g} / lambda_1 at the stable step (CFL 0.1)", "h": "H/6, H/8.5, H/12 (long: H/17)"}
+              "time": f"{FIT[1]:g} / lambda_1 at the stable step (CFL 0.3)", "h": "H/6, H/8.5, H/12 (long: H/17)"}
 
 JUSTIFICATION = f"""\
 Tolerance 2% at the finest resolution: the issue's requirement. The window starts at lambda_1 t = {FIT[0]:g}, where
@@ -52,7 +51,7 @@ def write_input(h, run_dir, path):
            hm.face_bc("Y_lo", lo, up, h, "-y", "y"), hm.face_bc("Y_hi", lo, up, h, "+y", "y")]
     model = {"Type": "Newtonian Liquid", "Bulk Modulus": K_LIQ, "Viscosity": VISC}
     hm.box_input(path, run_dir, lower=lo, upper=up, h=h, rho=hm.RHO, model=model, bcs=bcs,
-                 initial_velocity=[U0, 0.0, 0.0], final_time=FIT[1] / LAMBDA1, cfl=0.1, comment="case e_viscous_shear")
+                 initial_velocity=[U0, 0.0, 0.0], final_time=FIT[1] / LAMBDA1, comment="case e_viscous_shear")
 
 
 def evaluate(run_dir, h):

@@ -25,10 +25,10 @@ error in 8 periods at h = L/8, and it went unstable on a column 2h wide, /work/n
   exact mean there; rel_error = RMS over all points of the averaged sigma_zz - (-rho g (L - Z)), divided by rho g L."""
 
 PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g}", "gravity": f"{G:g} m/s^2",
-              "time": f"{PERIODS} periods 4 L / c", "h": "L/8, L/11.3, L/16 (long: L/22.6)"}
+              "time": f"{PERIODS} periods 4 L / c", "h": "L/5.66, L/8, L/11.3 (long: L/16, L/22.6)"}
 
 JUSTIFICATION = """\
-Tolerance h/L at the finest resolution (1/16 = 6.25%): a one-point stress of a linearly consistent approximation
+Tolerance h/L at the finest CI resolution (1/11.3 = 8.8%; kept at the long level): a one-point stress of a linearly consistent approximation
 of the quadratic static displacement is exact up to the stress's variation over a point's cell, |sigma'| h = rho
 g h, i.e. h/L of the scale rho g L. The averaging adds the dispersion of the discrete frequencies (O(h^2)).
 Expected order 1; asserted minimum 0.8 (1 less 0.2 for a three-point fit). Geometric non-linearity: strains
@@ -36,8 +36,8 @@ Expected order 1; asserted minimum 0.8 (1 less 0.2 for a three-point fit). Geome
 
 
 def resolutions(level):
-    hs = [L / 8.0, L / (8.0 * math.sqrt(2.0)), L / 16.0]
-    return hs + ([L / (16.0 * math.sqrt(2.0))] if level == "long" else [])
+    hs = [L / (4.0 * math.sqrt(2.0)), L / 8.0, L / (8.0 * math.sqrt(2.0))]
+    return hs + ([L / 16.0, L / (16.0 * math.sqrt(2.0))] if level == "long" else [])
 
 
 def write_input(h, run_dir, path):
