@@ -24,21 +24,21 @@ column starts at rest); W_n is stored_energy_J and the potential gravity_potenti
   compared between rank counts."""
 
 PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g}", "gravity": f"{G:g} m/s^2",
-              "steps": f"{N_STEPS}", "h": "L/4, L/5.66, L/8 (long: L/11.3, L/16)"}
+              "steps": f"{N_STEPS}", "h": "L/2.83, L/4, L/5.66 (long: L/8, L/11.3)"}
 
 JUSTIFICATION = """\
 Tolerance 1% at the finest resolution: the issue's requirement. Central differences on a linear system conserve a
 modified energy exactly; the measured KE_n + W_n differs from it by about (omega dt)^2 / 4 of the mode's energy,
 bounded in time (it does not grow with the number of steps). For the fundamental, omega_1 dt = 2 pi x 0.3 h / (4 L)
-= 0.118, 0.083, 0.059 at L/4, L/5.66, L/8, i.e. 0.35%, 0.17%, 0.09%; the higher modes carry (2n - 1)^-4 of the
+= 0.167, 0.118, 0.083 at L/2.83, L/4, L/5.66, i.e. 0.70%, 0.35%, 0.17%; the higher modes carry (2n - 1)^-4 of the
 energy. So 1% holds for a conservative scheme at every CI resolution, with the error falling like h^2; asserted
 minimum order 1.5 (2 less 0.5 for the high modes, whose omega dt does not fall with h). The CI resolutions are coarse
-because 10,000 steps dominate the suite's budget; the long level adds L/11.3 and L/16."""
+because 10,000 steps dominate the suite's budget; the long level adds L/8 and L/11.3."""
 
 
 def resolutions(level):
-    hs = [L / 4.0, L / (4.0 * math.sqrt(2.0)), L / 8.0]
-    return hs + ([L / (8.0 * math.sqrt(2.0)), L / 16.0] if level == "long" else [])
+    hs = [L / (2.0 * math.sqrt(2.0)), L / 4.0, L / (4.0 * math.sqrt(2.0))]
+    return hs + ([L / 8.0, L / (8.0 * math.sqrt(2.0))] if level == "long" else [])
 
 
 def write_input(h, run_dir, path):
