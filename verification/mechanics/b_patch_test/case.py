@@ -35,11 +35,13 @@ PARAMETERS = {"material": f"rho {hm.RHO:g}, K {hm.K_BULK:g} Pa, nu {hm.POISSON:g
               "load": f"T - T_ref = {DT_HEAT:g} K, p = {P_EXACT:.6g} Pa", "steps": f"{N_STEPS}",
               "h": "100, 70.7, 50 um (long: 35.4 um)"}
 
+CG_TOL = 1e-8  # Mechanics/Correction Tolerance of the runs
+
 JUSTIFICATION = """\
 Tolerance 1e-6 at every resolution (both quantities): with the corrected gradients the internal forces of a uniform
-stress vanish at interior nodes up to the correction's own solve, a CG to 1e-8 relative (SymmetricCorrection(1e-8,
-...) in core/Hotm_Simulation.cpp), so the interior nodes see a residual force of at most ~1e-8 of the boundary
-load. Its response over the run is bounded by the static response times the dynamic amplification 2 (an
+stress vanish at interior nodes up to the correction's own solve, a CG to the input's Mechanics/Correction
+Tolerance, set to 1e-8 here (the default 1e-4 would bound the patch test at ~1e-4 only; the case tests the method,
+not the default), so the interior nodes see a residual force of at most ~1e-8 of the boundary load. Its response over the run is bounded by the static response times the dynamic amplification 2 (an
 undamped step load), i.e. a stress and a velocity error of order 2e-8 of the scales |p| and |p|/(rho c); 1e-6 leaves
 a factor 50 for the max-over-points norm against the CG's 2-norm. No order (not a discretisation error).
 The stress model itself is exact at F = I (the material-point tests: 1e-14). Rank agreement: the values are
@@ -56,7 +58,8 @@ def write_input(h, run_dir, path):
     bcs = [("AllSurface", "xyz", list(V0), [-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])]
     hm.box_input(path, run_dir, lower=lo, upper=up, h=h, rho=hm.RHO, model=hm.elastic_model(ALPHA, T_REF),
                  bcs=bcs, initial_velocity=list(V0), initial_temperature=T_REF + DT_HEAT, final_time=1.0,
-                 max_steps=N_STEPS, comment="case b_patch_test")
+                 max_steps=N_STEPS, comment="case b_patch_test",
+                 mechanics_extra={"Correction Tolerance": CG_TOL})
 
 
 def evaluate(run_dir, h):

@@ -31,11 +31,15 @@ PARAMETERS = {"liquid": f"rho {hm.RHO:g}, viscosity {VISC:g} Pa s, K {K_LIQ:g} P
               "time": f"{FIT[1]:g} / lambda_1 at the stable step (CFL 0.3)", "h": "H/6, H/8.5, H/12 (long: H/17)"}
 
 JUSTIFICATION = f"""\
-Tolerance 2% at the finest resolution: the issue's requirement. The window starts at lambda_1 t = {FIT[0]:g}, where
+Tolerance 2% at every resolution: the issue's requirement. The window starts at lambda_1 t = {FIT[0]:g}, where
 mode 2 (9 lambda_1) carries (1/9) exp(-16 x {FIT[0]:g}) = 1.9e-4 of the kinetic energy and shifts the log slope by at
 most 8 x 1.9e-4 = 1.5e-3 relative: small against 2%. Expected order 2: the discrete eigenvalue of a smooth mode
 of a linearly consistent Galerkin scheme has an O(h^2) error, and the explicit step, limited by the viscous bound
-rho h^2 / (2 nu), adds an O(dt) = O(h^2) one. Asserted minimum order 1.5 (2 less 0.5 for a three-point fit)."""
+rho h^2 / (2 nu), adds an O(dt) = O(h^2) one. The order is reported, not asserted: the window's contamination
+bound 1.5e-3 (above, independent of h) is of the size of the O(h^2) error at the two finer CI resolutions (1.2% at
+H/6 scales to 0.6% and 0.3%), so their errors may take either sign, and an order through a sign change is
+cancellation, not convergence (the driver fails it). Asserting the order needs a start with mode 1 alone (an
+initial velocity u_x = U0 sin(pi z / 2H), which the inputs cannot prescribe yet) or the long level's finer h."""
 
 
 def resolutions(level):
@@ -68,5 +72,5 @@ def evaluate(run_dir, h):
     profile = dict(x=t * LAMBDA1, y=ke / ke[0], x_ref=tt * LAMBDA1, y_ref=ke_ref / ke_ref[0], xlabel="lambda_1 t",
                    ylabel="KE / KE(0)", title="kinetic energy of the layer", label="HOTM",
                    label_ref="exact series (scaled to KE(0))")
-    return [dict(quantity="decay_rate", value=rate, reference=LAMBDA1, tolerance=0.02, min_order=1.5,
-                 profile=profile)]
+    return [dict(quantity="decay_rate", value=rate, reference=LAMBDA1, tolerance=0.02, min_order=None,
+                 asserted_at="every", profile=profile)]
