@@ -22,22 +22,29 @@ set(HOTM_VERIFY_PYTHON ${_hotm_verify_python_default} CACHE FILEPATH
 string(JOIN " " HOTM_VERIFY_MPIEXEC ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 
 set(_hotm_verify ${HOTM_VERIFY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hotm-verify)
-foreach(level ci long)
-  if(level STREQUAL "ci")
-    set(name verify_conduction)
-    set(labels "verification")
-    set(timeout 1200)
-  else()
-    set(name verify_conduction_long)
-    set(labels "long;verification")
-    set(timeout 14400)
-  endif()
-  add_test(NAME ${name}
-    COMMAND ${_hotm_verify} --suite conduction --level ${level} --ranks 1,2
-            --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
-            --output ${CMAKE_CURRENT_BINARY_DIR}/results/conduction_${level})
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
-    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
+# Each suite at its CI level (label "verification") and its long level (labels "long;verification").
+foreach(suite conduction mechanics)
+  foreach(level ci long)
+    if(level STREQUAL "ci")
+      set(name verify_${suite})
+      set(labels "verification")
+      if(suite STREQUAL "conduction")
+        set(timeout 1200)
+      else()
+        set(timeout 600)
+      endif()
+    else()
+      set(name verify_${suite}_long)
+      set(labels "long;verification")
+      set(timeout 14400)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${_hotm_verify} --suite ${suite} --level ${level} --ranks 1,2
+              --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
+              --output ${CMAKE_CURRENT_BINARY_DIR}/results/${suite}_${level})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
+      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endforeach()
 
 # The driver's own test: a launcher that ignores -np, a missing quantity, a tolerance claimed at every resolution,
@@ -47,24 +54,6 @@ add_test(NAME verify_driver_selftest
           "${HOTM_VERIFY_MPIEXEC}")
 set_tests_properties(verify_driver_selftest PROPERTIES LABELS "verification" PROCESSORS 2 TIMEOUT 900
   ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
-# The mechanics suite (verification/mechanics), the same way.
-foreach(level ci long)
-  if(level STREQUAL "ci")
-    set(name verify_mechanics)
-    set(labels "verification")
-    set(timeout 600)
-  else()
-    set(name verify_mechanics_long)
-    set(labels "long;verification")
-    set(timeout 14400)
-  endif()
-  add_test(NAME ${name}
-    COMMAND ${_hotm_verify} --suite mechanics --level ${level} --ranks 1,2
-            --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
-            --output ${CMAKE_CURRENT_BINARY_DIR}/results/mechanics_${level})
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
-    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
-endforeach()
 
 # The analytic module's own tests (lib/test_hotm_analytic.py, unittest).
 add_test(NAME analytic_selftest
