@@ -31,10 +31,6 @@
   <ParameterList name="Mechanics">
     <Parameter name="Gravity" type="Array(double)" value="{0, 0, -1e5}"/>
     <Parameter name="Wave Speed Ceiling" type="double" value="60"/>
-    <!-- The corrected gradients went unstable here at 75 us, when the block had slumped to about half its height
-         (the surface area vectors carried by the Nanson transform drift under the large shear at the fixed base;
-         docs/mechanics.md), with CFL factors 0.3 and 0.15 alike; the plain LME gradients run through. -->
-    <Parameter name="Corrected Gradients" type="bool" value="false"/>
     <ParameterList name="Boundary Conditions">
       <ParameterList name="Base">
         <Parameter name="Components" type="string" value="xyz"/>
