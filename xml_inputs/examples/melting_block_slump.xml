@@ -54,7 +54,8 @@
     <Parameter name="Time Step" type="double" value="1e-6"/>
   </ParameterList>
   <ParameterList name="Output">
-    <Parameter name="Run Directory" type="string" value="hotm_runs/melting_block_slump"/>
+    <Parameter name="Run Directory" type="string" value="melting_block_slump"/>
+    <Parameter name="Overwrite" type="bool" value="true"/>
     <ParameterList name="fields">
       <Parameter name="Type" type="string" value="XDMF"/>
       <Parameter name="Time Interval" type="double" value="5e-6"/>
