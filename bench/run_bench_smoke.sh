@@ -1,6 +1,6 @@
 #!/bin/bash
-# Smoke test of the two benchmarks (ctest bench_smoke): runs bench/run_meshfree_bench.sh as it is and
-# bench/run_thermal_bench.sh on small meshes (every configuration, parts 1 and 2, 1 and 2 ranks), then checks that
+# Smoke test of the benchmarks (ctest bench_smoke): runs bench/run_meshfree_bench.sh as it is,
+# bench/run_thermal_bench.sh and bench/run_mechanics_bench.sh on small meshes (every configuration, parts 1 and 2, 1 and 2 ranks), then checks that
 # each printed every table it documents and that every run converged. It keeps the scripts working as the
 # inputs and the solver change; the figures themselves are not checked (timings are not tests).
 # usage: bench/run_bench_smoke.sh [build dir]   (default build)
@@ -56,3 +56,15 @@ if errors:
 print("bench smoke test passed: the meshfree benchmark (8 kernel lines, 2 hotm runs) and the thermal benchmark "
       "(4 configurations x 2 rank counts in part 1, 8 preconditioners x 3 sizes in part 2) ran and converged")
 EOF
+# The mechanics benchmark on a coarse copy of its input (the same stages, ~8,000 points): both rank counts ran,
+# and every stage, the memory and the efficiency were printed.
+sed 's|<Parameter name="Element Size" type="double" value="2.2e-6"/>|<Parameter name="Element Size" type="double" value="5e-6"/>|' \
+  "$HERE/mechanics_bench.xml" > "$OUT/mechanics_small.xml"
+bash "$HERE/run_mechanics_bench.sh" "$BUILD" "$OUT/mechanics_small.xml" > "$OUT/mechanics.txt" 2>&1 ||
+  { cat "$OUT/mechanics.txt"; exit 1; }
+for pattern in "^-- 1 rank(s): [0-9]* material points, 20 steps; peak memory" "^-- 2 rank(s): [0-9]* material points, 20 steps" \
+               "gradient correction .* core-us per material point per step" "stress update .* core-us" \
+               "^-- 2-rank parallel efficiency"; do
+  [ "$(grep -c -- "$pattern" "$OUT/mechanics.txt")" -ge 1 ] || { echo "mechanics bench: no line '$pattern'"; cat "$OUT/mechanics.txt"; exit 1; }
+done
+echo "bench smoke test passed: the mechanics benchmark (1 and 2 ranks, every stage) ran"
