@@ -21,8 +21,9 @@ v_z = 0 and those normal to y v_y = 0, which supply the shear traction sigma_zx 
 one-dimensional flow u_x(z, t), the first Stokes problem on a finite layer: u = sum_n a_n sin(k_n z)
 exp(-lambda_n t), k_n = (2n - 1) pi / (2 H), lambda_n = (nu / rho) k_n^2. The kinetic energy is sum_n c_n
 exp(-2 lambda_n t) with c_n proportional to (2n - 1)^-2, so it decays at 2 lambda_1 once the higher modes are gone.
-No artificial viscosity, CFL 0.3. (The first runs went unstable at h = H/12, 2h wide, also at CFL 0.1, and at H/8.5
-when 4h wide: /work/notes/mech-findings.md M4-M6.)
+No artificial viscosity, CFL 0.3. (The first runs, on the mechanics as first written, went unstable at h = H/12
+when 2h wide, also at CFL 0.1: the asymmetric stiffness that verification/README.md, "History", and
+docs/mechanics.md describe.)
 
 - `decay_rate`: -1/2 of the least-squares slope of log KE over lambda_1 t in [{FIT[0]:g}, {FIT[1]:g}], against
   lambda_1 = {LAMBDA1:.6g} 1/s."""

@@ -19,7 +19,8 @@ free top, under gravity {G:g} m/s^2 switched on at t = 0. The static solution (u
 (2n - 1) omega_1, so the time average over whole periods T1 = 4 L / c is the static state. The case averages the
 stress of every material point over {PERIODS} periods (fields.h5 written every step, trapezoidal rule). No
 artificial viscosity (with it the column damped too slowly to reach the static state: 0.58 -> 0.38 of the
-error in 8 periods at h = L/8, and it went unstable on a column 2h wide, /work/notes/mech-findings.md).
+error in 8 periods at h = L/8, and on the mechanics as first written it went unstable on a column 2h wide; see
+verification/README.md, "History").
 
 - `stress_l2`: value = the time-averaged sigma_zz at the points nearest the base (Z < h), mean; reference the
   exact mean there; rel_error = RMS over all points of the averaged sigma_zz - (-rho g (L - Z)), divided by rho g L."""

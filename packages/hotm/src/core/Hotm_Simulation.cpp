@@ -46,6 +46,13 @@ std::string sci(double v, int prec = 3) {
   return os.str();
 }
 
+// 'a', 'b', 'c': the names an input may use, for the "allowed" line of an error.
+std::string quotedList(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", '" : "'") + names[i] + "'";
+  return s;
+}
+
 std::string fixed(double v, int prec = 2) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(prec) << v;
@@ -284,8 +291,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
     Teuchos::ParameterList& r = regs.sublist(name);
     const std::string m = r.get<std::string>("Material");
     if (std::find(materialNames_.begin(), materialNames_.end(), m) == materialNames_.end()) {
-      std::string known;
-      for (std::size_t i = 0; i < materialNames_.size(); ++i) known += (i ? ", '" : "'") + materialNames_[i] + "'";
+      const std::string known = quotedList(materialNames_);
       const std::string hint = closestMatch(m, materialNames_);
       throw InputError(ctx("Regions").child(name), "Material",
                        "no material named '" + m + "' in \"Materials\"" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
@@ -308,8 +314,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
     for (auto it = regs.begin(); it != regs.end(); ++it) {
       const std::string name = regs.name(it);
       const Teuchos::ParameterList& r = regs.sublist(name);
-      std::string known;
-      for (std::size_t i = 0; i < stressModelNames_.size(); ++i) known += (i ? ", '" : "'") + stressModelNames_[i] + "'";
+      const std::string known = quotedList(stressModelNames_);
       if (!r.isParameter("Stress Model"))
         throw InputError(ctx("Regions").child(name), "Stress Model", "missing: \"Mechanics\" is on, so every region needs a stress model",
                          stressModelNames_.empty() ? "a \"Stress Models\" list and a \"Stress Model\" name here"
@@ -515,10 +520,7 @@ void Simulation::setup() {
   // connectivity, rebuilt every step, ties points and nodes.
   reconnect(0, true);
   if (mech_) {
-    if (mech_->settings().correctedGradients) {
-      mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
-      mechCorrection_->compute(disc_, *connectivity_);
-    }
+    correctGradients();
     setupMechanics();
   }
   updateLoadGeometry(0);
@@ -1062,7 +1064,7 @@ void Simulation::moveNodes(double tNext, double dt) {
   fields_->updateGhosts("position");
 }
 
-bool Simulation::updatePoints(long long step, double dt) {
+bool Simulation::updatePoints(long long step) {
   // OTM update with the previous step's shape functions and the new nodal positions.
   KinematicsResult kr;
   {
@@ -1108,7 +1110,6 @@ bool Simulation::updatePoints(long long step, double dt) {
           dF_[9 * p + 3 * i + j] = B[3 * i] * inv[j] + B[3 * i + 1] * inv[3 + j] + B[3 * i + 2] * inv[6 + j];
     }
   }
-  (void)dt;
   return true;
 }
 
@@ -1126,6 +1127,20 @@ void Simulation::nodalMomenta(double out[6]) {
     loc[5] += x(i, 0) * p[1] - x(i, 1) * p[0];
   }
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 6, loc, out);
+}
+
+void Simulation::correctGradients() {
+  // The symmetric correction of the current connectivity (Mechanics/Corrected Gradients), used by the next
+  // kinematic update and by the forces.
+  if (!mech_->settings().correctedGradients) return;
+  {
+    PhaseTimer::Scope scope(timer_, "gradient correction");
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
+    const SymmetricCorrectionStats cs = mechCorrection_->compute(disc_, *connectivity_);
+    correctionIterations_ += cs.iterations;
+    ++correctionSolves_;
+    if (!cs.converged) ++correctionUnconverged_;
+  }
 }
 
 void Simulation::reconnectStage(long long step) {
@@ -1174,15 +1189,7 @@ void Simulation::reconnectStage(long long step) {
     applyVelocityConditions();
   }
   if (mech_) moveSurfaceGeometry();
-  if (mech_ && mech_->settings().correctedGradients) {
-    PhaseTimer::Scope scope(timer_, "gradient correction");
-    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
-    const SymmetricCorrectionStats cs = mechCorrection_->compute(disc_, *connectivity_);
-    correctionIterations_ += cs.iterations;
-    ++correctionSolves_;
-    if (std::getenv("HOTM_DEBUG_CORRECTION"))
-      std::fprintf(stderr, "step %lld: correction %d iterations, residual %.2e, converged %d\n", step, cs.iterations, cs.finalResidual, int(cs.converged));
-  }
+  if (mech_) correctGradients();
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -1311,8 +1318,8 @@ void Simulation::applyForces(long long step, double dt) {
       for (int c = 0; c < 3; ++c) fo(i, c) = f[3 * i + c];
   }
   fields_->sumIntoOwners("force");
-  const double dtNext = (step == 0) ? nextMechDt_ : nextMechDt_;
-  const double h = step == 0 ? 0.5 * dtNext : 0.5 * (dt + dtNext);
+  // nextMechDt_ is already the next step (the stable step of this stress update): v^1/2 = v^0 + dt/2 a^0 at step 0.
+  const double h = step == 0 ? 0.5 * nextMechDt_ : 0.5 * (dt + nextMechDt_);
   double trWork = 0;
   {
     auto fo = fields_->owned("force").getLocalViewHost(Tpetra::Access::ReadWrite);
@@ -1664,7 +1671,7 @@ RunSummary Simulation::runLoop() {
       tNow_ = t;
       ++step;
       ++sinceThermal_;
-      if (updatePoints(step, dt)) {      // OTM: x_p, F, V, rho, h with the previous shape functions
+      if (updatePoints(step)) {      // OTM: x_p, F, V, rho, h with the previous shape functions
         reconnectStage(step);            // neighbours, LME, lumped mass, corrected gradients, loads' geometry
         if (mech_) {
           if (mech_->settings().relumpMomentum) lumpMomentum(dt);  // eq. 29
@@ -1733,6 +1740,10 @@ RunSummary Simulation::runLoop() {
     log_.line("mechanics: stored energy " + sci(mq[0], 6) + " J, dissipated " + sci(mq[1], 6) + " J, gravity potential " +
               sci(mq[2], 6) + " J, traction work " + sci(mq[3], 6) + " J; balance KE + W + potential + dissipated - work " +
               sci(g[5] + mq[0] + mq[2] + mq[1] - mq[3], 6) + " J (initial " + sci(initialMechBalance_, 6) + " J)");
+    if (correctionSolves_ > 0)
+      log_.line("  gradient correction: " + std::to_string(correctionSolves_) + " solves, " +
+                fixed(double(correctionIterations_) / double(correctionSolves_), 1) + " CG iterations per solve, " +
+                std::to_string(correctionUnconverged_) + " not converged to Correction Tolerance");
   }
   log_.line("meshfree: " + std::to_string(ghostRebuilds_) + " ghost-layer rebuilds; " + std::to_string(totalEnlarged_) +
             " support enlargements; " + std::to_string(totalNotConverged_) + " LME evaluations not converged");

@@ -64,9 +64,10 @@ class Simulation {
   // The stages of one step, in the order runLoop calls them (paper sec. 3.1 and appendix A).
   double nextTime(double t, long long step);          // t + the mechanical stable step, or the thermal/fixed step
   void moveNodes(double tNext, double dt);            // x_a += dt v_a (central difference) or the prescribed motion
-  bool updatePoints(long long step, double dt);       // OTM: x_p, F, V, rho, h with the previous shape functions
+  bool updatePoints(long long step);                  // OTM: x_p, F, V, rho, h with the previous shape functions
   void reconnectStage(long long step);                // LME in the current configuration, lumped mass, loads' geometry
   void moveSurfaceGeometry();
+  void correctGradients();                            // the symmetric correction of the current connectivity
   void nodalMomenta(double out[6]);                   // collective: total linear and angular momentum of the nodes                         // area vectors, areas, normals by eq. 58
   void lumpMomentum(double dt);                       // eq. 29: nodal momentum re-lumped from the points
   void updateStress(long long step, double dt);       // stress models and artificial viscosity
@@ -145,7 +146,8 @@ class Simulation {
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;
   double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
-  long long sinceThermal_ = 0, plannedSteps_ = 0, correctionIterations_ = 0, correctionSolves_ = 0;
+  long long sinceThermal_ = 0, plannedSteps_ = 0, correctionIterations_ = 0, correctionSolves_ = 0,
+            correctionUnconverged_ = 0;
   double tNow_ = 0, initialMechBalance_ = 0;
   std::unique_ptr<class SymmetricCorrection> mechCorrection_;
   std::vector<int> nodeMaterial_;  // material of each owned node (from its region)
