@@ -29,6 +29,7 @@
 #include "thermal/Hotm_SymmetricCorrection.hpp"
 #include "parallel/Hotm_Collective.hpp"
 #include "parallel/Hotm_GhostLayer.hpp"
+#include "thermal/Hotm_EnthalpyTransfer.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
 #include "analysis/Hotm_MeltPool.hpp"
 #include "io/Hotm_InputReader.hpp"
@@ -544,6 +545,10 @@ void Simulation::setup() {
 }
 
 void Simulation::reconnect(long long step, bool force) {
+  // 0. The old connectivity's lumped enthalpy, for the conservative transfer of the temperatures (thermal/
+  //    Hotm_EnthalpyTransfer.hpp); T^n-1 too when BDF2 will use it.
+  const bool transfer = !force && thermal_ && connectivity_->offsets().size() > 1;
+  if (transfer) transferEnthalpy(true);
   // 1. Ghost layer: all nodes within the largest support radius (plus a skin) of this rank's points. Re-found
   //    when some node has moved more than half the skin since the last time, or the supports grew past it.
   const MeshfreeParameters& mp = connectivity_->parameters();
@@ -630,9 +635,33 @@ void Simulation::reconnect(long long step, bool force) {
   }
   fields_->sumIntoOwners("mass");
   fields_->updateGhosts("mass");
+  if (transfer) transferEnthalpy(false);
 
   // 4. Point temperatures and phases from the nodes.
   updatePointTemperatures();
+}
+
+void Simulation::transferEnthalpy(bool beforeRebuild) {
+  if (!enthalpyTransfer_[0]) {
+    enthalpyTransfer_[0] = std::make_unique<EnthalpyTransfer>(pointMaterial_);
+    enthalpyTransfer_[1] = std::make_unique<EnthalpyTransfer>(pointMaterial_);
+  }
+  mv_t* history = thermal_->history();
+  if (beforeRebuild) {
+    fields_->updateGhosts("temperature");
+    auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+    enthalpyTransfer_[0]->before(disc_, *connectivity_, T.data());
+    if (history) {
+      mv_t overlap(disc_.overlapNodeMap, 1);
+      overlap.doImport(*history, *disc_.nodeImporter, Tpetra::INSERT);
+      auto h = overlap.getLocalViewHost(Tpetra::Access::ReadOnly);
+      enthalpyTransfer_[1]->before(disc_, *connectivity_, h.data());
+    }
+    return;
+  }
+  transferMassless_ += enthalpyTransfer_[0]->after(disc_, *connectivity_, fields_->owned("temperature"));
+  fields_->updateGhosts("temperature");
+  if (history) enthalpyTransfer_[1]->after(disc_, *connectivity_, *history);
 }
 
 void Simulation::updatePointTemperatures() {
@@ -1752,6 +1781,11 @@ RunSummary Simulation::runLoop() {
               std::to_string(thermalRejected_) + " rejected), " + std::to_string(thermalNewton_) + " Newton and " +
               std::to_string(thermalKrylov_) + " Krylov iterations; heat input " + sci(heatInputIntegral_, 6) +
               " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J");
+    long long massless = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, transferMassless_, Teuchos::outArg(massless));
+    if (enthalpyTransfer_[0])
+      log_.line("  temperatures carried across the reconnections conservatively (enthalpy transfer); " +
+                std::to_string(massless) + " node visits without mass kept their temperature");
     // A heat flux that brought nothing over the run: its beam, box, normals or time window never met the surface.
     for (std::size_t m = 0; m < heatFluxes_.size(); ++m)
       if (!heatFluxes_[m]->prescribesTemperature() && moduleHeatIntegral_[m] == 0.0 && step > 0)

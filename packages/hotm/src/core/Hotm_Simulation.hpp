@@ -126,6 +126,11 @@ class Simulation {
   std::vector<double> moduleHeatIntegral_;
   std::vector<std::string> historyExtraColumns() const;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
+  // The conservative transfer of the nodal temperatures across a reconnection: called before the new
+  // connectivity is built and after its lumped masses (thermal/Hotm_EnthalpyTransfer.hpp).
+  void transferEnthalpy(bool beforeRebuild);
+  std::unique_ptr<class EnthalpyTransfer> enthalpyTransfer_[2];  // T^n, BDF2's T^n-1
+  long long transferMassless_ = 0;
   std::vector<double> ghostReference_, overlapX_, connectedX_;
   double ghostRadius_ = 0;
   long long ghostRebuilds_ = 0, totalEnlarged_ = 0, totalNotConverged_ = 0;

@@ -96,6 +96,8 @@ class ThermalSolver {
   // The next step() uses the BDF2 formula (BDF2 chosen and a step accepted since the start or the last rejection).
   bool nextStepIsBdf2() const { return integrator_ == "BDF2" && !previous_.is_null() && previousDt_ > 0; }
   const std::string& integrator() const { return integrator_; }
+  // BDF2's T^n-1 (owned), or null: a reconnection carries it over as it does T^n.
+  mv_t* history() { return previous_.is_null() ? nullptr : previous_.get(); }
 
 
  private:
