@@ -503,6 +503,30 @@ TEST(StressModels, WaveSpeedCeilingScalesModuli) {
   }
 }
 
+// Separate ceilings for the two phases: a solid-only model takes the solid's, the phase-aware model the solid's
+// at f_l = 0, the liquid's at f_l = 1 and the linear blend between.
+TEST(StressModels, SolidAndLiquidCeilingsBlendByLiquidFraction) {
+  Mat3 F;
+  F << 1.001, 0.0004, 0.0, 0.0002, 0.9995, 0.0001, 0.0, -0.0003, 1.0002;
+  {
+    auto d = driver(elasticList());
+    const double c = d.evaluate(F, 300, 0.0, 1e-6).waveSpeed;
+    EXPECT_NEAR(d.evaluate(F, 300, 0.0, 1e-6, c / 5, c / 2).waveSpeed, c / 2, 1e-12 * c);
+  }
+  auto d = driver(phaseAwareList());
+  for (double fl : {0.0, 0.5, 1.0}) {
+    SCOPED_TRACE(fl);
+    const double c = d.evaluate(F, 300, fl, 1e-6).waveSpeed;  // uncapped: above both ceilings below
+    const double liquid = 50.0, solid = 200.0;
+    ASSERT_GT(c, solid);
+    const double expected = fl * liquid + (1 - fl) * solid;
+    EXPECT_NEAR(d.evaluate(F, 300, fl, 1e-6, liquid, solid).waveSpeed, expected, 1e-12 * expected);
+  }
+  // A partly molten point with one phase uncapped (0) keeps its physical moduli.
+  const double c = d.evaluate(F, 300, 0.5, 1e-6).waveSpeed;
+  EXPECT_EQ(d.evaluate(F, 300, 0.5, 1e-6, 50.0, 0.0).waveSpeed, c);
+}
+
 // ---------------------------------------------------------------------------------------------------- bad input
 
 void expectRejected(Teuchos::ParameterList p, const std::string& parameter, const std::string& text = "") {

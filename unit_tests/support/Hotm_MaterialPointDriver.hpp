@@ -30,7 +30,9 @@ class MaterialPointDriver {
   }
 
   // The state at t_n+1 for F, T and f_l without accepting the step (the state at t_n is kept).
-  Result evaluate(const Mat3& F, double T, double liquidFraction, double dt, double ceiling = 0.0) {
+  // ceiling: the liquid's wave-speed ceiling; solidCeiling the solid's (< 0: the same).
+  Result evaluate(const Mat3& F, double T, double liquidFraction, double dt, double ceiling = 0.0,
+                  double solidCeiling = -1.0) {
     const Mat3 dF = F * Fold_.inverse();
     double f[9], df[9], sigma[9];
     store(F, f);
@@ -46,6 +48,7 @@ class MaterialPointDriver {
     in.spacing = &h;
     in.dt = dt;
     in.waveSpeedCeiling = ceiling;
+    in.solidWaveSpeedCeiling = solidCeiling < 0 ? ceiling : solidCeiling;
     StressModelState st;
     for (std::size_t k = 0; k < old_.size(); ++k) {
       st.old.push_back(old_[k].data());

@@ -47,15 +47,19 @@ def roller_sides(lower, upper, h, axes="xy"):
 
 
 def box_input(path, run_dir, *, lower, upper, h, rho, model, bcs=(), gravity=(0.0, 0.0, 0.0),
-              initial_velocity=(0.0, 0.0, 0.0), initial_temperature=293.15, final_time, cfl=0.3,
+              initial_velocity=(0.0, 0.0, 0.0), initial_velocity_gradient=None, initial_temperature=293.15, final_time, cfl=0.3,
               artificial_viscosity=False, av_c1=None, fields_time_interval=None, fields_step_interval=None,
               history_interval=1, max_steps=None, comment="", mechanics_extra=None):
-    """Write the input of one box. model: dict of the stress model's parameters (with "Type")."""
+    """Write the input of one box. model: dict of the stress model's parameters (with "Type"). bcs: tuples (name,
+    components, velocity, box lower, box upper[, velocity gradient (9, row by row)])."""
     model_xml = "".join(p(k, "string" if isinstance(v, str) else "double", v) for k, v in model.items())
     bc_xml = "".join(
-        f'<ParameterList name="{n}">{p("Components", "string", comps)}{p("Velocity", "Array(double)", vel)}'
-        f'{p("Box Lower", "Array(double)", lo)}{p("Box Upper", "Array(double)", hi)}</ParameterList>'
-        for n, comps, vel, lo, hi in bcs)
+        f'<ParameterList name="{b[0]}">{p("Components", "string", b[1])}{p("Velocity", "Array(double)", b[2])}'
+        f'{p("Box Lower", "Array(double)", b[3])}{p("Box Upper", "Array(double)", b[4])}'
+        + (p("Velocity Gradient", "Array(double)", list(b[5])) if len(b) > 5 else "") + '</ParameterList>'
+        for b in bcs)
+    vgrad = (p("Initial Velocity Gradient", "Array(double)", list(initial_velocity_gradient))
+             if initial_velocity_gradient is not None else "")
     bcs_list = f'<ParameterList name="Boundary Conditions">{bc_xml}</ParameterList>' if bcs else ""
     av = p("Artificial Viscosity", "bool", bool(artificial_viscosity))
     if av_c1 is not None:
@@ -80,7 +84,7 @@ def box_input(path, run_dir, *, lower, upper, h, rho, model, bcs=(), gravity=(0.
   </ParameterList></ParameterList>
   <ParameterList name="Stress Models"><ParameterList name="Model">{model_xml}</ParameterList></ParameterList>
   <ParameterList name="Regions"><ParameterList name="Body">{p("Material", "string", "Solid")}
-    {p("Stress Model", "string", "Model")}{p("Initial Velocity", "Array(double)", list(initial_velocity))}
+    {p("Stress Model", "string", "Model")}{p("Initial Velocity", "Array(double)", list(initial_velocity))}{vgrad}
     {p("Initial Temperature", "double", initial_temperature)}</ParameterList></ParameterList>
   <ParameterList name="Mechanics">{p("Gravity", "Array(double)", list(gravity))}{p("CFL Safety Factor", "double", cfl)}
     {av}{bcs_list}</ParameterList>

@@ -101,6 +101,10 @@ std::shared_ptr<ParameterSchema> regionSchema() {
   s->addString("Stress Model", "Name of a sublist of \"Stress Models\" (required with \"Mechanics\").").nonEmpty();
   s->addDoubleArray("Initial Velocity", {0, 0, 0}, "Initial velocity of the region's nodes (with \"Mechanics\").", "m/s")
       .lengthAtLeast(3);
+  s->addDoubleArray("Initial Velocity Gradient", {0, 0, 0, 0, 0, 0, 0, 0, 0},
+                    "An affine initial velocity v(X) = Initial Velocity + G X at each node's reference position X: "
+                    "the 9 entries of G row by row, G_ij = dv_i/dX_j (with \"Mechanics\").", "1/s")
+      .lengthAtLeast(9);
   return s;
 }
 
@@ -969,8 +973,16 @@ void Simulation::setupMechanics() {
   {
     auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO i = 0; i < disc_.numOwnedNodes; ++i) {
-      const auto& a = regs.sublist(disc_.regionNames[disc_.nodeRegion[i]]).get<Teuchos::Array<double>>("Initial Velocity");
-      for (int c = 0; c < 3; ++c) v(i, c) = a[c];
+      const Teuchos::ParameterList& r = regs.sublist(disc_.regionNames[disc_.nodeRegion[i]]);
+      const auto& a = r.get<Teuchos::Array<double>>("Initial Velocity");
+      const auto& G = r.get<Teuchos::Array<double>>("Initial Velocity Gradient");
+      if (G.size() != 9)
+        throw InputError(ctx("Regions").child(disc_.regionNames[disc_.nodeRegion[i]]), "Initial Velocity Gradient",
+                         "has " + std::to_string(G.size()) + " entries", "exactly 9 (G row by row)");
+      for (int c = 0; c < 3; ++c) {
+        v(i, c) = a[c];
+        for (int j = 0; j < 3; ++j) v(i, c) += G[3 * c + j] * disc_.nodeX0[3 * i + j];
+      }
     }
   }
   // Velocity boundary conditions on owned surface nodes.
@@ -986,6 +998,9 @@ void Simulation::setupMechanics() {
     }
     const auto& vel = b.get<Teuchos::Array<double>>("Velocity");
     if (vel.size() != 3) throw InputError(bc, "Velocity", "has " + std::to_string(vel.size()) + " entries", "exactly 3");
+    const auto& grad = b.get<Teuchos::Array<double>>("Velocity Gradient");
+    if (grad.size() != 9)
+      throw InputError(bc, "Velocity Gradient", "has " + std::to_string(grad.size()) + " entries", "exactly 9 (G row by row)");
     const bool box = b.isParameter("Box Lower") || b.isParameter("Box Upper");
     if (box && !(b.isParameter("Box Lower") && b.isParameter("Box Upper")))
       throw InputError(bc, b.isParameter("Box Lower") ? "Box Upper" : "Box Lower", "missing", "both Box Lower and Box Upper, or neither");
@@ -1017,7 +1032,11 @@ void Simulation::setupMechanics() {
       if (!in) continue;
       bcNode_.push_back(i);
       bcMask_.push_back(mask);
-      for (int c = 0; c < 3; ++c) bcVelocity_.push_back(vel[c]);
+      for (int c = 0; c < 3; ++c) {
+        double vc = vel[c];
+        for (int j = 0; j < 3; ++j) vc += grad[3 * c + j] * disc_.nodeX0[3 * i + j];
+        bcVelocity_.push_back(vc);
+      }
       ++count;
     }
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, count, Teuchos::outArg(total));
@@ -1111,8 +1130,7 @@ bool Simulation::updatePoints(long long step) {
     // With the corrected gradients in the forces, dF uses them too: the same B in f = B^T sigma and in the strain
     // keeps the linearised stiffness symmetric (conservative); with plain dF and corrected forces it was not, and
     // undamped runs gained energy until they blew up. Both reproduce affine motions exactly.
-    const double* gradF = (mech_ && mech_->settings().correctedGradients && mechCorrection_)
-                              ? mechCorrection_->gradients().data() : connectivity_->gradient().data();
+    const double* gradF = forceGradients();
     kr = ::hotm::updateMaterialPoints(disc_.mpGid.size(), connectivity_->offsets().data(), connectivity_->nodes().data(),
                               connectivity_->shape().data(), gradF, overlapX_.data(),
                               disc_.mpMass.data(), disc_.mpX.data(), disc_.mpF.data(), disc_.mpVolume.data(),
@@ -1160,16 +1178,37 @@ void Simulation::nodalMomenta(double out[6]) {
 
 void Simulation::correctGradients() {
   // The symmetric correction of the current connectivity (Mechanics/Corrected Gradients), used by the next
-  // kinematic update and by the forces.
+  // kinematic update and by the forces. Its CG is preconditioned by the two-level (Jacobi + piecewise-linear
+  // coarse) preconditioner; where that stalls (seen on a box of 4 x 3 x 2 elements under a homogeneous
+  // deformation: 2000 iterations at a residual of 4e-4 from the first moved step, then the run exploded, while
+  // Jacobi alone converged in 18) the solve is redone with Jacobi alone, which then serves the rest of the run.
   if (!mech_->settings().correctedGradients) return;
-  {
-    PhaseTimer::Scope scope(timer_, "gradient correction");
-    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
-    const SymmetricCorrectionStats cs = mechCorrection_->compute(disc_, *connectivity_);
+  PhaseTimer::Scope scope(timer_, "gradient correction");
+  const double tol = mech_->settings().correctionTolerance;
+  SymmetricCorrectionStats cs;
+  ++correctionSolves_;
+  if (correctionFallbacks_ == 0) {
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(tol, 2000);
+    cs = mechCorrection_->compute(disc_, *connectivity_);
     correctionIterations_ += cs.iterations;
-    ++correctionSolves_;
-    if (!cs.converged) ++correctionUnconverged_;
+    activeCorrection_ = mechCorrection_.get();
   }
+  if (correctionFallbacks_ > 0 || !cs.converged) {
+    if (correctionFallbacks_ == 0)
+      log_.line("note: the gradient correction's two-level CG did not converge (residual " + sci(cs.finalResidual, 3) +
+                " after " + std::to_string(cs.iterations) + " iterations); Jacobi-preconditioned CG from now on");
+    if (!jacobiCorrection_) jacobiCorrection_ = std::make_unique<SymmetricCorrection>(tol, 5000, false);
+    cs = jacobiCorrection_->compute(disc_, *connectivity_);
+    correctionIterations_ += cs.iterations;
+    ++correctionFallbacks_;
+    activeCorrection_ = jacobiCorrection_.get();
+  }
+  if (!cs.converged) ++correctionUnconverged_;
+}
+
+const double* Simulation::forceGradients() const {
+  return (mech_ && mech_->settings().correctedGradients && activeCorrection_) ? activeCorrection_->gradients().data()
+                                                                              : connectivity_->gradient().data();
 }
 
 void Simulation::reconnectStage(long long step) {
@@ -1338,8 +1377,7 @@ void Simulation::applyForces(long long step, double dt) {
   if (!fields_->has("force")) fields_->add("force", 3, false);
   const LO nl = disc_.numOverlapNodes();
   std::vector<double> f(3 * static_cast<std::size_t>(nl), 0.0);
-  const double* grad = (mech_->settings().correctedGradients && mechCorrection_) ? mechCorrection_->gradients().data()
-                                                                                  : connectivity_->gradient().data();
+  const double* grad = forceGradients();
   mech_->addInternalForces(disc_, points_, connectivity_->offsets().data(), connectivity_->nodes().data(), grad, f.data());
   {
     auto fo = fields_->overlap("force").getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -1772,7 +1810,8 @@ RunSummary Simulation::runLoop() {
     if (correctionSolves_ > 0)
       log_.line("  gradient correction: " + std::to_string(correctionSolves_) + " solves, " +
                 fixed(double(correctionIterations_) / double(correctionSolves_), 1) + " CG iterations per solve, " +
-                std::to_string(correctionUnconverged_) + " not converged to Correction Tolerance");
+                std::to_string(correctionUnconverged_) + " not converged to Correction Tolerance, " +
+                std::to_string(correctionFallbacks_) + " with Jacobi-preconditioned CG");
   }
   log_.line("meshfree: " + std::to_string(ghostRebuilds_) + " ghost-layer rebuilds; " + std::to_string(totalEnlarged_) +
             " support enlargements; " + std::to_string(totalNotConverged_) + " LME evaluations not converged");

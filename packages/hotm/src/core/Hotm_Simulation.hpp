@@ -154,7 +154,10 @@ class Simulation {
   long long sinceThermal_ = 0, plannedSteps_ = 0, correctionIterations_ = 0, correctionSolves_ = 0,
             correctionUnconverged_ = 0;
   double tNow_ = 0, initialMechBalance_ = 0;
-  std::unique_ptr<class SymmetricCorrection> mechCorrection_;
+  std::unique_ptr<class SymmetricCorrection> mechCorrection_, jacobiCorrection_;  // two-level CG, its fallback
+  const SymmetricCorrection* activeCorrection_ = nullptr;  // whose gradients the forces and dF use
+  long long correctionFallbacks_ = 0;
+  const double* forceGradients() const;  // the corrected gradients, or the plain LME ones
   std::vector<int> nodeMaterial_;  // material of each owned node (from its region)
   std::vector<const Material*> pointMaterial_;  // material of each material point
   double finalTime_ = 0, timeStep_ = 0;

@@ -48,7 +48,7 @@ class J2ThermoViscoPlasticModel : public StressModel {
     for (std::size_t i = 0; i < in.count; ++i) {
       const double T = in.temperature[i];
       double K = elastic_.bulkModulus(T), mu = elastic_.shearModulus(T);
-      scaleModuliToCeiling(K, mu, in.density[i], in.waveSpeedCeiling);
+      scaleModuliToCeiling(K, mu, in.density[i], in.solidWaveSpeedCeiling);
       const Mat3 F = strain::load(in.F + 9 * i);
       const double J = F.determinant(), theta = elastic_.theta(T);
       const J2Result r = j2ReturnMapping(flow_, F, strain::load(FpOld + 9 * i), epOld[i], T, in.dt, mu);

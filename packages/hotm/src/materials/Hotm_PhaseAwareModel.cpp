@@ -77,7 +77,7 @@ class PhaseAwareModel : public StressModel {
       const double fl = std::clamp(in.liquidFraction[i], 0.0, 1.0), fs = 1.0 - fl;
       double K = elastic_.bulkModulus(T), muS = elastic_.shearModulus(T);
       double muEff = fs * muS;
-      const double scale = scaleModuliToCeiling(K, muEff, in.density[i], in.waveSpeedCeiling);
+      const double scale = scaleModuliToCeiling(K, muEff, in.density[i], in.ceilingFor(fl));
       muS *= scale;
       const Mat3 F = strain::load(in.F + 9 * i);
       const double J = F.determinant(), theta = elastic_.theta(T);

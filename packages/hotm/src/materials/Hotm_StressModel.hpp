@@ -29,6 +29,17 @@ struct StressUpdateInput {
   // the same factor so that the wave speed equals it (weakly compressible liquid, softened solid). See
   // scaleModuliToCeiling().
   double waveSpeedCeiling = 0;
+  // The same for the solid phase (m/s, 0 = none): solid-only models use it, the phase-aware model blends the two
+  // by the liquid fraction (ceilingFor()), so that unmelted parts can keep more of their stiffness.
+  double solidWaveSpeedCeiling = 0;
+  // The ceiling of a point with liquid fraction fl: the solid's at 0, the liquid's at 1, linear between when both
+  // are set; none (0) for a partly molten point when either phase has none.
+  double ceilingFor(double fl) const {
+    if (fl <= 0) return solidWaveSpeedCeiling;
+    if (fl >= 1) return waveSpeedCeiling;
+    if (waveSpeedCeiling <= 0 || solidWaveSpeedCeiling <= 0) return 0.0;
+    return fl * waveSpeedCeiling + (1.0 - fl) * solidWaveSpeedCeiling;
+  }
 };
 
 // Outputs over the same batch. Optional outputs are nullptr when not wanted.

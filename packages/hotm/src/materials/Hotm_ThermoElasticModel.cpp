@@ -23,7 +23,7 @@ class ThermoElasticModel : public StressModel {
         "50): W = K/4 [J^2 - 1 - 2 Theta log J] + mu |dev e|^2, Cauchy stress sigma = p I + 2 mu dev e / J with "
         "the mean stress p = K/2 (J - Theta/J) (positive in tension), Theta = (1 + alpha (T - T_ref))^6, so that a "
         "free body expands by 1 + alpha (T - T_ref) without stress. No viscosity, no dissipation; the wave speed "
-        "is sqrt((K + 4/3 mu)/rho) (K and mu scaled down together where it exceeds the Wave Speed Ceiling).");
+        "is sqrt((K + 4/3 mu)/rho) (K and mu scaled down together where it exceeds the Solid Wave Speed Ceiling).");
     ThermoElasticity::addSchema(s, true);
     return s;
   }
@@ -34,7 +34,7 @@ class ThermoElasticModel : public StressModel {
     for (std::size_t i = 0; i < in.count; ++i) {
       const double T = in.temperature[i];
       double K = elastic_.bulkModulus(T), mu = elastic_.shearModulus(T);
-      scaleModuliToCeiling(K, mu, in.density[i], in.waveSpeedCeiling);
+      scaleModuliToCeiling(K, mu, in.density[i], in.solidWaveSpeedCeiling);
       const Mat3 F = strain::load(in.F + 9 * i);
       const double J = F.determinant(), theta = elastic_.theta(T);
       const Mat3 devE = strain::deviator(strain::henckyStrain(F));

@@ -35,7 +35,14 @@ ParameterSchema MechanicsSettings::schema() {
   s.addDouble("Wave Speed Ceiling", 0.0,
               "A cap on the wave speed sqrt((K + 4/3 mu)/rho): where a point's moduli give more, K and mu are scaled "
               "down by one factor (weakly compressible liquid, softened solid), which lengthens the stable step. Set "
-              "it to about 10 times the expected flow speed. 0: physical moduli.", "m/s")
+              "it to about 10 times the expected flow speed. 0: physical moduli. It applies to the liquid; the solid "
+              "takes 'Solid Wave Speed Ceiling'.", "m/s")
+      .nonNegative();
+  s.addDouble("Solid Wave Speed Ceiling",
+              "The wave-speed ceiling of the solid phase (solid-only stress models, and the solid side of the "
+              "phase-aware blend, which is linear in the liquid fraction). A higher one keeps unmelted parts stiffer "
+              "at the cost of a shorter step (the step follows the fastest point). Default: the 'Wave Speed "
+              "Ceiling'. 0: physical moduli.", "m/s")
       .nonNegative();
   s.addDouble("Maximum Speed", 1e4, "A node faster than this stops the run as unstable (exit 6).", "m/s").positive();
   s.addBool("Corrected Gradients", true,
@@ -60,6 +67,11 @@ ParameterSchema MechanicsSettings::schema() {
       "(0 0 0 with all components fixes the nodes).");
   bc->addDoubleArray("Velocity", {0, 0, 0}, "The prescribed velocity (only the fixed components are used).", "m/s")
       .lengthAtLeast(3);
+  bc->addDoubleArray("Velocity Gradient", {0, 0, 0, 0, 0, 0, 0, 0, 0},
+                     "An affine prescribed velocity v = Velocity + G X at each node's reference position X: the 9 "
+                     "entries of G row by row, G_ij = dv_i/dX_j (a homogeneous deformation x = X + t (v + G X)).",
+                     "1/s")
+      .lengthAtLeast(9);
   bc->addString("Components", "xyz", "Which components are prescribed: any of x, y, z, e.g. 'z' or 'xyz'.").nonEmpty();
   bc->addDoubleArray("Box Lower", "Lower corner of the box that selects surface nodes (all surface nodes if no box "
                      "is given).", "m").lengthAtLeast(3);
@@ -82,6 +94,8 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   m.c1 = p.get<double>("Artificial Viscosity C1");
   m.c2 = p.get<double>("Artificial Viscosity C2");
   m.waveSpeedCeiling = p.get<double>("Wave Speed Ceiling");
+  m.solidWaveSpeedCeiling =
+      p.isParameter("Solid Wave Speed Ceiling") ? p.get<double>("Solid Wave Speed Ceiling") : m.waveSpeedCeiling;
   m.maxSpeed = p.get<double>("Maximum Speed");
   m.correctedGradients = p.get<bool>("Corrected Gradients");
   m.thermalEvery = p.get<int>("Thermal Every Steps");
@@ -154,6 +168,7 @@ StressReport ExplicitMechanics::updateStress(const LocalDiscretization& d, Point
     in.spacing = d.mpSpacing.data() + bt.begin;
     in.dt = dt;
     in.waveSpeedCeiling = s_.waveSpeedCeiling;
+    in.solidWaveSpeedCeiling = s_.solidWaveSpeedCeiling;
     StressModelState st;
     for (const auto& n : stateNames_[b]) {
       const std::size_t k = static_cast<std::size_t>(pf.components(n));

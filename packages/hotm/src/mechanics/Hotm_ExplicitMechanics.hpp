@@ -30,7 +30,8 @@ struct MechanicsSettings {
   double fixedStep = 0;                   // s, 0: the stable step
   double c1 = 0.1, c2 = 1.0;              // artificial viscosity (eq. 33)
   bool artificialViscosity = true;
-  double waveSpeedCeiling = 0;            // m/s, 0: none
+  double waveSpeedCeiling = 0;            // m/s, 0: none (the liquid's)
+  double solidWaveSpeedCeiling = 0;       // m/s, 0: none (the solid's)
   double maxSpeed = 1e4;                  // m/s: a node faster than this stops the run
   bool correctedGradients = true;
   double correctionTolerance = 1e-4;      // relative CG tolerance of the symmetric correction
