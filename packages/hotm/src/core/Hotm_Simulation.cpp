@@ -434,6 +434,8 @@ void Simulation::setup() {
       for (const auto& g : geometry_) {
         TetMesh part = g.second->build(g.first, ctx("Geometry").child(g.first));
         checkTetMesh(part, "geometry '" + g.first + "'");
+        for (const auto& line : part.report) meshReport_.push_back("geometry '" + g.first + "': " + line);
+        part.report.clear();
         mesh.append(part);
       }
       // Every mesh region must be mapped, and every mapped region must exist.
@@ -537,6 +539,7 @@ void Simulation::setup() {
   log_.line("  mesh: " + std::to_string(disc_.numGlobalNodes) + " nodes, " + std::to_string(disc_.numGlobalPoints) +
             " material points, " + std::to_string(disc_.numBodies) + " bodies, " +
             std::to_string(disc_.regionNames.size()) + " regions");
+  for (const auto& line : meshReport_) log_.line("  " + line);
   log_.line("  distribution: owned nodes per rank " + std::to_string(st.ownedNodesMin) + ".." +
             std::to_string(st.ownedNodesMax) + ", material points per rank " + std::to_string(st.pointsMin) + ".." +
             std::to_string(st.pointsMax) + ", ghost nodes in all " + std::to_string(st.ghostNodesTotal));

@@ -102,6 +102,7 @@ class Simulation {
 
   std::vector<LoadedPlugin> plugins_;
   std::vector<std::pair<std::string, std::unique_ptr<GeometrySource>>> geometry_;
+  std::vector<std::string> meshReport_;  // the geometry sources' report lines (rank 0), logged after set-up
   std::vector<std::string> materialNames_;
   std::vector<std::string> materialFiles_;  // log lines: which materials came from which file
   std::vector<std::unique_ptr<Material>> materials_;

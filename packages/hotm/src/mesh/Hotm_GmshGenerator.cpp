@@ -11,6 +11,7 @@
 
 #include "core/Hotm_Error.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
+#include "mesh/Hotm_MeshSizeField.hpp"
 
 namespace hotm {
 namespace {
@@ -67,8 +68,10 @@ std::string lastGmshError() {
 
 // Meshes the model that `build` creates in scaled units (the body is O(1) around the origin) and maps the nodes
 // back: x = origin + unit * x_scaled. Returns tets only, with nodes compacted in increasing Gmsh tag order.
-TetMesh generate(const std::string& what, const double origin[3], double unit, double elementSize,
+// Sizes: a GradedSize (no refinements: uniform maxSize).
+TetMesh generate(const std::string& what, const double origin[3], double unit, const GradedSize& sizes,
                  const std::string& region, const std::function<void()>& build) {
+  const double elementSize = smallestSize(sizes);
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(origin[k])) generationFailed(what, "non-finite position");
   if (!(unit > 0) || !std::isfinite(unit)) generationFailed(what, "the body's size must be positive and finite");
@@ -91,11 +94,10 @@ TetMesh generate(const std::string& what, const double origin[3], double unit, d
     gmsh::option::setNumber("Mesh.Optimize", 1);
     gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeMin", elementSize / unit);
-    gmsh::option::setNumber("Mesh.MeshSizeMax", elementSize / unit);
     gmsh::model::add("hotm");
     build();
     gmsh::model::occ::synchronize();
+    installGmshSizeField(sizes, origin, unit);
     gmsh::model::mesh::generate(3);
     gmsh::model::mesh::getNodes(nodeTags, coords, parametric, -1, -1, false, false);
     gmsh::model::mesh::getElementsByType(4, elementTags, tetNodeTags, -1);
@@ -137,9 +139,19 @@ TetMesh generate(const std::string& what, const double origin[3], double unit, d
   return mesh;
 }
 
+GradedSize uniform(double elementSize) {
+  GradedSize s;
+  s.maxSize = elementSize;
+  return s;
+}
+
 }  // namespace
 
 TetMesh generateBox(const double lo[3], const double hi[3], double elementSize, const std::string& region) {
+  return generateBox(lo, hi, uniform(elementSize), region);
+}
+
+TetMesh generateBox(const double lo[3], const double hi[3], const GradedSize& sizes, const std::string& region) {
   const std::string what = "Gmsh-generated box for region " + region;
   double d[3];
   for (int k = 0; k < 3; ++k) {
@@ -148,15 +160,80 @@ TetMesh generateBox(const double lo[3], const double hi[3], double elementSize, 
       generationFailed(what, "upper corner must exceed lower corner in every direction (direction " +
                                  std::to_string(k) + ": " + num(lo[k]) + " .. " + num(hi[k]) + " m)");
   }
+  if (!(sizes.maxSize > 0) || !std::isfinite(sizes.maxSize))
+    generationFailed(what, "maximum element size " + num(sizes.maxSize) + " m must be positive and finite");
+  for (const auto& r : sizes.refinements)
+    if (!(r.growthRate > 1) || !(r.fineSize > 0) || !(r.fineSize <= sizes.maxSize) || !(r.fineDistance >= 0))
+      generationFailed(what, "a size refinement needs 0 < fine size <= maximum size, growth rate > 1, fine distance >= 0");
   const double unit = std::max({d[0], d[1], d[2]});
-  return generate(what, lo, unit, elementSize, region,
+  return generate(what, lo, unit, sizes, region,
                   [&] { gmsh::model::occ::addBox(0, 0, 0, d[0] / unit, d[1] / unit, d[2] / unit); });
+}
+
+TetMesh generateParticle(const std::vector<powder::Sphere>& spheres, const std::vector<ParticleCut>& cuts,
+                         double elementSize, const std::string& region, const std::string& what, ParticleVolumes* volumes) {
+  if (spheres.empty()) generationFailed(what, "a particle needs at least one sphere");
+  double unit = 0;
+  for (const auto& sp : spheres) {
+    if (!(sp.radius > 0) || !(sp.innerRadius >= 0) || !(sp.innerRadius < sp.radius))
+      generationFailed(what, "sphere radius " + num(sp.radius) + " m and void radius " + num(sp.innerRadius) +
+                                 " m: need 0 <= void radius < radius");
+    unit = std::max(unit, sp.radius);
+  }
+  const double* origin = spheres[0].center.data();
+  auto scaled = [&](const std::array<double, 3>& x, int k) { return (x[k] - origin[k]) / unit; };
+  double volume = 0, nominal = 0;
+  TetMesh mesh = generate(what, origin, unit, uniform(elementSize), region, [&] {
+    namespace occ = gmsh::model::occ;
+    gmsh::vectorpair body, tools, out;
+    std::vector<gmsh::vectorpair> outMap;
+    for (const auto& sp : spheres)
+      body.push_back({3, occ::addSphere(scaled(sp.center, 0), scaled(sp.center, 1), scaled(sp.center, 2), sp.radius / unit)});
+    if (body.size() > 1) {
+      const gmsh::vectorpair first{body[0]}, rest(body.begin() + 1, body.end());
+      occ::fuse(first, rest, out, outMap);
+      if (out.size() != 1)
+        generationFailed(what, "the clump's " + std::to_string(spheres.size()) + " spheres do not form one body (their union has " +
+                                   std::to_string(out.size()) + " parts): each sphere must overlap another");
+      body = out;
+    }
+    auto volumeOf = [&](const gmsh::vectorpair& b) {
+      occ::synchronize();
+      double m = 0;
+      occ::getMass(3, b[0].second, m);
+      return m * unit * unit * unit;
+    };
+    for (const auto& sp : spheres)
+      if (sp.innerRadius > 0)
+        tools.push_back({3, occ::addSphere(scaled(sp.center, 0), scaled(sp.center, 1), scaled(sp.center, 2), sp.innerRadius / unit)});
+    if (!tools.empty()) {
+      occ::cut(body, tools, out, outMap, -1, true, true);
+      if (out.size() != 1) generationFailed(what, "subtracting the voids left " + std::to_string(out.size()) + " parts");
+      body = out;
+    }
+    nominal = volumeOf(body);
+    tools.clear();
+    for (const auto& c : cuts) {
+      const double len = c.length / unit;
+      tools.push_back({3, occ::addCylinder(scaled(c.point, 0), scaled(c.point, 1), scaled(c.point, 2), c.normal[0] * len,
+                                           c.normal[1] * len, c.normal[2] * len, c.radius / unit)});
+    }
+    if (!tools.empty()) {
+      occ::cut(body, tools, out, outMap, -1, true, true);
+      if (out.size() != 1)
+        generationFailed(what, "the contact cuts left " + std::to_string(out.size()) + " parts: a cut splits the particle");
+      body = out;
+    }
+    volume = volumeOf(body);
+  });
+  if (volumes) *volumes = {nominal, volume};
+  return mesh;
 }
 
 TetMesh generateSphere(const double center[3], double radius, double elementSize, const std::string& region) {
   const std::string what = "Gmsh-generated sphere for region " + region;
   if (!(radius > 0) || !std::isfinite(radius)) generationFailed(what, "radius " + num(radius) + " m must be positive");
-  return generate(what, center, radius, elementSize, region, [] { gmsh::model::occ::addSphere(0, 0, 0, 1); });
+  return generate(what, center, radius, uniform(elementSize), region, [] { gmsh::model::occ::addSphere(0, 0, 0, 1); });
 }
 
 TetMesh generateFilletedCube(const double center[3], double edge, double filletRadius, double elementSize,
@@ -166,7 +243,7 @@ TetMesh generateFilletedCube(const double center[3], double edge, double filletR
   if (!(filletRadius >= 0) || !(filletRadius < 0.5 * edge))
     generationFailed(what, "fillet radius " + num(filletRadius) + " m must be in [0, edge/2) = [0, " + num(0.5 * edge) + ")");
   const double r = filletRadius / edge;
-  return generate(what, center, edge, elementSize, region, [r] {
+  return generate(what, center, edge, uniform(elementSize), region, [r] {
     const int box = gmsh::model::occ::addBox(-0.5, -0.5, -0.5, 1, 1, 1);
     if (r == 0) return;
     gmsh::vectorpair curves, out;

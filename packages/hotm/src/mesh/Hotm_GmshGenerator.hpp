@@ -4,14 +4,17 @@
 // Gmsh keeps global state, so each call initialises Gmsh, builds one model, meshes it and finalises Gmsh again;
 // calls are serialised by a mutex and must not overlap with other uses of the Gmsh API in the process. Meshing is
 // reproducible: one thread, the Delaunay 3D algorithm, a fixed random seed, and the geometry built in units of
-// its own size around the origin (so the mesh does not depend on where the body is placed). Sizes are uniform:
-// Mesh.MeshSizeMin = Mesh.MeshSizeMax = elementSize. All lengths in m. Failures throw Error(ExitCode::Mesh).
+// its own size around the origin (so the mesh does not depend on where the body is placed). Sizes are uniform
+// (Mesh.MeshSizeMin = Mesh.MeshSizeMax = elementSize) unless a GradedSize is given (Hotm_MeshSizeField.hpp).
+// All lengths in m. Failures throw Error(ExitCode::Mesh).
 #include <array>
 #include <string>
 #include <vector>
 
 #include "core/Hotm_Error.hpp"
+#include "mesh/Hotm_MeshSizeField.hpp"
 #include "mesh/Hotm_TetMesh.hpp"
+#include "powder/Hotm_ParticleBed.hpp"
 
 namespace hotm {
 
@@ -27,8 +30,25 @@ std::array<double, 3> threeVector(const std::vector<double>& value, const InputC
 // A body of `volume` (m^3) meshed with `elementSize` (m) must stay below kMaxGeneratedTets ("Element Size").
 void checkElementCount(double volume, double elementSize, const InputContext& ctx);
 
-// Axis-aligned box [lo, hi].
+// Axis-aligned box [lo, hi], uniform or graded sizes.
 TetMesh generateBox(const double lo[3], const double hi[3], double elementSize, const std::string& region);
+TetMesh generateBox(const double lo[3], const double hi[3], const GradedSize& sizes, const std::string& region);
+
+// A cut removed from a particle: the cylinder of `radius` from the plane through `point` (normal `normal`, a unit
+// vector pointing away from the particle's inside) over `length` along the normal.
+struct ParticleCut {
+  std::array<double, 3> point{}, normal{};
+  double radius = 0, length = 0;  // m
+};
+
+// One powder particle as one body: the union of its spheres (a multisphere clump is fused by OpenCASCADE) minus
+// their voids minus the cuts; uniform elementSize. `volumes` (if given) receives OpenCASCADE's volumes of the body
+// before and after the cuts (the cut body's is the one the tets approximate). `what` names the particle in errors.
+struct ParticleVolumes {
+  double nominal = 0, cut = 0;  // m^3
+};
+TetMesh generateParticle(const std::vector<powder::Sphere>& spheres, const std::vector<ParticleCut>& cuts,
+                         double elementSize, const std::string& region, const std::string& what, ParticleVolumes* volumes);
 
 // Ball; its boundary nodes lie on the sphere.
 TetMesh generateSphere(const double center[3], double radius, double elementSize, const std::string& region);

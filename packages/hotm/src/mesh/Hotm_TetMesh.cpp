@@ -19,6 +19,7 @@ void TetMesh::append(const TetMesh& other) {
     }
   }
   for (int r : other.tetRegion) tetRegion.push_back(regionMap[r]);
+  report.insert(report.end(), other.report.begin(), other.report.end());
   for (std::size_t k = 0; k < other.nodeSetNames.size(); ++k) {
     auto it = std::find(nodeSetNames.begin(), nodeSetNames.end(), other.nodeSetNames[k]);
     if (it == nodeSetNames.end()) {

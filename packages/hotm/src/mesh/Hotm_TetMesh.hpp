@@ -22,6 +22,8 @@ struct TetMesh {
   // Generated geometries have none.
   std::vector<std::string> nodeSetNames;
   std::vector<std::vector<std::int64_t>> nodeSetTriangles;
+  // Lines for the run log from the source that made the mesh (generated meshes: counts, quality, volumes).
+  std::vector<std::string> report;
 
   std::int64_t numNodes() const { return static_cast<std::int64_t>(coords.size() / 3); }
   std::int64_t numTets() const { return static_cast<std::int64_t>(tets.size() / 4); }
