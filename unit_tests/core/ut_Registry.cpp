@@ -21,7 +21,7 @@ std::vector<std::string> sorted(std::vector<std::string> v) {
 TEST(Registry, AllBuiltInTypesRegistered) {
   using hotm::Registry;
   EXPECT_EQ(sorted(Registry<hotm::GeometrySource>::instance().typeNames()),
-            sorted({"Box", "Filleted Cube", "Gmsh File", "Sphere"}));
+            sorted({"Box", "Filleted Cube", "Gmsh File", "Powder Bed", "Sphere"}));
   EXPECT_EQ(sorted(Registry<hotm::Material>::instance().typeNames()),
             sorted({"Constant Properties", "Temperature Dependent"}));
   EXPECT_EQ(sorted(Registry<hotm::StressModel>::instance().typeNames()),
