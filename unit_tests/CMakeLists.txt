@@ -105,3 +105,10 @@ set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROC
 add_test(NAME mechanics_gravity_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mechanics/check_column.py
          $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(mechanics_gravity_column PROPERTIES LABELS "runs;mpi;np2;mechanics" PROCESSORS 2 TIMEOUT 900)
+
+# The meshed powder bed example (xml_inputs/examples/powder_bed_meshed.xml): --check and five thermal steps, one
+# body per particle plus the substrate in the run log.
+add_test(NAME powder_bed_meshed_example
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mesh/run_powder_bed_example.sh $<TARGET_FILE:hotm_exe>
+          ${PROJECT_SOURCE_DIR}/xml_inputs/examples/powder_bed_meshed.xml)
+set_tests_properties(powder_bed_meshed_example PROPERTIES LABELS "runs;mesh;np1")

@@ -78,10 +78,10 @@ cases = {
     "missing_required_density": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM -> Materials -> Steel\n  parameter: Density\n  problem:   missing required parameter \\(Mass density in the reference configuration\\.\\)\n  allowed:   a value of type double > 0 \\(kg/m\\^3\\)", sub('<Parameter name="Density" type="double" value="8000"/>', '')),
     "missing_geometry_list": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM\n  parameter: Geometry\n  problem:   missing required sublist\n  allowed:   a <ParameterList name="Geometry">', sub(BASE[BASE.index('  <ParameterList name="Geometry">'):BASE.index('  <ParameterList name="Materials">')], '')),
     "unknown_material_type": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Materials -> Steel\n  parameter: Type\n  problem:   unknown Material Type \'Constant Propertys\' \\(did you mean \'Constant Properties\'\\?\\)\n  allowed:   one of the registered Material Types: \'Constant Properties\', \'Temperature Dependent\'; a plugin library listed under "Plugins" can add more \\(hotm --list-types shows them\\)', sub('"Constant Properties"', '"Constant Propertys"')),
-    "unknown_geometry_type": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Geometry -> Block\n  parameter: Type\n  problem:   unknown Geometry Type \'Cube\'\n  allowed:   one of the registered Geometry Types: \'Box\', \'Filleted Cube\', \'Gmsh File\', \'Sphere\'; a plugin library listed under "Plugins" can add more \\(hotm --list-types shows them\\)', sub('value="Box"', 'value="Cube"')),
+    "unknown_geometry_type": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Geometry -> Block\n  parameter: Type\n  problem:   unknown Geometry Type \'Cube\'\n  allowed:   one of the registered Geometry Types: \'Box\', \'Filleted Cube\', \'Gmsh File\', \'Powder Bed\', \'Sphere\'; a plugin library listed under "Plugins" can add more \\(hotm --list-types shows them\\)', sub('value="Box"', 'value="Cube"')),
     "unknown_output_type": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Output -> f\n  parameter: Type\n  problem:   unknown Output Type \'VTK\'\n  allowed:   one of the registered Output Types: \'Probes\', \'XDMF\'; a plugin library listed under "Plugins" can add more \\(hotm --list-types shows them\\)', sub('<Parameter name="Run Directory" type="string" value="should_not_exist"/>',
                             '<Parameter name="Run Directory" type="string" value="should_not_exist"/><ParameterList name="f"><Parameter name="Type" type="string" value="VTK"/></ParameterList>')),
-    "missing_type": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM -> Geometry -> Block\n  parameter: Type\n  problem:   missing required parameter \\(which Geometry module to use\\)\n  allowed:   one of the registered Geometry Types: 'Box', 'Filleted Cube', 'Gmsh File', 'Sphere'", sub('<Parameter name="Type" type="string" value="Box"/>', '')),
+    "missing_type": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM -> Geometry -> Block\n  parameter: Type\n  problem:   missing required parameter \\(which Geometry module to use\\)\n  allowed:   one of the registered Geometry Types: 'Box', 'Filleted Cube', 'Gmsh File', 'Powder Bed', 'Sphere'", sub('<Parameter name="Type" type="string" value="Box"/>', '')),
     "region_unknown_material": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Regions -> Block\n  parameter: Material\n  problem:   no material named \'Stel\' in "Materials" \\(did you mean \'Steel\'\\?\\)\n  allowed:   one of \'Steel\'', sub('value="Steel"', 'value="Stel"')),
     "region_not_mapped": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM -> Regions\n  parameter: Block\n  problem:   the mesh has a region \'Block\' that "Regions" does not map to a material\n  allowed:   a sublist per mesh region: \'Block\'', sub('<ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>',
                           '<ParameterList name="Other"><Parameter name="Material" type="string" value="Steel"/></ParameterList>')),
@@ -165,6 +165,47 @@ cases.update({
     "mech_bc_misses": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Mechanics \\-> Boundary Conditions \\-> Base\n  parameter: Box Lower\n  problem:   selects no surface node\n  allowed:   a box \\(m\\) or node set that meets the bodies' surface", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Box Lower" type="Array(double)" value="{0, 0, 1}"/><Parameter name="Box Upper" type="Array(double)" value="{1, 1, 2}"/></ParameterList></ParameterList>')),
     "mech_bc_bad_component": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Mechanics \\-> Boundary Conditions \\-> Base\n  parameter: Components\n  problem:   has 'w', which is not a component\n  allowed:   letters x, y, z, e\\.g\\. 'z' or 'xyz'", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Components" type="string" value="xw"/></ParameterList></ParameterList>')),
 })
+
+# Powder Bed geometry and graded Box (branch powdermesh): a particles file with a bad row, a missing particles file,
+# a particle below the substrate top, the reserved "Generator" sublist, a refinement growth rate <= 1, a fine size
+# above the box's (coarse) Element Size. The particle CSVs are written beside the inputs.
+PARTICLE_HEADER = "id,sphere,x_m,y_m,z_m,radius_m,inner_radius_m,qw,qx,qy,qz\n"
+PARTICLE_FILES = {"powder_bad_row.csv": PARTICLE_HEADER + "1,0,5e-5,5e-5,1e-5,1e-5,0,1,0,0,0\n2,0,2e-5,2e-5,1e-5,-1e-5,0,1,0,0,0\n",
+                  "powder_sunk.csv": PARTICLE_HEADER + "1,0,5e-5,5e-5,1e-5,1e-5,0,1,0,0,0\n2,0,2e-5,2e-5,0,1e-5,0,1,0,0,0\n"}
+
+
+def powder_bed(csv, extra=''):
+    return sub(BOX, '''<ParameterList name="Block">
+      <Parameter name="Type" type="string" value="Powder Bed"/>
+      <Parameter name="Particles File" type="string" value="''' + csv + '''"/>''' + extra + '''
+      <ParameterList name="Substrate">
+        <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, -5e-5}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{1e-4, 1e-4, 0}"/>
+        <Parameter name="Bottom Element Size" type="double" value="4e-5"/>
+      </ParameterList>
+    </ParameterList>''')
+
+
+def refined_box(fine, growth):
+    return sub('<Parameter name="Element Size" type="double" value="5e-5"/>', '<Parameter name="Element Size" type="double" value="5e-5"/>'
+               '<ParameterList name="Refinements"><ParameterList name="top"><Parameter name="Target" type="string" value="Face"/>'
+               '<Parameter name="Face" type="string" value="z+"/><Parameter name="Fine Size" type="double" value="' + fine + '"/>'
+               '<Parameter name="Growth Rate" type="double" value="' + growth + '"/></ParameterList></ParameterList>')
+
+
+cases.update({
+    "powder_bed_bad_row": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Geometry \\-> Block\n  parameter: Particles File\n  problem:   '@DIR@/powder_bad_row\\.csv' line 3, column 6 \\(radius_m\\): radius \\-1e\\-5 m is not positive\n  allowed:   a radius > 0 \\(m\\)", powder_bed("powder_bad_row.csv")),
+    "powder_bed_missing_file": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Geometry \\-> Block\n  parameter: Particles File\n  problem:   '@DIR@/no_such_particles\\.csv' cannot be opened \\(it does not exist or is not readable\\)\n  allowed:   a particle CSV file \\(id,sphere,x_m,y_m,z_m,radius_m,inner_radius_m,qw,qx,qy,qz\\)", powder_bed("no_such_particles.csv")),
+    "powder_bed_particle_below_substrate": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Geometry \\-> Block\n  parameter: Particles File\n  problem:   '@DIR@/powder_sunk\\.csv': particle 2 \\(sphere 0\\) reaches 1e\\-05 m below the substrate top z = 0 m \\(its centre is at z = 0 m, radius 1e\\-05 m\\)\n  allowed:   particles above the substrate top, sunk in by at most 'Maximum Overlap' = 0\\.05 of their radius", powder_bed("powder_sunk.csv")),
+    "powder_bed_generator_not_available": (2, 'hotm: input error in \'@INPUT@\'\n  list:      HOTM \\-> Geometry \\-> Block\n  parameter: Generator\n  problem:   the bed generator is not available in this build: the "Generator" sublist is reserved for it\n  allowed:   a \'Particles File\' \\(CSV\\) instead of the "Generator" sublist', powder_bed("powder_sunk.csv", '\n      <ParameterList name="Generator"><Parameter name="Particles" type="int" value="10"/></ParameterList>')),
+    "box_refinement_growth_rate_one": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Geometry \\-> Block \\-> Refinements \\-> top\n  parameter: Growth Rate\n  problem:   value 1 is out of range\n  allowed:   a value of type double > 1", refined_box("1e-5", "1.0")),
+    "box_refinement_fine_above_coarse": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Geometry \\-> Block \\-> Refinements \\-> top\n  parameter: Fine Size\n  problem:   fine size 6e\\-05 m is not below the box's Element Size 5e\\-05 m \\(the coarse size far from the refinement\\)\n  allowed:   0 < Fine Size < Element Size \\(m\\)", refined_box("6e-5", "1.3")),
+})
+_here = os.path.dirname(os.path.abspath(__file__))
+for _name, _text in PARTICLE_FILES.items():
+    with open(os.path.join(_here, _name), "w") as f:
+        f.write(_text)
+
 
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():

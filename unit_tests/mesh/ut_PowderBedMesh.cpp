@@ -125,7 +125,7 @@ TEST(ParticleCsv, ErrorsNameLineAndColumn) {
   const std::string noHeader = writeFile("nohead.csv", "id,sphere,x,y,z\n");
   expectMessage([&] { hotm::powder::readParticleCsv(noHeader); }, hotm::ExitCode::Input, {"line 1", "the header is"});
   expectMessage([&] { hotm::powder::readParticleCsv("/nonexistent/particles.csv"); }, hotm::ExitCode::Input,
-                {"/nonexistent/particles.csv", "cannot open"});
+                {"/nonexistent/particles.csv", "cannot be opened"});
 }
 
 // Two touching spheres and one resting on the floor: the cut faces are exactly the gap apart.
@@ -250,7 +250,7 @@ TEST(PowderBedGeometry, InputErrors) {
   p.sublist("Generator").set("Particles", 10);
   expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Generator", "not available in this build"});
   p = bedList("missing.csv");
-  expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Particles File", "missing.csv", "cannot open"});
+  expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Particles File", "missing.csv", "cannot be opened"});
   const std::string sunk = writeFile("sunk.csv", std::string(kHeader) + "1,0,0,0,-2e-6,10e-6,0,1,0,0,0\n");
   expectMessage([&] { buildBed(bedList(sunk), sunk); }, hotm::ExitCode::Input, {"Particles File", "below the substrate top"});
   p = bedList(csv);

@@ -46,7 +46,7 @@ std::string ParticleCsvError::where() const { return placed(line, column, column
 
 ParticleBed readParticleCsv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ParticleCsvError(path, 0, 0, "", "cannot open the file (it does not exist or is not readable)",
+  if (!in) throw ParticleCsvError(path, 0, 0, "", "cannot be opened (it does not exist or is not readable)",
                                   "a particle CSV file (" + joinedHeader() + ")");
   ParticleBed bed;
   std::set<std::int64_t> seen;
