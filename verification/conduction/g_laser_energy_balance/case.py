@@ -18,6 +18,10 @@ T0, HTC, EMISSIVITY = 300.0, 1.0e4, 0.8
 H_COARSE = 28.0e-6
 STEPS_COARSE = 25                                       # backward-Euler steps at H_COARSE, proportional to 1/h
 T_ON = (X_END - X_START) / V
+# Graded Box: the element size is h on the top face (within FINE_DISTANCE of it), grows by GROWTH per element
+# with depth and is capped at H_MAX_OVER_H * h. Uniform on the top face, so the beam's surface quadrature is that
+# of a uniform mesh (see JUSTIFICATION).
+FINE_DISTANCE, GROWTH, H_MAX_OVER_H = 0.0, 1.3, 3.0
 
 
 def _absorbed():
@@ -53,6 +57,7 @@ PARAMETERS = {
     "losses": f"convection h = {HTC:g} W/(m^2 K), radiation eps = {EMISSIVITY:g}, ambient {T0:g} K, every face",
     "time": f"{T_END * 1e3:g} ms, backward Euler, {STEPS_COARSE} steps at h = {H_COARSE * 1e6:g} um, proportional to 1/h",
     "absorbed energy": f"{ABSORBED:.6e} J",
+    "mesh": f"graded Box: h on the top face, growth {GROWTH:g} with depth, at most {H_MAX_OVER_H:g} h",
 }
 
 JUSTIFICATION = """\
@@ -64,7 +69,15 @@ quadrature (each step deposits the beam's average over the step: the step is cut
 beam moves at most w / 5, and the laser's on-time within each piece is exact). Measured: 0.24%, 0.20%, 0.04% at
 h = 28, 20, 14 um (and 0.04%, 0.007%, 0.02% at 20, 14, 10 um in an earlier series): at the level of the
 quadrature's scatter on unstructured meshes, so no order is asserted. Before the loads were averaged over the step, the right-end sample dropped the last step of the beam
-(errors 3.7%, 0.6%, 1.8% that did not converge)."""
+(errors 3.7%, 0.6%, 1.8% that did not converge).
+Those figures are from a uniform mesh. The plate is now a graded Box (2026-12-22): h on the top face, growing by
+1.3 per element with depth, capped at 3 h: 510, 918, 1891 tets at h = 28, 20, 14 um against 887, 2507, 5571 for
+the uniform mesh. Measured: -0.34%, +0.12%, +0.057% (1 and 2 ranks identical), within the same 0.5%: the top face
+keeps the uniform size h, so the beam's quadrature is that of a uniform surface mesh. A first try refined along
+the track line instead (h within 30 um of y = z = 0, the same growth and cap: 382, 739, 1396 tets) and failed
+at 1.62%, 1.62%, 1.29%: where the surface mesh grades under the beam, a node's tributary area (a third of its
+triangles') is no longer centred on it, and the lumped quadrature takes an error proportional to the size
+gradient (0.3 here) that does not vanish with h."""
 
 
 def resolutions(level):
@@ -74,7 +87,8 @@ def resolutions(level):
 def write_input(h, run_dir, path):
     steps = int(round(STEPS_COARSE * H_COARSE / h))
     render_template(os.path.join(os.path.dirname(__file__), "input.xml.in"), path,
-                    LOWER=[BOX[0], BOX[2], BOX[4]], UPPER=[BOX[1], BOX[3], BOX[5]], H=h, T0=T0, POWER=P,
+                    LOWER=[BOX[0], BOX[2], BOX[4]], UPPER=[BOX[1], BOX[3], BOX[5]], H=h, H_MAX=H_MAX_OVER_H * h,
+                    FINE_DISTANCE=FINE_DISTANCE, GROWTH=GROWTH, T0=T0, POWER=P,
                     ABSORPTIVITY=ABSORPTIVITY, W=W, PATH=[X_START, 0.0, 0.0, X_END, 0.0, 0.0], SPEED=[V], HTC=HTC,
                     EMISSIVITY=EMISSIVITY, FINAL_TIME=T_END, DT=T_END / steps, RUN_DIR=run_dir)
 
