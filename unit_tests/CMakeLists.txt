@@ -112,3 +112,8 @@ add_test(NAME powder_bed_meshed_example
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mesh/run_powder_bed_example.sh $<TARGET_FILE:hotm_exe>
           ${PROJECT_SOURCE_DIR}/xml_inputs/examples/powder_bed_meshed.xml)
 set_tests_properties(powder_bed_meshed_example PROPERTIES LABELS "runs;mesh;np1")
+# The laser example's variant with its bed from the "Powder Bed" geometry: the input and its mesh are valid.
+add_test(NAME laser_track_on_powder_bed_check
+  COMMAND $<TARGET_FILE:hotm_exe> --check ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder_bed.xml)
+set_tests_properties(laser_track_on_powder_bed_check PROPERTIES LABELS "runs;mesh;np1"
+                     PASS_REGULAR_EXPRESSION "6 bodies, 2 regions")

@@ -8,10 +8,10 @@
     <ParameterList name="Powder">
       <Parameter name="Type" type="string" value="Powder Bed"/>
       <Parameter name="Particles File" type="string" value="powder_bed_particles.csv"/>
-      <Parameter name="Relative Element Size" type="double" value="0.15"/>
       <ParameterList name="Substrate">
         <Parameter name="Lower Corner" type="Array(double)" value="{-80e-6, -50e-6, -60e-6}"/>
         <Parameter name="Upper Corner" type="Array(double)" value="{80e-6, 60e-6, 0}"/>
+        <Parameter name="Top Element Size" type="double" value="5e-6"/>
         <Parameter name="Bottom Element Size" type="double" value="20e-6"/>
         <Parameter name="Growth Rate" type="double" value="1.3"/>
       </ParameterList>

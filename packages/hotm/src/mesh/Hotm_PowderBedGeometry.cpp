@@ -63,7 +63,7 @@ class PowderBedGeometry : public GeometrySource {
     s.addPassThroughSublist("Generator", "Reserved for the bed generator (hotm::powder::generateBed): generates the "
                             "particles instead of reading 'Particles File'. Not available in this build: giving it is "
                             "an error.");
-    s.addDouble("Relative Element Size", 0.125, "Element size of a particle over the diameter of its smallest sphere "
+    s.addDouble("Relative Element Size", 0.1, "Element size of a particle over the diameter of its smallest sphere "
                 "(a hollow sphere's elements are at most its wall thickness).", "-").positive().atMost(1.0);
     s.addDouble("Contact Gap", "Distance kept between the surfaces of neighbouring particles and between a particle and "
                 "the substrate top where they touch or overlap. Default: 1% of the smallest sphere radius.", "m")
