@@ -116,4 +116,4 @@ set_tests_properties(powder_bed_meshed_example PROPERTIES LABELS "runs;mesh;np1"
 add_test(NAME laser_track_on_powder_bed_check
   COMMAND $<TARGET_FILE:hotm_exe> --check ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder_bed.xml)
 set_tests_properties(laser_track_on_powder_bed_check PROPERTIES LABELS "runs;mesh;np1"
-                     PASS_REGULAR_EXPRESSION "6 bodies, 2 regions")
+                     PASS_REGULAR_EXPRESSION "6 bodies, 2 regions" FAIL_REGULAR_EXPRESSION "error")

@@ -48,8 +48,8 @@ class BoxGeometry : public GeometrySource {
  public:
   static ParameterSchema schema() {
     ParameterSchema s("An axis-aligned box [Lower Corner, Upper Corner] meshed with tetrahedra by Gmsh, of uniform "
-                      "size or graded by Refinements; its tetrahedra form the region named after this sublist. The "
-                      "run log prints its tetrahedra, nodes and worst element quality.");
+                      "size or graded by Refinements (docs/powder_bed_meshing.md); its tetrahedra form the region named "
+                      "after this sublist. The run log prints its tetrahedra, nodes and worst element quality.");
     s.addDoubleArray("Lower Corner", "Corner with the smallest x, y and z: {x, y, z}.", "m").isRequired().lengthAtLeast(3);
     s.addDoubleArray("Upper Corner", "Corner with the largest x, y and z: {x, y, z}; larger than Lower Corner in "
                      "every direction.", "m").isRequired().lengthAtLeast(3);

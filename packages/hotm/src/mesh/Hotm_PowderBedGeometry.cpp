@@ -57,9 +57,10 @@ class PowderBedGeometry : public GeometrySource {
         "region named after this sublist, the substrate the region 'Region Name' of \"Substrate\". Particles that "
         "touch or overlap a neighbour or the substrate lose flat caps so that 'Contact Gap' separates them "
         "(docs/powder_bed_meshing.md). The run log prints the tetrahedra, nodes, worst quality and volumes.");
-    s.addString("Particles File", "The particle list, a CSV file 'id,sphere,x_m,y_m,z_m,radius_m,inner_radius_m,qw,qx,"
-                "qy,qz' (one row per sphere, SI units; powder/Hotm_ParticleBed.hpp); a relative path is relative to "
-                "the directory of the XML input file.").nonEmpty();
+    s.addString("Particles File", "Required (the reserved 'Generator' will be the alternative): the particle list, a "
+                "CSV file 'id,sphere,x_m,y_m,z_m,radius_m,inner_radius_m,qw,qx,qy,qz' (one row per sphere, SI units; "
+                "powder/Hotm_ParticleBed.hpp); a relative path is relative to the directory of the XML input file.")
+        .nonEmpty();
     s.addPassThroughSublist("Generator", "Reserved for the bed generator (hotm::powder::generateBed): generates the "
                             "particles instead of reading 'Particles File'. Not available in this build: giving it is "
                             "an error.");
@@ -193,8 +194,9 @@ class PowderBedGeometry : public GeometrySource {
                           " clumps, " + std::to_string(hollow) + " hollow) from '" + particlesFile_ + "'; " +
                           std::to_string(bed.particles.size() + 1) + " bodies expected (particles + substrate)");
     mesh.report.push_back("  contact gap " + num(gap) + " m: " + std::to_string(cuts.pairCuts) + " sphere pairs and " +
-                          std::to_string(cuts.substrateCuts) + " substrate contacts cut; caps remove " +
-                          pct(cutVolume, nominal) + " of the particles' volume (" + num(nominal - cutVolume) + " m^3)");
+                          std::to_string(cuts.substrateCuts) + " substrate contacts cut; the caps remove " +
+                          num(100.0 * (nominal - cutVolume) / nominal, 3) + "% of the particles' volume (" +
+                          num(nominal - cutVolume) + " m^3)");
     mesh.report.push_back("  particles: element size " + num(smallestSize) + ".." +
                           num(*std::max_element(sizes.begin(), sizes.end())) + " m; " + meshSummary(particles, qp));
     mesh.report.push_back("  substrate: element size " + num(top.fineSize) + " m at the top .. " + num(bottomSize_) +
