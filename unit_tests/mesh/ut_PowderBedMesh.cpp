@@ -346,3 +346,43 @@ TEST(GradedBox, FineAtTheTopCoarseBelow) {
   expectMessage([&] { hotm::Registry<hotm::GeometrySource>::instance().create(bad, ctx)->build("Plate", ctx); },
                 hotm::ExitCode::Input, {"Direction", "missing"});
 }
+
+// A line refinement (the MathEval distance of a line): small tets along it, the coarse size far from it.
+TEST(GradedBox, FineAlongALine) {
+  Teuchos::ParameterList p;
+  p.set("Type", std::string("Box"));
+  p.set("Lower Corner", arr({0, 0, -0.5e-3}));
+  p.set("Upper Corner", arr({1e-3, 1e-3, 0}));
+  p.set("Element Size", 0.2e-3);
+  Teuchos::ParameterList& r = p.sublist("Refinements").sublist("track");
+  r.set("Target", std::string("Line"));
+  r.set("Point", arr({0, 0.5e-3, 0}));
+  r.set("Direction", arr({2, 0, 0}));
+  r.set("Fine Size", 0.04e-3);
+  hotm::InputContext ctx = context("input.xml");
+  const TetMesh m = hotm::Registry<hotm::GeometrySource>::instance().create(p, ctx)->build("Plate", ctx);
+  EXPECT_NEAR(hotm::totalVolume(m), 0.5e-9, 1e-12 * 0.5e-9);
+  double nearSum = 0, farSum = 0;
+  long nNear = 0, nFar = 0;
+  for (std::int64_t t = 0; t < m.numTets(); ++t) {
+    const std::int64_t* n = &m.tets[4 * t];
+    double c[3] = {0, 0, 0}, len = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int k = 0; k < 3; ++k) c[k] += 0.25 * m.coords[3 * n[a] + k];
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        len += std::hypot(m.coords[3 * n[a]] - m.coords[3 * n[b]], m.coords[3 * n[a] + 1] - m.coords[3 * n[b] + 1],
+                          m.coords[3 * n[a] + 2] - m.coords[3 * n[b] + 2]) / 6.0;
+    const double d = std::hypot(c[1] - 0.5e-3, c[2]);
+    if (d < 0.06e-3) nearSum += len, ++nNear;  // sizes 40..58 um there
+    if (d > 0.6e-3) farSum += len, ++nFar;     // capped at 200 um
+  }
+  ASSERT_GT(nNear, 0);
+  ASSERT_GT(nFar, 0);
+  RecordProperty("mean_edge_near_line_m", sci(nearSum / nNear));
+  RecordProperty("mean_edge_far_m", sci(farSum / nFar));
+  EXPECT_GT(nearSum / nNear, 0.6 * 0.04e-3);
+  EXPECT_LT(nearSum / nNear, 1.6 * 0.058e-3);
+  EXPECT_GT(farSum / nFar, 0.6 * 0.2e-3);
+  EXPECT_LT(farSum / nFar, 1.6 * 0.2e-3);
+}
