@@ -16,6 +16,7 @@
 #include "mesh/Hotm_GmshGenerator.hpp"
 #include "mesh/Hotm_MeshQuality.hpp"
 #include "mesh/Hotm_MeshSizeField.hpp"
+#include "mesh/Hotm_MeshTopology.hpp"
 #include "powder/Hotm_ParticleCsv.hpp"
 
 namespace hotm {
@@ -188,6 +189,13 @@ class PowderBedGeometry : public GeometrySource {
 
     TetMesh mesh = std::move(substrate);
     mesh.append(particles);
+    // Each particle was meshed alone, so this holds unless Gmsh split one: then that particle is two bodies.
+    const int bodies = findConnectedBodies(mesh).count;
+    if (bodies != int(bed.particles.size()) + 1)
+      throw Error(ExitCode::Mesh, formatFileError("mesh", "Powder Bed '" + regionName + "'",
+                                                  "the mesh has " + std::to_string(bodies) + " bodies, not " +
+                                                      std::to_string(bed.particles.size() + 1) + " (particles + substrate)",
+                                                  "one connected mesh per particle"));
     const MeshQualityStats q = meshQuality(mesh);
     auto pct = [](double a, double b) { return num(100.0 * (a - b) / b, 3) + "%"; };
     mesh.report.push_back("Powder Bed: " + std::to_string(bed.particles.size()) + " particles (" + std::to_string(clumps) +
