@@ -80,6 +80,10 @@ class PowderBedGeometry : public GeometrySource {
       : hasGenerator_(p.isSublist("Generator")),
         relativeSize_(p.get<double>("Relative Element Size")),
         maxOverlap_(p.get<double>("Maximum Overlap")) {
+    // Wiring the generator (after the merge): instead of this error keep a copy of p.sublist("Generator"), and in
+    // readBed() return powder::generateBed(thatCopy, ctx.child("Generator")) when it is set; check there that the
+    // bed's substrateTop equals the substrate's Upper Corner z. "Particles File" and "Generator" then exclude
+    // each other, and the Generator's own schema validates its sublist.
     if (hasGenerator_)
       throw InputError(ctx, "Generator",
                        "the bed generator is not available in this build: the \"Generator\" sublist is reserved for it",
