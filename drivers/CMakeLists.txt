@@ -7,3 +7,10 @@ set_target_properties(hotm_exe PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INST
 # Benchmark of the LME shape functions and the neighbour search (prints core-microseconds per material point).
 add_executable(hotm_bench_lme hotm_bench_lme.cpp)
 target_link_libraries(hotm_bench_lme PRIVATE hotm)
+
+# Powder-bed generator: generates, compacts and writes a bed without simulating it (docs/powder_bed.md).
+add_executable(hotm_powder hotm_powder.cpp)
+set_target_properties(hotm_powder PROPERTIES OUTPUT_NAME hotm-powder)
+target_link_libraries(hotm_powder PRIVATE hotm)
+install(TARGETS hotm_powder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(hotm_powder PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

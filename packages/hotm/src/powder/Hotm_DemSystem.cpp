@@ -1,0 +1,404 @@
+#include "powder/Hotm_DemSystem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hotm::powder {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+inline void cross(const double* a, const double* b, double* c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// Body-frame vector b rotated by q into the world frame (q unit, w first).
+inline void rotateInto(const double* q, const double* b, double* out) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const double tx = 2 * (y * b[2] - z * b[1]), ty = 2 * (z * b[0] - x * b[2]), tz = 2 * (x * b[1] - y * b[0]);
+  out[0] = b[0] + w * tx + (y * tz - z * ty);
+  out[1] = b[1] + w * ty + (z * tx - x * tz);
+  out[2] = b[2] + w * tz + (x * ty - y * tx);
+}
+// World vector into the body frame: rotation by the conjugate.
+inline void rotateBack(const double* q, const double* v, double* out) {
+  const double qc[4] = {q[0], -q[1], -q[2], -q[3]};
+  rotateInto(qc, v, out);
+}
+
+}  // namespace
+
+double effectiveModulus(const DemParameters& p) {
+  return p.youngsModulus / (2.0 * (1.0 - p.poissonRatio * p.poissonRatio));
+}
+
+double hertzContactTime(double mStar, double rStar, double eStar, double v) {
+  return 2.868 * std::pow(mStar * mStar / (rStar * eStar * eStar * v), 0.2);
+}
+
+double dampingRatio(double restitution) {
+  const double l = std::log(restitution);
+  return -l / std::sqrt(kPi * kPi + l * l);
+}
+
+double linearContactTime(double mStar, double k, double restitution) {
+  const double z = dampingRatio(restitution);
+  return kPi / (std::sqrt(k / mStar) * std::sqrt(1 - z * z));
+}
+
+DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector<Pose>& poses, const DemParameters& p)
+    : p_(p) {
+  const std::size_t nb = shapes.size();
+  x_.resize(3 * nb), v_.assign(3 * nb, 0.0), f_.assign(3 * nb, 0.0), t_.assign(3 * nb, 0.0);
+  L_.assign(3 * nb, 0.0), w_.assign(3 * nb, 0.0), q_.resize(4 * nb), mass_.resize(nb), invI_.resize(3 * nb);
+  clump_.resize(nb), contacts_.assign(nb, 0);
+  rMin_ = 1e300;
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int k = 0; k < 3; ++k) x_[3 * b + k] = poses[b].position[k];
+    for (int k = 0; k < 4; ++k) q_[4 * b + k] = poses[b].orientation[k];
+    mass_[b] = p.density * shapes[b].solidVolume;
+    for (int k = 0; k < 3; ++k) invI_[3 * b + k] = 1.0 / (p.density * shapes[b].inertia[k]);
+    clump_[b] = shapes[b].isClump();
+    for (const Sphere& s : shapes[b].spheres) {
+      sBody_.push_back(b);
+      sOff_.insert(sOff_.end(), s.center.begin(), s.center.end());
+      sRad_.push_back(s.radius);
+      rMax_ = std::max(rMax_, s.radius);
+      rMin_ = std::min(rMin_, s.radius);
+    }
+  }
+  sx_.resize(sOff_.size());
+  eStar_ = effectiveModulus(p);
+  const double l = std::log(p.restitution);
+  hertzDamp_ = 2.0 * std::sqrt(5.0 / 6.0) * (-l / std::sqrt(l * l + kPi * kPi));  // 2 sqrt(5/6) |beta|
+  linDamp_ = 2.0 * dampingRatio(p.restitution);
+  skin_ = 0.5 * rMin_;
+  updateSpheres();
+  buildList();
+  computeForces();
+}
+
+void DemSystem::setVelocity(std::size_t b, const std::array<double, 3>& v) {
+  for (int k = 0; k < 3; ++k) v_[3 * b + k] = v[k];
+  computeForces();  // the damping depends on the velocities
+}
+
+void DemSystem::updateSpheres() {
+  const std::size_t ns = sRad_.size();
+  for (std::size_t s = 0; s < ns; ++s) {
+    const std::size_t b = sBody_[s];
+    if (!clump_[b]) {
+      sx_[3 * s] = x_[3 * b], sx_[3 * s + 1] = x_[3 * b + 1], sx_[3 * s + 2] = x_[3 * b + 2];
+      continue;
+    }
+    double r[3];
+    rotateInto(&q_[4 * b], &sOff_[3 * s], r);
+    for (int k = 0; k < 3; ++k) sx_[3 * s + k] = x_[3 * b + k] + r[k];
+  }
+}
+
+void DemSystem::buildList() {
+  ++builds_;
+  const std::size_t ns = sRad_.size();
+  const double L[2] = {p_.upper[0] - p_.lower[0], p_.upper[1] - p_.lower[1]};
+  if (p_.periodic) {  // wrap the bodies into the box; the pairs' shifts are the minimum images from here on
+    for (std::size_t b = 0; b < mass_.size(); ++b)
+      for (int k = 0; k < 2; ++k) x_[3 * b + k] -= L[k] * std::floor((x_[3 * b + k] - p_.lower[k]) / L[k]);
+    updateSpheres();
+  }
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = 1e300, hi[k] = -1e300;
+  for (std::size_t s = 0; s < ns; ++s)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], sx_[3 * s + k]), hi[k] = std::max(hi[k], sx_[3 * s + k]);
+  if (p_.periodic)
+    for (int k = 0; k < 2; ++k) lo[k] = p_.lower[k], hi[k] = p_.upper[k];
+  const double cell = 2 * rMax_ + skin_;
+  int nc[3];
+  double cs[3];
+  for (int k = 0; k < 3; ++k) {
+    const double ext = std::max(hi[k] - lo[k], 0.0);
+    nc[k] = std::max(1, int(std::floor(ext / cell)));
+    if (!(p_.periodic && k < 2)) nc[k] = std::max(1, int(std::floor(ext / cell)) + 1);
+    cs[k] = (p_.periodic && k < 2) ? ext / nc[k] : cell;
+  }
+  const std::size_t ncell = std::size_t(nc[0]) * nc[1] * nc[2];
+  std::vector<int> head(ncell, -1), next(ns, -1), cellOf(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    int c[3];
+    for (int k = 0; k < 3; ++k) c[k] = std::min(nc[k] - 1, std::max(0, int((sx_[3 * s + k] - lo[k]) / cs[k])));
+    const int id = (c[2] * nc[1] + c[1]) * nc[0] + c[0];
+    cellOf[s] = id;
+    next[s] = head[id];
+    head[id] = int(s);
+  }
+  pairI_.clear(), pairJ_.clear(), pairShift_.clear();
+  for (std::size_t s = 0; s < ns; ++s) {
+    const int id = cellOf[s];
+    const int c[3] = {id % nc[0], (id / nc[0]) % nc[1], id / (nc[0] * nc[1])};
+    int visit[3][3], nv[3];
+    for (int k = 0; k < 3; ++k) {
+      const bool per = p_.periodic && k < 2;
+      nv[k] = 0;
+      if (per && nc[k] < 3) {
+        for (int m = 0; m < nc[k]; ++m) visit[k][nv[k]++] = m;
+        continue;
+      }
+      for (int d = -1; d <= 1; ++d) {
+        int m = c[k] + d;
+        if (m < 0 || m >= nc[k]) {
+          if (!per) continue;
+          m = (m + nc[k]) % nc[k];
+        }
+        visit[k][nv[k]++] = m;
+      }
+    }
+    for (int iz = 0; iz < nv[2]; ++iz)
+      for (int iy = 0; iy < nv[1]; ++iy)
+        for (int ix = 0; ix < nv[0]; ++ix) {
+          for (int o = head[(visit[2][iz] * nc[1] + visit[1][iy]) * nc[0] + visit[0][ix]]; o >= 0; o = next[o]) {
+            if (std::size_t(o) <= s || sBody_[o] == sBody_[s]) continue;
+            double d[3], sh[3] = {0, 0, 0};
+            for (int k = 0; k < 3; ++k) d[k] = sx_[3 * o + k] - sx_[3 * s + k];
+            if (p_.periodic)
+              for (int k = 0; k < 2; ++k) sh[k] = -L[k] * std::round(d[k] / L[k]), d[k] += sh[k];
+            const double reach = sRad_[s] + sRad_[o] + skin_;
+            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= reach * reach) continue;
+            pairI_.push_back(std::uint32_t(s));
+            pairJ_.push_back(std::uint32_t(o));
+            pairShift_.push_back(sh[0]);
+            pairShift_.push_back(sh[1]);
+          }
+        }
+  }
+  sRef_ = sx_;
+}
+
+void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3], double dist, double delta, double ri,
+                           double rj, const double cp[3], const double shift[3]) {
+  const std::size_t bi = sBody_[i], bj = sBody_[j];
+  // Lever arms from the centres of mass to the contact point, and the contact point's velocities.
+  double ai[3], aj[3], vi[3], vj[3], tmp[3];
+  for (int k = 0; k < 3; ++k) ai[k] = cp[k] - x_[3 * bi + k], aj[k] = cp[k] - (x_[3 * bj + k] + shift[k]);
+  cross(&w_[3 * bi], ai, tmp);
+  for (int k = 0; k < 3; ++k) vi[k] = v_[3 * bi + k] + tmp[k];
+  cross(&w_[3 * bj], aj, tmp);
+  for (int k = 0; k < 3; ++k) vj[k] = v_[3 * bj + k] + tmp[k];
+  const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
+  const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];  // < 0 approaching (n points from j to i)
+  const double mStar = mass_[bi] * mass_[bj] / (mass_[bi] + mass_[bj]);
+  const double rStar = ri * rj / (ri + rj);
+  double fn, kEff;
+  if (p_.model == ContactModel::Hertz) {
+    const double sq = std::sqrt(rStar * delta);
+    kEff = 2 * eStar_ * sq;  // S_n
+    fn = (4.0 / 3.0) * eStar_ * sq * delta - hertzDamp_ * std::sqrt(kEff * mStar) * vn;
+    fn = std::max(fn, 0.0);  // no attraction
+  } else {
+    kEff = p_.normalStiffness;
+    fn = kEff * delta - linDamp_ * std::sqrt(mStar * kEff) * vn;  // not clipped: the restitution formula's convention
+  }
+  double F[3] = {fn * n[0], fn * n[1], fn * n[2]};
+  if (p_.friction > 0) {
+    const double vt[3] = {vr[0] - vn * n[0], vr[1] - vn * n[1], vr[2] - vn * n[2]};
+    const double vtn = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    if (vtn > 0) {
+      const double ft = std::min(p_.friction * std::abs(fn), 2.0 * std::sqrt(mStar * kEff) * vtn);
+      for (int k = 0; k < 3; ++k) F[k] -= ft * vt[k] / vtn;
+    }
+  }
+  for (int k = 0; k < 3; ++k) f_[3 * bi + k] += F[k], f_[3 * bj + k] -= F[k];
+  cross(ai, F, tmp);
+  for (int k = 0; k < 3; ++k) t_[3 * bi + k] += tmp[k];
+  cross(aj, F, tmp);
+  for (int k = 0; k < 3; ++k) t_[3 * bj + k] -= tmp[k];
+  ++contacts_[bi], ++contacts_[bj];
+  (void)dist;
+}
+
+void DemSystem::addWall(std::size_t s, const double n[3], double delta) {
+  // A wall of the particles' own material, fixed: m* = m, R* = r.
+  const std::size_t b = sBody_[s];
+  const double r = sRad_[s];
+  double a[3], vc[3], tmp[3];
+  for (int k = 0; k < 3; ++k) a[k] = sx_[3 * s + k] - (r - delta) * n[k] - x_[3 * b + k];
+  cross(&w_[3 * b], a, tmp);
+  for (int k = 0; k < 3; ++k) vc[k] = v_[3 * b + k] + tmp[k];
+  const double vn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
+  const double m = mass_[b];
+  double fn, kEff;
+  if (p_.model == ContactModel::Hertz) {
+    const double sq = std::sqrt(r * delta);
+    kEff = 2 * eStar_ * sq;
+    fn = std::max((4.0 / 3.0) * eStar_ * sq * delta - hertzDamp_ * std::sqrt(kEff * m) * vn, 0.0);
+  } else {
+    kEff = p_.normalStiffness;
+    fn = kEff * delta - linDamp_ * std::sqrt(m * kEff) * vn;
+  }
+  double F[3] = {fn * n[0], fn * n[1], fn * n[2]};
+  if (p_.friction > 0) {
+    const double vt[3] = {vc[0] - vn * n[0], vc[1] - vn * n[1], vc[2] - vn * n[2]};
+    const double vtn = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    if (vtn > 0) {
+      const double ft = std::min(p_.friction * std::abs(fn), 2.0 * std::sqrt(m * kEff) * vtn);
+      for (int k = 0; k < 3; ++k) F[k] -= ft * vt[k] / vtn;
+    }
+  }
+  for (int k = 0; k < 3; ++k) f_[3 * b + k] += F[k];
+  cross(a, F, tmp);
+  for (int k = 0; k < 3; ++k) t_[3 * b + k] += tmp[k];
+  ++contacts_[b];
+}
+
+void DemSystem::computeForces() {
+  const std::size_t nb = mass_.size(), ns = sRad_.size();
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int k = 0; k < 3; ++k) {
+      f_[3 * b + k] = mass_[b] * (p_.gravity[k] - p_.backgroundDamping * v_[3 * b + k]);
+      t_[3 * b + k] = 0;
+    }
+    contacts_[b] = 0;
+  }
+  const std::size_t np = pairI_.size();
+  checks_ += std::int64_t(np);
+  for (std::size_t c = 0; c < np; ++c) {
+    const std::size_t i = pairI_[c], j = pairJ_[c];
+    const double sh[3] = {pairShift_[2 * c], pairShift_[2 * c + 1], 0.0};
+    const double d[3] = {sx_[3 * i] - sx_[3 * j] - sh[0], sx_[3 * i + 1] - sx_[3 * j + 1] - sh[1],
+                         sx_[3 * i + 2] - sx_[3 * j + 2]};
+    const double ri = sRad_[i], rj = sRad_[j], sum = ri + rj;
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (d2 >= sum * sum) continue;
+    const double dist = std::sqrt(d2);
+    const double n[3] = {d[0] / dist, d[1] / dist, d[2] / dist};
+    const double delta = sum - dist;
+    const double cp[3] = {sx_[3 * i] - (ri - 0.5 * delta) * n[0], sx_[3 * i + 1] - (ri - 0.5 * delta) * n[1],
+                          sx_[3 * i + 2] - (ri - 0.5 * delta) * n[2]};
+    addContact(i, j, n, dist, delta, ri, rj, cp, sh);
+  }
+  checks_ += std::int64_t(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const double r = sRad_[s];
+    const double* x = &sx_[3 * s];
+    if (p_.floor && x[2] - r < p_.lower[2]) {
+      const double n[3] = {0, 0, 1};
+      addWall(s, n, p_.lower[2] - (x[2] - r));
+    }
+    if (p_.periodic || !p_.sideWalls) continue;
+    for (int k = 0; k < 2; ++k) {
+      if (x[k] - r < p_.lower[k]) {
+        double n[3] = {0, 0, 0};
+        n[k] = 1;
+        addWall(s, n, p_.lower[k] - (x[k] - r));
+      }
+      if (x[k] + r > p_.upper[k]) {
+        double n[3] = {0, 0, 0};
+        n[k] = -1;
+        addWall(s, n, x[k] + r - p_.upper[k]);
+      }
+    }
+  }
+}
+
+void DemSystem::angularVelocity(std::size_t b, const double* L, double* w) const {
+  // w = R I^-1 R^T L with the body-frame principal inverse inertia.
+  double lb[3];
+  rotateBack(&q_[4 * b], L, lb);
+  for (int k = 0; k < 3; ++k) lb[k] *= invI_[3 * b + k];
+  rotateInto(&q_[4 * b], lb, w);
+}
+
+void DemSystem::step() {
+  const double dt = p_.timeStep, h = 0.5 * dt;
+  const std::size_t nb = mass_.size(), ns = sRad_.size();
+  vHalf_.resize(3 * nb), lHalf_.resize(3 * nb);
+  // Velocity Verlet: half kick and drift; the forces at the new positions see velocities predicted to the full
+  // step (v(n+1/2) + a(n) dt/2), which the damping and friction need; the second half kick then uses a(n+1).
+  for (std::size_t b = 0; b < nb; ++b) {
+    const double im = 1.0 / mass_[b];
+    for (int k = 0; k < 3; ++k) {
+      const double a = f_[3 * b + k] * im;
+      vHalf_[3 * b + k] = v_[3 * b + k] + h * a;
+      x_[3 * b + k] += dt * vHalf_[3 * b + k];
+      v_[3 * b + k] = vHalf_[3 * b + k] + h * a;
+      lHalf_[3 * b + k] = L_[3 * b + k] + h * t_[3 * b + k];
+    }
+    double* w = &w_[3 * b];
+    if (clump_[b]) {  // rotate q by the angle |w| dt about w(n+1/2)
+      angularVelocity(b, &lHalf_[3 * b], w);
+      double* q = &q_[4 * b];
+      const double wn = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      if (wn > 0) {
+        const double half = 0.5 * wn * dt, s = std::sin(half) / wn;
+        const double dq[4] = {std::cos(half), w[0] * s, w[1] * s, w[2] * s};
+        const double nq[4] = {dq[0] * q[0] - dq[1] * q[1] - dq[2] * q[2] - dq[3] * q[3],
+                              dq[0] * q[1] + dq[1] * q[0] + dq[2] * q[3] - dq[3] * q[2],
+                              dq[0] * q[2] - dq[1] * q[3] + dq[2] * q[0] + dq[3] * q[1],
+                              dq[0] * q[3] + dq[1] * q[2] - dq[2] * q[1] + dq[3] * q[0]};
+        const double norm = 1.0 / std::sqrt(nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3]);
+        for (int k = 0; k < 4; ++k) q[k] = nq[k] * norm;
+      }
+    }
+    double lp[3];
+    for (int k = 0; k < 3; ++k) L_[3 * b + k] = lHalf_[3 * b + k] + h * t_[3 * b + k], lp[k] = L_[3 * b + k];
+    angularVelocity(b, lp, w);
+  }
+  updateSpheres();
+  double maxMove2 = 0;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const double dx = sx_[3 * s] - sRef_[3 * s], dy = sx_[3 * s + 1] - sRef_[3 * s + 1], dz = sx_[3 * s + 2] - sRef_[3 * s + 2];
+    maxMove2 = std::max(maxMove2, dx * dx + dy * dy + dz * dz);
+  }
+  if (4 * maxMove2 > skin_ * skin_) buildList();
+  computeForces();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const double im = 1.0 / mass_[b];
+    for (int k = 0; k < 3; ++k) {
+      v_[3 * b + k] = vHalf_[3 * b + k] + h * f_[3 * b + k] * im;
+      L_[3 * b + k] = lHalf_[3 * b + k] + h * t_[3 * b + k];
+    }
+    angularVelocity(b, &L_[3 * b], &w_[3 * b]);
+  }
+  time_ += dt;
+  ++steps_;
+}
+
+std::vector<Pose> DemSystem::poses() const {
+  std::vector<Pose> out(mass_.size());
+  for (std::size_t b = 0; b < mass_.size(); ++b) {
+    for (int k = 0; k < 3; ++k) out[b].position[k] = x_[3 * b + k];
+    if (p_.periodic)
+      for (int k = 0; k < 2; ++k) {
+        const double L = p_.upper[k] - p_.lower[k];
+        out[b].position[k] -= L * std::floor((out[b].position[k] - p_.lower[k]) / L);
+      }
+    for (int k = 0; k < 4; ++k) out[b].orientation[k] = q_[4 * b + k];
+  }
+  return out;
+}
+
+double DemSystem::kineticEnergy() const {
+  double e = 0;
+  for (std::size_t b = 0; b < mass_.size(); ++b) {
+    for (int k = 0; k < 3; ++k) e += 0.5 * mass_[b] * v_[3 * b + k] * v_[3 * b + k] + 0.5 * L_[3 * b + k] * w_[3 * b + k];
+  }
+  return e;
+}
+
+double DemSystem::rmsSpeed() const {
+  double e = 0, m = 0;
+  for (std::size_t b = 0; b < mass_.size(); ++b) {
+    m += mass_[b];
+    for (int k = 0; k < 3; ++k) e += mass_[b] * v_[3 * b + k] * v_[3 * b + k];
+  }
+  return m > 0 ? std::sqrt(e / m) : 0.0;
+}
+
+bool DemSystem::allSupported() const {
+  for (const int c : contacts_)
+    if (c == 0) return false;
+  return true;
+}
+
+}  // namespace hotm::powder
