@@ -1,0 +1,156 @@
+// DEM contact laws against their analytic solutions (../shared/reference/verification_formulas.md sec. 5): a
+// head-on Hertz collision (maximum overlap, contact time) and the linear spring-dashpot's restitution; a clump's
+// mass properties against the lens formula; a clump and a hollow sphere at rest on the floor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "powder/Hotm_DemSystem.hpp"
+#include "powder/Hotm_ParticleShape.hpp"
+
+using namespace hotm::powder;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Collision {
+  double maxOverlap = 0, contactTime = 0, vOut = 0;
+};
+
+// Two equal spheres of radius r approaching head-on at relative speed v0 along x; steps until they separate.
+Collision collide(DemParameters p, double r, double v0, double fraction, double contactTime) {
+  p.gravity = {0, 0, 0};
+  p.floor = false;
+  p.sideWalls = false;
+  p.lower = {-1, -1, -1}, p.upper = {1, 1, 1};
+  p.timeStep = fraction * contactTime;
+  const double gap = 0.3 * r;  // start apart: the contact begins inside the run
+  std::vector<ParticleShape> shapes{sphereShape(2 * r), sphereShape(2 * r)};
+  std::vector<Pose> poses(2);
+  poses[0].position = {-(r + 0.5 * gap), 0, 0};
+  poses[1].position = {r + 0.5 * gap, 0, 0};
+  DemSystem dem(shapes, poses, p);
+  dem.setVelocity(0, {0.5 * v0, 0, 0});
+  dem.setVelocity(1, {-0.5 * v0, 0, 0});
+  Collision c;
+  double prevDelta = -gap, prevT = 0, tStart = -1;
+  for (int i = 0; i < 1000000; ++i) {
+    dem.step();
+    const double delta = 2 * r - (dem.position(1)[0] - dem.position(0)[0]);
+    const double t = dem.time();
+    if (delta > 0 && prevDelta <= 0) tStart = prevT + (t - prevT) * (-prevDelta) / (delta - prevDelta);
+    c.maxOverlap = std::max(c.maxOverlap, delta);
+    if (delta <= 0 && prevDelta > 0) {  // separated: interpolate the crossing
+      const double tEnd = prevT + (t - prevT) * prevDelta / (prevDelta - delta);
+      c.contactTime = tEnd - tStart;
+      break;
+    }
+    prevDelta = delta, prevT = t;
+  }
+  for (int i = 0; i < 5; ++i) dem.step();  // free flight afterwards: constant velocities
+  c.vOut = dem.velocity(1)[0] - dem.velocity(0)[0];
+  return c;
+}
+
+}  // namespace
+
+TEST(PowderDem, HertzHeadOnCollisionMatchesTheory) {
+  // Ti-6Al-4V, R = 15 um, E = 110 GPa, nu = 0.34, rho = 4430, v0 = 1 m/s, elastic (e = 1).
+  DemParameters p;
+  p.model = ContactModel::Hertz;
+  p.youngsModulus = 110e9, p.poissonRatio = 0.34, p.density = 4430, p.restitution = 1.0;
+  const double r = 15e-6, v0 = 1.0;
+  const double m = p.density * 4.0 / 3.0 * kPi * r * r * r, mStar = m / 2, rStar = r / 2;
+  const double eStar = p.youngsModulus / (2 * (1 - p.poissonRatio * p.poissonRatio));
+  const double deltaMax = std::pow(15 * mStar * v0 * v0 / (16 * eStar * std::sqrt(rStar)), 0.4);
+  const double tc = 2.9432 * deltaMax / v0;
+  // The reference's numbers for this case: E* = 6.219e10 Pa, delta_max = 31.23 nm, t_c = 91.9 ns.
+  EXPECT_NEAR(eStar / 6.219e10, 1.0, 1e-4);
+  EXPECT_NEAR(deltaMax / 31.23e-9, 1.0, 5e-4);
+  EXPECT_NEAR(tc / 91.9e-9, 1.0, 1e-3);
+  // At the generator's default step (0.05 of the contact time) and at a fine one.
+  for (const double fraction : {0.05, 0.01}) {
+    const Collision c = collide(p, r, v0, fraction, hertzContactTime(mStar, rStar, eStar, v0));
+    std::printf("[ measured ] Hertz, dt = %.2f t_c: max overlap %.4f nm (analytic %.4f, error %.3e), contact time %.4f ns "
+                "(analytic %.4f, error %.3e), restitution %.6f\n", fraction, c.maxOverlap * 1e9, deltaMax * 1e9,
+                c.maxOverlap / deltaMax - 1, c.contactTime * 1e9, tc * 1e9, c.contactTime / tc - 1, c.vOut / v0);
+    EXPECT_NEAR(c.maxOverlap / deltaMax, 1.0, 0.01);
+    EXPECT_NEAR(c.contactTime / tc, 1.0, 0.01);
+    EXPECT_NEAR(c.vOut / v0, 1.0, 0.01);  // elastic: the speed comes back
+  }
+}
+
+TEST(PowderDem, LinearSpringDashpotRestitution) {
+  DemParameters p;
+  p.model = ContactModel::LinearSpringDashpot;
+  p.normalStiffness = 50.0, p.density = 4430;
+  const double r = 15e-6, v0 = 0.2;
+  const double m = p.density * 4.0 / 3.0 * kPi * r * r * r;
+  for (const double e : {0.5, 0.9}) {
+    p.restitution = e;
+    const double tc = linearContactTime(m / 2, p.normalStiffness, e);
+    for (const double fraction : {0.05, 0.0005}) {
+      const Collision c = collide(p, r, v0, fraction, tc);
+      const double eMeasured = c.vOut / v0;
+      std::printf("[ measured ] linear spring-dashpot e = %.2f, dt = %.4f t_c: restitution %.6f (error %.2e), contact "
+                  "time error %.2e\n", e, fraction, eMeasured, eMeasured - e, c.contactTime / tc - 1);
+      // The step's error: the dashpot force jumps by c v at the contact's start and end, an impulse error of up to
+      // 2 zeta omega0 dt per end; below 1e-3 at dt = 5e-4 t_c (bound 2 * 2 zeta pi * 5e-4 <= 1e-3 for zeta <= 0.22).
+      if (fraction < 0.001) {
+        EXPECT_NEAR(eMeasured, e, 1e-3);
+      }
+    }
+  }
+}
+
+TEST(PowderDem, ClumpMassPropertiesMatchTheLens) {
+  // Two spheres of radius r, centres r apart: volume 2 (4/3 pi r^3) - pi (4r + s)(2r - s)^2 / 12 at s = r.
+  const double d = 30e-6, r = d / 2;
+  const ParticleShape s = chainClump(d, 1.5, 2);
+  const double lens = kPi * (4 * r + r) * std::pow(2 * r - r, 2) / 12;
+  const double exact = 2 * 4.0 / 3.0 * kPi * r * r * r - lens;
+  EXPECT_NEAR(s.envelopeVolume / exact, 1.0, 0.005);
+  // Principal frame: centres on the x axis, symmetric about the centre of mass; the axial moment the smallest.
+  ASSERT_EQ(s.spheres.size(), 2u);
+  const double ax = std::abs(s.spheres[0].center[0]) + std::abs(s.spheres[0].center[1]) + std::abs(s.spheres[0].center[2]);
+  EXPECT_NEAR(ax, 0.5 * r, 0.01 * r);
+  EXPECT_NEAR(s.spheres[0].center[0] + s.spheres[1].center[0], 0.0, 1e-3 * r);
+  EXPECT_LT(std::min({s.inertia[0], s.inertia[1], s.inertia[2]}), 0.9 * std::max({s.inertia[0], s.inertia[1], s.inertia[2]}));
+  // A hollow sphere: (4/3) pi (R^3 - r^3) of material, (8/15) pi (R^5 - r^5) per density of inertia.
+  const ParticleShape h = sphereShape(d, 0.5);
+  EXPECT_NEAR(h.solidVolume / (4.0 / 3.0 * kPi * (std::pow(r, 3) - std::pow(0.5 * r, 3))), 1.0, 1e-12);
+  EXPECT_NEAR(h.envelopeVolume / (4.0 / 3.0 * kPi * std::pow(r, 3)), 1.0, 1e-12);
+}
+
+TEST(PowderDem, ClumpSettlesOnTheFloorLyingDown) {
+  // A 3-sphere chain dropped tilted onto the floor comes to rest lying flat: all three spheres touch the floor
+  // (the rigid-body rotation works), and none sinks by more than 1 % of its radius.
+  DemParameters p;
+  p.model = ContactModel::Hertz;
+  p.youngsModulus = 1e8, p.poissonRatio = 0.3, p.density = 4430, p.restitution = 0.3, p.friction = 0.3;
+  p.periodic = false, p.sideWalls = false;
+  p.lower = {-1e-3, -1e-3, 0}, p.upper = {1e-3, 1e-3, 1e-3};
+  const double d = 30e-6;
+  std::vector<ParticleShape> shapes{chainClump(d, 2.0, 3)};
+  std::vector<Pose> poses(1);
+  poses[0].position = {0, 0, 40e-6};
+  const double angle = 0.4;  // tilted about y
+  poses[0].orientation = {std::cos(angle / 2), 0, std::sin(angle / 2), 0};
+  const double mStar = 0.5 * p.density * shapes[0].solidVolume;
+  p.timeStep = 0.05 * hertzContactTime(mStar, d / 4, effectiveModulus(p), 0.1);
+  DemSystem dem(shapes, poses, p);
+  int steps = 0;
+  while (steps < 400000 && !(steps > 1000 && dem.rmsSpeed() < 1e-5)) dem.step(), ++steps;
+  double minZ = 1, maxZ = 0;
+  for (std::size_t s = 0; s < dem.numSpheres(); ++s) {
+    minZ = std::min(minZ, dem.spherePosition(s)[2]);
+    maxZ = std::max(maxZ, dem.spherePosition(s)[2]);
+  }
+  std::printf("[ measured ] clump on the floor after %d steps: sphere centres at z = %.4f..%.4f um (radius %.1f um)\n",
+              steps, minZ * 1e6, maxZ * 1e6, d * 0.5e6);
+  EXPECT_LT(steps, 400000);
+  EXPECT_GT(minZ, 0.99 * d / 2);
+  EXPECT_LT(maxZ, 1.01 * d / 2);
+}
