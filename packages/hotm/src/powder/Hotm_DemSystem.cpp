@@ -302,7 +302,11 @@ void DemSystem::computeForces() {
 }
 
 void DemSystem::angularVelocity(std::size_t b, const double* L, double* w) const {
-  // w = R I^-1 R^T L with the body-frame principal inverse inertia.
+  // w = R I^-1 R^T L with the body-frame principal inverse inertia (a sphere's inertia is isotropic).
+  if (!clump_[b]) {
+    for (int k = 0; k < 3; ++k) w[k] = L[k] * invI_[3 * b];
+    return;
+  }
   double lb[3];
   rotateBack(&q_[4 * b], L, lb);
   for (int k = 0; k < 3; ++k) lb[k] *= invI_[3 * b + k];
