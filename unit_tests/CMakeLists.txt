@@ -105,3 +105,9 @@ set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROC
 add_test(NAME mechanics_gravity_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mechanics/check_column.py
          $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(mechanics_gravity_column PROPERTIES LABELS "runs;mpi;np2;mechanics" PROCESSORS 2 TIMEOUT 900)
+
+# The powder generator's bad inputs (unit_tests/bad_inputs/powder, written by make_corpus.py) through hotm-powder.
+add_test(NAME bad_inputs_powder
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_powder_bad_inputs.py $<TARGET_FILE:hotm_powder>
+          ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/powder)
+set_tests_properties(bad_inputs_powder PROPERTIES LABELS "input;np1;powder")

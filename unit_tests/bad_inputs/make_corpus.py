@@ -173,3 +173,77 @@ for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".expect"), "w") as f:
         f.write(f"{code}\n{msg}\n")  # msg: one regular expression per message line
 print(len(cases), "bad inputs written")
+
+# --- Powder-bed generator (hotm-powder; issue 18). Written to powder/, run by unit_tests/powder/run_powder_bad_inputs.py
+# through hotm-powder (these inputs are not hotm inputs). Each message is literal text (escaped here) with @INPUT@
+# and @DIR@ for the input file and its directory.
+import re as _re
+
+POWDER = """<ParameterList name="HOTM Powder">
+  <ParameterList name="Generator">
+    <Parameter name="Number of Particles" type="int" value="300"/>
+    <Parameter name="Box Lower" type="Array(double)" value="{0, 0, 0}"/>
+    <Parameter name="Box Upper" type="Array(double)" value="{2e-4, 2e-4, 4e-4}"/>
+    <Parameter name="Material Density" type="double" value="4430"/>
+    <ParameterList name="Size Distribution">
+      <Parameter name="Type" type="string" value="Truncated Gaussian"/>
+      <Parameter name="Mean Diameter" type="double" value="3e-5"/>
+      <Parameter name="Standard Deviation" type="double" value="5e-6"/>
+      <Parameter name="Minimum Diameter" type="double" value="1.5e-5"/>
+      <Parameter name="Maximum Diameter" type="double" value="4.5e-5"/>
+    </ParameterList>
+    <ParameterList name="Compaction">
+      <Parameter name="Target Packing Density" type="double" value="0.55"/>
+      <Parameter name="Layer Thickness" type="double" value="1e-4"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Run Directory" type="string" value="should_not_exist"/>
+  </ParameterList>
+</ParameterList>
+"""
+
+
+def powder(old, new):
+    return sub(old, new, POWDER)
+
+
+def literal(msg):
+    """The whole message as a pattern: each line escaped, the placeholders kept."""
+    out = []
+    for line in msg.split("\n"):
+        e = _re.escape(line)
+        for key in ("INPUT", "DIR"):
+            e = e.replace(_re.escape(f"@{key}@"), f"@{key}@")
+        out.append(e)
+    return "\n".join(out)
+
+
+MEASURED = ('<Parameter name="Type" type="string" value="Measured"/><Parameter name="File" type="string" value="not_cumulative_psd.csv"/>')
+GAUSS_PARAMS = POWDER[POWDER.index('<Parameter name="Type" type="string" value="Truncated Gaussian"/>'):POWDER.index('    </ParameterList>\n    <ParameterList name="Compaction">')]
+powder_cases = {
+    "powder_min_diameter_above_max": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Size Distribution\n  parameter: Minimum Diameter\n  problem:   Minimum Diameter 5e-05 m is not below Maximum Diameter 4.5e-05 m\n  allowed:   0 < Minimum Diameter < Maximum Diameter (m)",
+                                      powder('name="Minimum Diameter" type="double" value="1.5e-5"', 'name="Minimum Diameter" type="double" value="5e-5"')),
+    "powder_packing_above_074": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Compaction\n  parameter: Target Packing Density\n  problem:   value 0.8 is out of range\n  allowed:   a value of type double in [0, 0.74]",
+                                 powder('value="0.55"', 'value="0.8"')),
+    "powder_box_too_small": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator\n  parameter: Box Upper\n  problem:   box too small for the particles: they would fill 1.118 of it, more than random insertion can place (0.35)\n  allowed:   a box with z extent at least 319.3 um for these particles (m)",
+                             powder('value="{2e-4, 2e-4, 4e-4}"', 'value="{2e-4, 2e-4, 1e-4}"')),
+    "powder_particle_wider_than_box": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator\n  parameter: Box Upper\n  problem:   box too small for the particles: its x extent 40 um is below the largest particle's extent 44.67 um\n  allowed:   a box at least 44.67 um (twice that across periodic sides) in every direction (m)",
+                                       powder('value="{2e-4, 2e-4, 4e-4}"', 'value="{4e-5, 2e-3, 4e-3}"')),
+    "powder_psd_not_cumulative": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Size Distribution\n  parameter: File\n  problem:   '@DIR@/not_cumulative_psd.csv' line 4: cumulative fraction 0.4 is below the previous row's 0.6: the file is not cumulative\n  allowed:   a CSV file of rows 'diameter_m,cumulative_fraction' (a header line allowed), diameters increasing (m), cumulative fractions non-decreasing from 0 to 1 (-)",
+                                  powder(GAUSS_PARAMS, MEASURED)),
+    "powder_target_unreachable": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Compaction\n  parameter: Target Packing Density\n  problem:   unreachable: the particles' volume 4.470845509e-12 m^3 fills only 0.1118 of the layer of 1000 um\n  allowed:   a target below that, a thinner Layer Thickness or more particles",
+                                  powder('<Parameter name="Layer Thickness" type="double" value="1e-4"/>', '<Parameter name="Layer Thickness" type="double" value="1e-3"/>').replace('value="{2e-4, 2e-4, 4e-4}"', 'value="{2e-4, 2e-4, 1.5e-3}"')),
+    "powder_unknown_parameter": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator\n  parameter: Number of Particle\n  problem:   unknown parameter (did you mean 'Number of Particles'?)\n  allowed:   the parameters 'Number of Particles', 'Seed', 'Box Lower', 'Box Upper', 'Sides', 'Material Density', 'Insertion Attempts', 'Size Distribution (sublist)', 'Shapes (sublist)', 'Compaction (sublist)'",
+                                 powder('name="Number of Particles"', 'name="Number of Particle"')),
+}
+powder_dir = os.path.join(here, "powder")
+os.makedirs(powder_dir, exist_ok=True)
+with open(os.path.join(powder_dir, "not_cumulative_psd.csv"), "w") as f:
+    f.write("diameter_m,cumulative_fraction\n1.5e-5,0\n2.5e-5,0.6\n3.5e-5,0.4\n4.5e-5,1\n")
+for name, (code, msg, text) in powder_cases.items():
+    with open(os.path.join(powder_dir, name + ".xml"), "w") as f:
+        f.write(text)
+    with open(os.path.join(powder_dir, name + ".expect"), "w") as f:
+        f.write(f"{code}\n{literal(msg)}\n")
+print(len(powder_cases), "powder bad inputs written to powder/")

@@ -93,3 +93,71 @@ void compactTo(double target) {
 
 TEST(PowderCompaction, ReachesPackingDensity040) { compactTo(0.40); }
 TEST(PowderCompaction, ReachesPackingDensity055) { compactTo(0.55); }
+
+TEST(PowderCompaction, MonodisperseBedPouredToRestPacksAsRandomPacking) {
+  // Near-monodisperse (30 +- 0.3 um, 29-31 um) frictionless spheres poured under gravity and left to come to rest:
+  // the packing density in the layer of 3 diameters above the floor lies in 0.55-0.64 (random loose to random
+  // close packing of monodisperse spheres, verification_formulas.md sec. 5 and 7.7; the floor's ordering effect
+  // stays within it over 3 diameters).
+  auto g = baseGenerator(300, 8);
+  g.set("Sides", std::string("Periodic"));
+  auto& s = g.sublist("Size Distribution");
+  s.set("Standard Deviation", 0.3e-6);
+  s.set("Minimum Diameter", 29e-6);
+  s.set("Maximum Diameter", 31e-6);
+  auto& c = g.sublist("Compaction");
+  c.set("Enabled", true);
+  c.set("Layer Thickness", 90e-6);
+  c.set("Background Damping", 200.0);  // settles sooner; at rest the drag is gone
+  GenerationReport rep;
+  const ParticleBed bed = generateBed(g, context(), &rep, nullptr);
+  const double overlap = maxOverlapPeriodic(bed);
+  std::printf("[ measured ] monodisperse poured bed: %s after %lld steps (%.3f core-s): packing %.4f in 90 um, largest "
+              "overlap %.4f%%\n", stopReasonText(rep.compaction.reason), (long long)rep.compaction.steps,
+              rep.compaction.cpuSeconds, rep.compaction.density, 100 * overlap);
+  EXPECT_EQ(rep.compaction.reason, StopReason::Rest);
+  EXPECT_GE(rep.compaction.density, 0.55);
+  EXPECT_LE(rep.compaction.density, 0.64);
+  EXPECT_LT(overlap, 0.01);
+}
+
+TEST(PowderCompaction, ClumpsAndHollowSpheresWithFrictionCompact) {
+  // 40 % chain clumps, 20 % hollow spheres, friction 0.3, walls: compaction to 0.45 in a 60 um layer keeps every
+  // pair within 1 % overlap, every particle inside the walls and above the floor within 1 % of its radius.
+  auto g = baseGenerator(200, 9, 6e-4);
+  auto& sh = g.sublist("Shapes");
+  sh.set("Clump Fraction", 0.4);
+  sh.set("Hollow Fraction", 0.2);
+  auto& c = g.sublist("Compaction");
+  c.set("Enabled", true);
+  c.set("Friction Coefficient", 0.3);
+  c.set("Target Packing Density", 0.45);
+  c.set("Layer Thickness", 60e-6);
+  GenerationReport rep;
+  const ParticleBed bed = generateBed(g, context(), &rep, nullptr);
+  double overlap = 0, below = 0, outside = 0;
+  for (std::size_t a = 0; a < bed.particles.size(); ++a) {
+    for (const Sphere& s : bed.particles[a].spheres) {
+      below = std::max(below, (bed.substrateTop - (s.center[2] - s.radius)) / s.radius);
+      for (int k = 0; k < 2; ++k)
+        outside = std::max({outside, (bed.boxLower[k] - (s.center[k] - s.radius)) / s.radius,
+                            (s.center[k] + s.radius - bed.boxUpper[k]) / s.radius});
+    }
+    for (std::size_t b = a + 1; b < bed.particles.size(); ++b)
+      for (const Sphere& s : bed.particles[a].spheres)
+        for (const Sphere& u : bed.particles[b].spheres) {
+          const double d = std::sqrt(std::pow(u.center[0] - s.center[0], 2) + std::pow(u.center[1] - s.center[1], 2) +
+                                     std::pow(u.center[2] - s.center[2], 2));
+          overlap = std::max(overlap, (s.radius + u.radius - d) / std::min(s.radius, u.radius));
+        }
+  }
+  std::printf("[ measured ] clumps + hollow + friction: %s after %lld steps (%.3f core-s): packing %.4f; overlap %.4f%%, "
+              "floor %.4f%%, walls %.4f%% of the radius\n", stopReasonText(rep.compaction.reason),
+              (long long)rep.compaction.steps, rep.compaction.cpuSeconds, rep.compaction.density, 100 * overlap,
+              100 * below, 100 * outside);
+  EXPECT_EQ(rep.compaction.reason, StopReason::Target);
+  EXPECT_NEAR(rep.compaction.density, 0.45, 0.01);
+  EXPECT_LT(overlap, 0.01);
+  EXPECT_LT(below, 0.01);
+  EXPECT_LT(outside, 0.01);
+}

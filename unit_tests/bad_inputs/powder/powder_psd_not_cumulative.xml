@@ -1,0 +1,17 @@
+<ParameterList name="HOTM Powder">
+  <ParameterList name="Generator">
+    <Parameter name="Number of Particles" type="int" value="300"/>
+    <Parameter name="Box Lower" type="Array(double)" value="{0, 0, 0}"/>
+    <Parameter name="Box Upper" type="Array(double)" value="{2e-4, 2e-4, 4e-4}"/>
+    <Parameter name="Material Density" type="double" value="4430"/>
+    <ParameterList name="Size Distribution">
+      <Parameter name="Type" type="string" value="Measured"/><Parameter name="File" type="string" value="not_cumulative_psd.csv"/>    </ParameterList>
+    <ParameterList name="Compaction">
+      <Parameter name="Target Packing Density" type="double" value="0.55"/>
+      <Parameter name="Layer Thickness" type="double" value="1e-4"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Run Directory" type="string" value="should_not_exist"/>
+  </ParameterList>
+</ParameterList>
