@@ -123,6 +123,9 @@ void writeParticleHdf5(const std::string& path, const ParticleBed& bed) {
   writeDataset(gs, "radius", H5T_NATIVE_DOUBLE, sr.data(), ns, 1, path);
   writeDataset(gs, "inner_radius", H5T_NATIVE_DOUBLE, sri.data(), ns, 1, path);
   writeDataset(gs, "orientation", H5T_NATIVE_DOUBLE, so.data(), ns, 4, path);
+  std::vector<std::int64_t> vertex(ns);  // the XDMF view's vertex cells: one per sphere
+  for (hsize_t i = 0; i < ns; ++i) vertex[i] = std::int64_t(i);
+  writeDataset(gs, "vertex", H5T_NATIVE_INT64, vertex.data(), ns, 1, path);
   H5Gclose(gs);
   const hid_t gp = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   writeDataset(gp, "id", H5T_NATIVE_INT64, pid.data(), np, 1, path);
@@ -143,7 +146,9 @@ void writeParticleXdmf(const std::string& path, const std::string& h5Name, const
   if (!out) outputError(path, "cannot open the file for writing");
   const std::string n = std::to_string(ns);
   out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"powder_bed\" GridType=\"Uniform\">\n"
-      << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
+      << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n"
+      << "    <DataItem Dimensions=\"" << n << " 1\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5Name
+      << ":/spheres/vertex</DataItem>\n   </Topology>\n"
       << "   <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
       << h5Name << ":/spheres/center</DataItem>\n   </Geometry>\n";
   auto attr = [&](const char* name, const char* ds, const char* type, const char* prec) {

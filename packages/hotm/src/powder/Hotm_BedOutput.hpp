@@ -13,7 +13,7 @@ namespace hotm::powder {
 void writeParticleCsv(const std::string& path, const ParticleBed& bed);
 // Reads what writeParticleCsv wrote (box and substrate top are not in the CSV and stay 0).
 ParticleBed readParticleCsv(const std::string& path);
-// HDF5: /spheres/{particle_id, center (n x 3), radius, inner_radius, orientation (n x 4)} and
+// HDF5: /spheres/{particle_id, center (n x 3), radius, inner_radius, orientation (n x 4), vertex} and
 // /particles/{id, center (n x 3, volume-weighted mean of its spheres), sphere_count, hollow}, attributes
 // box_lower, box_upper, substrate_top (m).
 void writeParticleHdf5(const std::string& path, const ParticleBed& bed);
