@@ -25,6 +25,7 @@ const char* kUsage =
     "options:\n"
     "  --help             print this help and exit\n"
     "  --list-parameters  print every parameter of the input with its unit and default, and exit\n"
+    "  --list-parameters-markdown  the same as Markdown tables (docs/powder_bed.md holds them)\n"
     "  --run-directory D  write into D instead of the input's Output/\"Run Directory\"\n"
     "  --quiet            print only errors\n"
     "\n"
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "--list-parameters") {
         std::cout << "hotm-powder input\n" << inputSchema()->describe(2);
+        return 0;
+      } else if (a == "--list-parameters-markdown") {
+        std::cout << inputSchema()->markdown("`hotm-powder` input: `HOTM Powder`", 3);
         return 0;
       } else if (a == "--run-directory") {
         if (i + 1 >= argc) throw hotm::Error(hotm::ExitCode::Usage, "--run-directory needs a directory");

@@ -82,6 +82,33 @@ TEST(PowderDem, HertzHeadOnCollisionMatchesTheory) {
   }
 }
 
+TEST(PowderDem, HertzDampingRestitutionIndependentOfSpeed) {
+  // Tsuji's damping (proportional to sqrt(S_n m*) ~ delta^1/4) makes the restitution of a Hertz contact independent
+  // of the impact speed; its coefficient is calibrated to the e asked for (hertzDampingCoefficient). The step's
+  // error falls with dt (printed at three steps); 1e-3 is asserted at dt = 0.002 t_c.
+  DemParameters p;
+  p.model = ContactModel::Hertz;
+  p.youngsModulus = 1e8, p.poissonRatio = 0.3, p.density = 4430, p.restitution = 0.5;
+  const double r = 15e-6, m = p.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double speeds[2] = {0.05, 0.5};
+  for (const double fraction : {0.05, 0.01, 0.002}) {
+    double e[2];
+    for (int i = 0; i < 2; ++i) {
+      const double tc = hertzContactTime(m / 2, r / 2, effectiveModulus(p), speeds[i]);
+      e[i] = collide(p, r, speeds[i], fraction, tc).vOut / speeds[i];
+    }
+    std::printf("[ measured ] Hertz with damping, e asked 0.5, dt = %.3f t_c: restitution %.5f at 0.05 m/s, %.5f at "
+                "0.5 m/s\n", fraction, e[0], e[1]);
+    if (fraction < 0.005) {
+      EXPECT_NEAR(e[0], 0.5, 1e-3);
+      EXPECT_NEAR(e[1], 0.5, 1e-3);
+    }
+  }
+  // Tsuji's closed-form coefficient, for the record: 2 sqrt(5/6) |beta|, beta(0.5) = -0.215454.
+  const double tsuji = 2 * std::sqrt(5.0 / 6.0) * 0.215454;
+  std::printf("[ measured ] calibrated coefficient %.5f, Tsuji's closed form %.5f\n", hertzDampingCoefficient(0.5), tsuji);
+}
+
 TEST(PowderDem, LinearSpringDashpotRestitution) {
   DemParameters p;
   p.model = ContactModel::LinearSpringDashpot;

@@ -30,6 +30,37 @@ inline void rotateBack(const double* q, const double* v, double* out) {
 
 }  // namespace
 
+double hertzDampingCoefficient(double restitution) {
+  if (restitution >= 1.0) return 0.0;
+  // In units m* = 1, (4/3) E* sqrt(R*) = 1, v0 = 1 the contact is delta'' = -delta^1.5 - c sqrt(1.5 delta^0.5) delta'
+  // (force clipped at 0), whose restitution depends on c only. RK4 through one contact, bisection on c.
+  auto restitutionOf = [](double c) {
+    double x = 0, v = 1;  // overlap and its rate
+    const double h = 2e-3;
+    auto acc = [c](double d, double dv) {
+      if (d <= 0) return 0.0;
+      return -std::max(std::pow(d, 1.5) + c * std::sqrt(1.5 * std::sqrt(d)) * dv, 0.0);
+    };
+    for (int i = 0; i < 1000000; ++i) {
+      const double k1x = v, k1v = acc(x, v);
+      const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+      const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+      const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+      x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+      v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      if (x <= 0 && v < 0) return -v;
+      if (v >= 0 && x <= 1e-12 && i > 10) return 0.0;  // stuck (cannot happen with clipping, kept as a guard)
+    }
+    return 0.0;
+  };
+  double lo = 0, hi = 10;
+  for (int it = 0; it < 50; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (restitutionOf(mid) > restitution ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double effectiveModulus(const DemParameters& p) {
   return p.youngsModulus / (2.0 * (1.0 - p.poissonRatio * p.poissonRatio));
 }
@@ -71,8 +102,8 @@ DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector
   }
   sx_.resize(sOff_.size());
   eStar_ = effectiveModulus(p);
-  const double l = std::log(p.restitution);
-  hertzDamp_ = 2.0 * std::sqrt(5.0 / 6.0) * (-l / std::sqrt(l * l + kPi * kPi));  // 2 sqrt(5/6) |beta|
+  // Tsuji's form with its coefficient calibrated: 2 sqrt(5/6) |beta| restitutes ~0.55 for e = 0.5.
+  if (p.model == ContactModel::Hertz) hertzDamp_ = hertzDampingCoefficient(p.restitution);
   linDamp_ = 2.0 * dampingRatio(p.restitution);
   skin_ = 0.5 * rMin_;
   updateSpheres();

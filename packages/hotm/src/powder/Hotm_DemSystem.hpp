@@ -38,6 +38,10 @@ double effectiveModulus(const DemParameters& p);
 double hertzContactTime(double mStar, double rStar, double eStar, double v);
 // Linear spring-dashpot contact time (s): pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m*).
 double linearContactTime(double mStar, double k, double restitution);
+// The coefficient c of the Hertz contact's damping force -c sqrt(S_n m*) v_n (S_n = 2 E* sqrt(R* delta), Tsuji's
+// form) for which a collision restitutes e: from the nondimensional contact, which depends on c only. Tsuji's
+// closed form 2 sqrt(5/6) |beta| (beta = ln e / sqrt(ln^2 e + pi^2)) gives 0.55 for e = 0.5 with the force clipped at 0.
+double hertzDampingCoefficient(double restitution);
 // Damping ratio zeta = -ln e / sqrt(pi^2 + ln^2 e) of the linear model.
 double dampingRatio(double restitution);
 
