@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
     if (report.compacted) {
       const auto& c = report.compaction;
       std::snprintf(buf, sizeof buf,
-                    "DEM: %s after %lld steps (%.4e s simulated, time step %.3e s); packing %.4f; %.3f core-s, "
+                    "DEM: %s after %lld steps (%.4e s simulated, time step %.3e s); packing %.4f, rms speed %.2e m/s; %.3f core-s, "
                     "%.3e particle-steps per core-s, %.3e contact checks per core-s, %lld list builds\n",
                     hotm::powder::stopReasonText(c.reason), (long long)c.steps, c.time, report.timeStep, c.density,
-                    c.cpuSeconds, c.cpuSeconds > 0 ? double(st.particles) * double(c.steps) / c.cpuSeconds : 0.0,
+                    c.rmsSpeed, c.cpuSeconds, c.cpuSeconds > 0 ? double(st.particles) * double(c.steps) / c.cpuSeconds : 0.0,
                     c.cpuSeconds > 0 ? double(c.contactChecks) / c.cpuSeconds : 0.0, (long long)c.listBuilds);
       text += buf;
       if (report.targetDensity > 0 && c.reason != hotm::powder::StopReason::Target) {

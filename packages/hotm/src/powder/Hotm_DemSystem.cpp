@@ -116,7 +116,7 @@ void DemSystem::setVelocity(std::size_t b, const std::array<double, 3>& v) {
   computeForces();  // the damping depends on the velocities
 }
 
-void DemSystem::updateSpheres() {
+inline void DemSystem::updateSpheres() {
   const std::size_t ns = sRad_.size();
   for (std::size_t s = 0; s < ns; ++s) {
     const std::size_t b = sBody_[s];
@@ -206,7 +206,7 @@ void DemSystem::buildList() {
   sRef_ = sx_;
 }
 
-void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3], double dist, double delta, double ri,
+inline void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3], double dist, double delta, double ri,
                            double rj, const double cp[3], const double shift[3]) {
   const std::size_t bi = sBody_[i], bj = sBody_[j];
   // Lever arms from the centres of mass to the contact point, and the contact point's velocities.
@@ -248,7 +248,7 @@ void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3], doub
   (void)dist;
 }
 
-void DemSystem::addWall(std::size_t s, const double n[3], double delta) {
+inline void DemSystem::addWall(std::size_t s, const double n[3], double delta) {
   // A wall of the particles' own material, fixed: m* = m, R* = r.
   const std::size_t b = sBody_[s];
   const double r = sRad_[s];
@@ -332,7 +332,7 @@ void DemSystem::computeForces() {
   }
 }
 
-void DemSystem::angularVelocity(std::size_t b, const double* L, double* w) const {
+inline void DemSystem::angularVelocity(std::size_t b, const double* L, double* w) const {
   // w = R I^-1 R^T L with the body-frame principal inverse inertia (a sphere's inertia is isotropic).
   if (!clump_[b]) {
     for (int k = 0; k < 3; ++k) w[k] = L[k] * invI_[3 * b];
