@@ -164,7 +164,7 @@ void DemSystem::buildList() {
     next[s] = head[id];
     head[id] = int(s);
   }
-  pairI_.clear(), pairJ_.clear(), pairShift_.clear();
+  pairI_.clear(), pairJ_.clear(), pairShift_.clear(), pairMStar_.clear(), pairRStar_.clear();
   for (std::size_t s = 0; s < ns; ++s) {
     const int id = cellOf[s];
     const int c[3] = {id % nc[0], (id / nc[0]) % nc[1], id / (nc[0] * nc[1])};
@@ -198,6 +198,9 @@ void DemSystem::buildList() {
             if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= reach * reach) continue;
             pairI_.push_back(std::uint32_t(s));
             pairJ_.push_back(std::uint32_t(o));
+            const double mi = mass_[sBody_[s]], mj = mass_[sBody_[o]];
+            pairMStar_.push_back(mi * mj / (mi + mj));
+            pairRStar_.push_back(sRad_[s] * sRad_[o] / (sRad_[s] + sRad_[o]));
             pairShift_.push_back(sh[0]);
             pairShift_.push_back(sh[1]);
           }
@@ -206,8 +209,8 @@ void DemSystem::buildList() {
   sRef_ = sx_;
 }
 
-inline void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3], double dist, double delta, double ri,
-                           double rj, const double cp[3], const double shift[3]) {
+inline void DemSystem::addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta,
+                                  const double cp[3], const double shift[3]) {
   const std::size_t bi = sBody_[i], bj = sBody_[j];
   // Lever arms from the centres of mass to the contact point, and the contact point's velocities.
   double ai[3], aj[3], vi[3], vj[3], tmp[3];
@@ -218,8 +221,7 @@ inline void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3
   for (int k = 0; k < 3; ++k) vj[k] = v_[3 * bj + k] + tmp[k];
   const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
   const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];  // < 0 approaching (n points from j to i)
-  const double mStar = mass_[bi] * mass_[bj] / (mass_[bi] + mass_[bj]);
-  const double rStar = ri * rj / (ri + rj);
+  const double mStar = pairMStar_[pair], rStar = pairRStar_[pair];
   double fn, kEff;
   if (p_.model == ContactModel::Hertz) {
     const double sq = std::sqrt(rStar * delta);
@@ -245,7 +247,6 @@ inline void DemSystem::addContact(std::size_t i, std::size_t j, const double n[3
   cross(aj, F, tmp);
   for (int k = 0; k < 3; ++k) t_[3 * bj + k] -= tmp[k];
   ++contacts_[bi], ++contacts_[bj];
-  (void)dist;
 }
 
 inline void DemSystem::addWall(std::size_t s, const double n[3], double delta) {
@@ -301,12 +302,12 @@ void DemSystem::computeForces() {
     const double ri = sRad_[i], rj = sRad_[j], sum = ri + rj;
     const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (d2 >= sum * sum) continue;
-    const double dist = std::sqrt(d2);
-    const double n[3] = {d[0] / dist, d[1] / dist, d[2] / dist};
+    const double dist = std::sqrt(d2), inv = 1.0 / dist;
+    const double n[3] = {d[0] * inv, d[1] * inv, d[2] * inv};
     const double delta = sum - dist;
     const double cp[3] = {sx_[3 * i] - (ri - 0.5 * delta) * n[0], sx_[3 * i + 1] - (ri - 0.5 * delta) * n[1],
                           sx_[3 * i + 2] - (ri - 0.5 * delta) * n[2]};
-    addContact(i, j, n, dist, delta, ri, rj, cp, sh);
+    addContact(c, i, j, n, delta, cp, sh);
   }
   checks_ += std::int64_t(ns);
   for (std::size_t s = 0; s < ns; ++s) {

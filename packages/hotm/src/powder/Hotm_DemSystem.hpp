@@ -82,8 +82,8 @@ class DemSystem {
   void angularVelocity(std::size_t b, const double* L, double* w) const;
   void buildList();
   void computeForces();
-  void addContact(std::size_t i, std::size_t j, const double n[3], double dist, double delta, double ri, double rj,
-                  const double cp[3], const double shift[3]);
+  void addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta, const double cp[3],
+                  const double shift[3]);
   void addWall(std::size_t s, const double n[3], double delta);
 
   DemParameters p_;
@@ -100,6 +100,7 @@ class DemSystem {
   // Verlet list: pairs of spheres with the periodic shift (m) added to the second's position
   std::vector<std::uint32_t> pairI_, pairJ_;
   std::vector<double> pairShift_;
+  std::vector<double> pairMStar_, pairRStar_;  // per pair: reduced mass (kg) and radius (m)
   double time_ = 0;
   std::int64_t steps_ = 0, checks_ = 0, builds_ = 0;
 };
