@@ -145,6 +145,10 @@ TEST(PowderDem, ClumpMassPropertiesMatchTheLens) {
   EXPECT_NEAR(ax, 0.5 * r, 0.01 * r);
   EXPECT_NEAR(s.spheres[0].center[0] + s.spheres[1].center[0], 0.0, 1e-3 * r);
   EXPECT_LT(std::min({s.inertia[0], s.inertia[1], s.inertia[2]}), 0.9 * std::max({s.inertia[0], s.inertia[1], s.inertia[2]}));
+  // The same two spheres as an explicit template {x, y, z, r} in units of d/2 give the same body.
+  const ParticleShape t = templateClump(d, {{-0.5, 0, 0, 1}, {0.5, 0, 0, 1}});
+  EXPECT_NEAR(t.envelopeVolume / s.envelopeVolume, 1.0, 1e-12);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(t.inertia[k] / s.inertia[k], 1.0, 1e-9);
   // A hollow sphere: (4/3) pi (R^3 - r^3) of material, (8/15) pi (R^5 - r^5) per density of inertia.
   const ParticleShape h = sphereShape(d, 0.5);
   EXPECT_NEAR(h.solidVolume / (4.0 / 3.0 * kPi * (std::pow(r, 3) - std::pow(0.5 * r, 3))), 1.0, 1e-12);
