@@ -209,9 +209,29 @@ void DemSystem::buildList() {
   sRef_ = sx_;
 }
 
+inline double DemSystem::normalForce(double mStar, double rStar, double delta, double vn) const {
+  if (p_.model == ContactModel::Hertz) {
+    const double sq = std::sqrt(rStar * delta);
+    const double f = (4.0 / 3.0) * eStar_ * sq * delta - hertzDamp_ * std::sqrt(2 * eStar_ * sq * mStar) * vn;
+    return std::max(f, 0.0);  // no attraction
+  }
+  return p_.normalStiffness * delta - linDamp_ * std::sqrt(mStar * p_.normalStiffness) * vn;  // not clipped
+}
+
 inline void DemSystem::addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta,
                                   const double cp[3], const double shift[3]) {
   const std::size_t bi = sBody_[i], bj = sBody_[j];
+  // Two single spheres without friction: the force acts through both centres, so no torque, and the spins add
+  // nothing to the normal velocity (omega x a is normal to n when a is along n).
+  if (p_.friction == 0 && !clump_[bi] && !clump_[bj]) {
+    const double vn = (v_[3 * bi] - v_[3 * bj]) * n[0] + (v_[3 * bi + 1] - v_[3 * bj + 1]) * n[1] +
+                      (v_[3 * bi + 2] - v_[3 * bj + 2]) * n[2];
+    const double fn = normalForce(pairMStar_[pair], pairRStar_[pair], delta, vn);
+    for (int k = 0; k < 3; ++k) f_[3 * bi + k] += fn * n[k], f_[3 * bj + k] -= fn * n[k];
+    ++contacts_[bi], ++contacts_[bj];
+    (void)cp, (void)shift;
+    return;
+  }
   // Lever arms from the centres of mass to the contact point, and the contact point's velocities.
   double ai[3], aj[3], vi[3], vj[3], tmp[3];
   for (int k = 0; k < 3; ++k) ai[k] = cp[k] - x_[3 * bi + k], aj[k] = cp[k] - (x_[3 * bj + k] + shift[k]);

@@ -82,6 +82,8 @@ class DemSystem {
   void angularVelocity(std::size_t b, const double* L, double* w) const;
   void buildList();
   void computeForces();
+  // The normal force of a sphere pair (N), > 0 repulsive; vn the normal relative velocity (m/s), < 0 approaching.
+  double normalForce(double mStar, double rStar, double delta, double vn) const;
   void addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta, const double cp[3],
                   const double shift[3]);
   void addWall(std::size_t s, const double n[3], double delta);
