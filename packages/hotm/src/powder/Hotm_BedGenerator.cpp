@@ -84,8 +84,9 @@ std::shared_ptr<const ParameterSchema> compactionSchema() {
                "spheres; 0: no target, run until at rest.", "-").atLeast(0).atMost(0.74);
   s->addDouble("Layer Thickness", 0.0, "Thickness of the layer above the substrate top that the packing density "
                "refers to; 0: up to the top of the highest particle (the bed height).", "m").atLeast(0);
-  s->addDouble("Rest Speed", 1e-3, "At rest: the rms particle speed sqrt(2 E_kin / m) below this and every particle "
-               "touching another, the substrate or a wall.", "m/s").positive();
+  s->addDouble("Rest Speed", 1e-3, "At rest: the rms particle speed sqrt(2 E_kin / m) below this, no particle faster "
+               "than 10 times it, and at least 90 % of the particles touching another, the substrate or a wall (the "
+               "rest may be rattlers, caged without a contact).", "m/s").positive();
   s->addDouble("Time Step", "Fixed time step; default Time Step Fraction times the contact time of the two smallest "
                "particles.", "s").positive();
   s->addDouble("Time Step Fraction", 0.05, "Time step over the contact time of the two smallest particles (Hertz: at "

@@ -56,7 +56,8 @@ CompactionResult compact(DemSystem& dem, const CompactionControl& c, std::ostrea
         res.reason = StopReason::Target;
         break;
       }
-      if (n > 0 && dem.rmsSpeed() < c.restSpeed && dem.allSupported()) {
+      // At rest: slow on average and everywhere, and supported; up to 10 % may be rattlers, caged without a contact.
+      if (n > 0 && dem.rmsSpeed() < c.restSpeed && dem.maxSpeed() < 10 * c.restSpeed && dem.supportedFraction() >= 0.9) {
         res.reason = StopReason::Rest;
         break;
       }

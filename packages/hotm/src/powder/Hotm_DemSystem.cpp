@@ -451,6 +451,19 @@ double DemSystem::rmsSpeed() const {
   return m > 0 ? std::sqrt(e / m) : 0.0;
 }
 
+double DemSystem::supportedFraction() const {
+  std::size_t n = 0;
+  for (const int c : contacts_) n += c > 0;
+  return contacts_.empty() ? 1.0 : double(n) / double(contacts_.size());
+}
+
+double DemSystem::maxSpeed() const {
+  double m = 0;
+  for (std::size_t b = 0; b < mass_.size(); ++b)
+    m = std::max(m, v_[3 * b] * v_[3 * b] + v_[3 * b + 1] * v_[3 * b + 1] + v_[3 * b + 2] * v_[3 * b + 2]);
+  return std::sqrt(m);
+}
+
 bool DemSystem::allSupported() const {
   for (const int c : contacts_)
     if (c == 0) return false;
