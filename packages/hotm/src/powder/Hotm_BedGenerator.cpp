@@ -85,8 +85,8 @@ std::shared_ptr<const ParameterSchema> compactionSchema() {
   s->addDouble("Layer Thickness", 0.0, "Thickness of the layer above the substrate top that the packing density "
                "refers to; 0: up to the top of the highest particle (the bed height).", "m").atLeast(0);
   s->addDouble("Rest Speed", 1e-3, "At rest: the rms particle speed sqrt(2 E_kin / m) below this, no particle faster "
-               "than 10 times it, and at least 90 % of the particles touching another, the substrate or a wall (the "
-               "rest may be rattlers, caged without a contact).", "m/s").positive();
+               "than 10 times it, and every particle touching another, the substrate or a wall, or "
+               "closer to one than a quarter of the smallest radius (a rattler caged in the packing).", "m/s").positive();
   s->addDouble("Time Step", "Fixed time step; default Time Step Fraction times the contact time of the two smallest "
                "particles.", "s").positive();
   s->addDouble("Time Step Fraction", 0.05, "Time step over the contact time of the two smallest particles (Hertz: at "

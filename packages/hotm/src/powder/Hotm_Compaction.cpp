@@ -56,8 +56,10 @@ CompactionResult compact(DemSystem& dem, const CompactionControl& c, std::ostrea
         res.reason = StopReason::Target;
         break;
       }
-      // At rest: slow on average and everywhere, and supported; up to 10 % may be rattlers, caged without a contact.
-      if (n > 0 && dem.rmsSpeed() < c.restSpeed && dem.maxSpeed() < 10 * c.restSpeed && dem.supportedFraction() >= 0.9) {
+      // At rest: slow on average and everywhere, and nothing in flight: every particle touches something or is
+      // within half a skin of it (a rattler in its cage; a bounce that high needs more than the rest speed).
+      if (n > 0 && dem.rmsSpeed() < c.restSpeed && dem.maxSpeed() < 10 * c.restSpeed &&
+          dem.supportedFraction(0.5 * dem.skin()) >= 1.0) {
         res.reason = StopReason::Rest;
         break;
       }

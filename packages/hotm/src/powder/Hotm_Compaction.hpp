@@ -1,8 +1,7 @@
 #pragma once
 // The DEM run of the paper's sec. 2, step 2: steps a DemSystem until the packing density in the layer reaches the
-// target, or the bed is at rest (rms speed below a threshold, no particle faster than 10 times it, at least 90 %
-// of the particles touching something: the others may be rattlers caged in the packing), or a step limit; prints
-// progress.
+// target, or the bed is at rest (rms speed below a threshold, no particle faster than 10 times it, every particle
+// touching something or within half the Verlet skin of it), or a step limit; prints progress.
 #include <cstdint>
 #include <iosfwd>
 #include <string>

@@ -451,10 +451,29 @@ double DemSystem::rmsSpeed() const {
   return m > 0 ? std::sqrt(e / m) : 0.0;
 }
 
-double DemSystem::supportedFraction() const {
-  std::size_t n = 0;
-  for (const int c : contacts_) n += c > 0;
-  return contacts_.empty() ? 1.0 : double(n) / double(contacts_.size());
+double DemSystem::supportedFraction(double gap) const {
+  // Every pair closer than gap is in the Verlet list when gap <= skin / 2 (no sphere moved more than that since the
+  // list was built).
+  std::vector<char> near(mass_.size(), 0);
+  for (std::size_t b = 0; b < mass_.size(); ++b) near[b] = contacts_[b] > 0;
+  for (std::size_t c = 0; c < pairI_.size(); ++c) {
+    const std::size_t i = pairI_[c], j = pairJ_[c];
+    const double d[3] = {sx_[3 * i] - sx_[3 * j] - pairShift_[2 * c], sx_[3 * i + 1] - sx_[3 * j + 1] - pairShift_[2 * c + 1],
+                         sx_[3 * i + 2] - sx_[3 * j + 2]};
+    const double reach = sRad_[i] + sRad_[j] + gap;
+    if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach) near[sBody_[i]] = near[sBody_[j]] = 1;
+  }
+  for (std::size_t s = 0; s < sRad_.size(); ++s) {
+    const double* x = &sx_[3 * s];
+    const double r = sRad_[s] + gap;
+    bool n = p_.floor && x[2] - r < p_.lower[2];
+    if (!p_.periodic && p_.sideWalls)
+      for (int k = 0; k < 2; ++k) n = n || x[k] - r < p_.lower[k] || x[k] + r > p_.upper[k];
+    if (n) near[sBody_[s]] = 1;
+  }
+  std::size_t count = 0;
+  for (const char c : near) count += c;
+  return near.empty() ? 1.0 : double(count) / double(near.size());
 }
 
 double DemSystem::maxSpeed() const {

@@ -75,8 +75,9 @@ class DemSystem {
   double rmsSpeed() const;       // m/s, sqrt(2 * translational kinetic energy / total mass)
   // True if every body touched something (another particle, the floor or a wall) in the last force evaluation.
   bool allSupported() const;
-  // The fraction of the bodies that touched something in the last force evaluation.
-  double supportedFraction() const;
+  // The fraction of the bodies touching, or closer than `gap` to, another particle, the floor or a wall (m).
+  double supportedFraction(double gap) const;
+  double skin() const { return skin_; }  // m, the Verlet list's skin
   double maxSpeed() const;  // m/s, the fastest body's speed
   int contactCount(std::size_t b) const { return contacts_[b]; }
 
