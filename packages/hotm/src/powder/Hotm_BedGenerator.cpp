@@ -327,7 +327,7 @@ ParticleBed generateBed(const Teuchos::ParameterList& generatorIn, const InputCo
     p.timeStep = dem.isParameter("Time Step") ? dem.get<double>("Time Step") : dem.get<double>("Time Step Fraction") * rep.contactTime;
     rep.timeStep = p.timeStep;
     DemSystem sys(shapes, poses, p);
-    for (std::size_t b = 0; b < shapes.size(); ++b) sys.setVelocity(b, v0);
+    sys.setAllVelocities(v0);
     rep.insertedDensity = packingDensity(sys, CompactionControl{0, 0, 0, 0, 0, 1, cc.sphereWeights});
     if (progress)
       *progress << "powder bed: " << n << " particles inserted (" << ins.attempts << " attempts, " << ins.obbTests

@@ -116,6 +116,12 @@ void DemSystem::setVelocity(std::size_t b, const std::array<double, 3>& v) {
   computeForces();  // the damping depends on the velocities
 }
 
+void DemSystem::setAllVelocities(const std::array<double, 3>& v) {
+  for (std::size_t b = 0; b < mass_.size(); ++b)
+    for (int k = 0; k < 3; ++k) v_[3 * b + k] = v[k];
+  computeForces();
+}
+
 inline void DemSystem::updateSpheres() {
   const std::size_t ns = sRad_.size();
   for (std::size_t s = 0; s < ns; ++s) {

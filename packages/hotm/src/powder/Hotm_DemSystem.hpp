@@ -50,6 +50,7 @@ class DemSystem {
   DemSystem(const std::vector<ParticleShape>& shapes, const std::vector<Pose>& poses, const DemParameters& p);
 
   void setVelocity(std::size_t body, const std::array<double, 3>& v);
+  void setAllVelocities(const std::array<double, 3>& v);  // every body (one force evaluation, not one per body)
   void step();  // one time step
 
   std::size_t numBodies() const { return mass_.size(); }
