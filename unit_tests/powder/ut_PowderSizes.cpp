@@ -76,6 +76,9 @@ TEST(PowderSizes, TruncatedGaussianByVolume) {
   const double p = ksPValue(bedDiameters(bed), cdf, &D);
   std::printf("[ measured ] truncated Gaussian by volume, 400 particles: KS D = %.4f, p = %.3f\n", D, p);
   EXPECT_GT(p, 0.01);
+  // SizeDistribution::numberCdf of a by-volume distribution agrees with the quadrature above.
+  const auto dist = SizeDistribution::truncatedGaussian(30e-6, 5e-6, 15e-6, 45e-6, SizeBasis::Volume);
+  for (double x = 16e-6; x < 45e-6; x += 2e-6) EXPECT_NEAR(dist.numberCdf(x), cdf(x), 1e-4) << x;
   // By volume, the number distribution leans to the small sizes: against the by-number CDF the sample is rejected.
   const double pNumber = ksPValue(bedDiameters(bed), [](double x) { return truncGaussCdf(x, 30e-6, 5e-6, 15e-6, 45e-6); });
   std::printf("[ measured ] the by-volume sample against the by-number CDF: p = %.2e\n", pNumber);

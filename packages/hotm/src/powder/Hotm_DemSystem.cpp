@@ -489,10 +489,4 @@ double DemSystem::maxSpeed() const {
   return std::sqrt(m);
 }
 
-bool DemSystem::allSupported() const {
-  for (const int c : contacts_)
-    if (c == 0) return false;
-  return true;
-}
-
 }  // namespace hotm::powder

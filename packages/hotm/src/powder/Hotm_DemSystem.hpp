@@ -74,8 +74,6 @@ class DemSystem {
 
   double kineticEnergy() const;  // J, translational and rotational
   double rmsSpeed() const;       // m/s, sqrt(2 * translational kinetic energy / total mass)
-  // True if every body touched something (another particle, the floor or a wall) in the last force evaluation.
-  bool allSupported() const;
   // The fraction of the bodies touching, or closer than `gap` to, another particle, the floor or a wall (m).
   double supportedFraction(double gap) const;
   double skin() const { return skin_; }  // m, the Verlet list's skin
