@@ -117,3 +117,8 @@ add_test(NAME laser_track_on_powder_bed_check
   COMMAND $<TARGET_FILE:hotm_exe> --check ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder_bed.xml)
 set_tests_properties(laser_track_on_powder_bed_check PROPERTIES LABELS "runs;mesh;np1"
                      PASS_REGULAR_EXPRESSION "6 bodies, 2 regions" FAIL_REGULAR_EXPRESSION "error")
+# The powder generator's bad inputs (unit_tests/bad_inputs/powder, written by make_corpus.py) through hotm-powder.
+add_test(NAME bad_inputs_powder
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_powder_bad_inputs.py $<TARGET_FILE:hotm_powder>
+          ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/powder)
+set_tests_properties(bad_inputs_powder PROPERTIES LABELS "input;np1;powder")

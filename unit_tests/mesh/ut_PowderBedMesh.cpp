@@ -248,7 +248,7 @@ TEST(PowderBedGeometry, InputErrors) {
   const std::string csv = writeFile("one.csv", std::string(kHeader) + "1,0,0,0,10e-6,10e-6,0,1,0,0,0\n");
   Teuchos::ParameterList p = bedList(csv);
   p.sublist("Generator").set("Particles", 10);
-  expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Generator", "not available in this build"});
+  expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Particles File", "given together with"});
   p = bedList("missing.csv");
   expectMessage([&] { buildBed(p, csv); }, hotm::ExitCode::Input, {"Particles File", "missing.csv", "cannot be opened"});
   const std::string sunk = writeFile("sunk.csv", std::string(kHeader) + "1,0,0,0,-2e-6,10e-6,0,1,0,0,0\n");

@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "mesh/Hotm_ContactCuts.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_GmshGenerator.hpp"
+#include "powder/Hotm_BedGenerator.hpp"
 #include "mesh/Hotm_MeshQuality.hpp"
 #include "mesh/Hotm_MeshSizeField.hpp"
 #include "mesh/Hotm_MeshTopology.hpp"
@@ -21,6 +23,12 @@
 
 namespace hotm {
 namespace {
+
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 std::string num(double v, int precision = 6) {
   std::ostringstream os;
@@ -58,13 +66,13 @@ class PowderBedGeometry : public GeometrySource {
         "region named after this sublist, the substrate the region 'Region Name' of \"Substrate\". Particles that "
         "touch or overlap a neighbour or the substrate lose flat caps so that 'Contact Gap' separates them "
         "(docs/powder_bed_meshing.md). The run log prints the tetrahedra, nodes, worst quality and volumes.");
-    s.addString("Particles File", "Required (the reserved 'Generator' will be the alternative): the particle list, a "
+    s.addString("Particles File", "The particle list (or a 'Generator' sublist instead), a "
                 "CSV file 'id,sphere,x_m,y_m,z_m,radius_m,inner_radius_m,qw,qx,qy,qz' (one row per sphere, SI units; "
                 "powder/Hotm_ParticleBed.hpp); a relative path is relative to the directory of the XML input file.")
         .nonEmpty();
-    s.addPassThroughSublist("Generator", "Reserved for the bed generator (hotm::powder::generateBed): generates the "
-                            "particles instead of reading 'Particles File'. Not available in this build: giving it is "
-                            "an error.");
+    s.addPassThroughSublist("Generator", "The bed generator (docs/powder_bed.md; its parameters are those of "
+                            "hotm-powder's \"Generator\" list): the particles are drawn, inserted and compacted by DEM "
+                            "instead of read from 'Particles File'. Its Box Lower z must be the substrate's top.");
     s.addDouble("Relative Element Size", 0.1, "Element size of a particle over the diameter of its smallest sphere "
                 "(a hollow sphere's elements are at most its wall thickness).", "-").positive().atMost(1.0);
     s.addDouble("Contact Gap", "Distance kept between the surfaces of neighbouring particles and between a particle and "
@@ -80,17 +88,19 @@ class PowderBedGeometry : public GeometrySource {
       : hasGenerator_(p.isSublist("Generator")),
         relativeSize_(p.get<double>("Relative Element Size")),
         maxOverlap_(p.get<double>("Maximum Overlap")) {
-    // Wiring the generator (after the merge): instead of this error keep a copy of p.sublist("Generator"), and in
-    // readBed() return powder::generateBed(thatCopy, ctx.child("Generator")) when it is set; check there that the
-    // bed's substrateTop equals the substrate's Upper Corner z. "Particles File" and "Generator" then exclude
-    // each other, and the Generator's own schema validates its sublist.
-    if (hasGenerator_)
-      throw InputError(ctx, "Generator",
-                       "the bed generator is not available in this build: the \"Generator\" sublist is reserved for it",
-                       "a 'Particles File' (CSV) instead of the \"Generator\" sublist");
-    if (!p.isParameter("Particles File"))
-      throw InputError(ctx, "Particles File", "missing: the bed needs its particles", "the path of a particle CSV file");
-    particlesFile_ = ctx.resolve(p.get<std::string>("Particles File"));
+    // The bed comes from exactly one of "Particles File" and "Generator" (validated here by its own schema, so a
+    // bad generator input is refused before anything is written; the bed itself is generated when the mesh is
+    // built, on rank 0).
+    if (hasGenerator_ == p.isParameter("Particles File"))
+      throw InputError(ctx, hasGenerator_ ? "Particles File" : "Generator",
+                       hasGenerator_ ? "given together with a \"Generator\" sublist" : "missing: the bed needs its particles",
+                       "exactly one of 'Particles File' (the path of a particle CSV file) and a \"Generator\" sublist");
+    if (hasGenerator_) {
+      generator_ = p.sublist("Generator");
+      powder::generatorSchema()->validate(generator_, ctx.child("Generator"));
+    } else {
+      particlesFile_ = ctx.resolve(p.get<std::string>("Particles File"));
+    }
     if (p.isParameter("Contact Gap")) gap_ = p.get<double>("Contact Gap");
     const Teuchos::ParameterList& sub = p.sublist("Substrate");
     lower_ = sub.get<Teuchos::Array<double>>("Lower Corner").toVector();
@@ -100,6 +110,15 @@ class PowderBedGeometry : public GeometrySource {
     bottomSize_ = sub.get<double>("Bottom Element Size");
     growth_ = sub.get<double>("Growth Rate");
     fineDepth_ = sub.get<double>("Fine Depth");
+    if (hasGenerator_) {
+      const auto& lo = generator_.get<Teuchos::Array<double>>("Box Lower");
+      if (lo.size() < 3 || std::abs(lo[2] - upper_[2]) > 1e-9 * std::abs(upper_[2]) + 1e-15)
+        throw InputError(ctx.child("Generator"), "Box Lower",
+                         "its z (" + (lo.size() >= 3 ? shortNumber(lo[2]) : std::string("missing")) +
+                             " m), the floor the particles settle on, is not the substrate's top (Upper Corner z = " +
+                             shortNumber(upper_[2]) + " m)",
+                         "Box Lower z equal to the Substrate's Upper Corner z");
+    }
   }
 
   TetMesh build(const std::string& regionName, const InputContext& ctx) const override {
@@ -223,6 +242,9 @@ class PowderBedGeometry : public GeometrySource {
 
  private:
   powder::ParticleBed readBed(const InputContext& ctx) const {
+    if (hasGenerator_) {
+      return powder::generateBed(generator_, ctx.child("Generator"));
+    }
     try {
       return powder::readParticleCsv(particlesFile_);
     } catch (const powder::ParticleCsvError& e) {
@@ -231,6 +253,7 @@ class PowderBedGeometry : public GeometrySource {
   }
 
   bool hasGenerator_;
+  Teuchos::ParameterList generator_;  // validated copy of the "Generator" sublist
   std::string particlesFile_;
   double relativeSize_, maxOverlap_, gap_ = 0;
   std::vector<double> lower_, upper_;
