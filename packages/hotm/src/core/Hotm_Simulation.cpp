@@ -376,6 +376,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   for (auto it = out.begin(); it != out.end(); ++it) {
     if (!out.entry(it).isList()) continue;
     const std::string name = out.name(it);
+    checkOutputName(name, ctx("Output").child(name));  // it names the writer's files
     outputs_.emplace_back(name, Registry<Output>::instance().create(out.sublist(name), ctx("Output").child(name)));
   }
   runDir_ = out.get<std::string>("Run Directory");
@@ -419,7 +420,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
     motion_->c[c] = mo.get<Teuchos::Array<double>>("Center")[c];
   }
   // The run directory is checked now (on rank 0), so that a bad one fails before any work.
-  runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output")); });
+  runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output"), ctx("Output").file); });
 }
 
 Simulation::~Simulation() = default;
@@ -1598,8 +1599,16 @@ RunSummary Simulation::runLoop() {
   TimeHistory history;
   {
     PhaseTimer::Scope scope(timer_, "output");
+    // The run writes into a new directory beside the run directory; it replaces a previous run only once the
+    // first output is written (below).
+    std::string writeDir;
     runOnRoot(*comm_, [&] {
-      createRunDirectory(runDir_, overwrite_);
+      runDirectory_ = std::make_unique<RunDirectory>();
+      writeDir = runDirectory_->stage(runDir_, overwrite_);
+    });
+    broadcastString(*comm_, writeDir);
+    runDir_ = writeDir;
+    runOnRoot(*comm_, [&] {
       log_.attach(runDir_ + "/run.log");
       std::ofstream copy(runDir_ + "/input.xml");
       copy << inputText_;
@@ -1614,7 +1623,8 @@ RunSummary Simulation::runLoop() {
     });
     for (auto& o : outputs_) o.second->open(runDir_, o.first, *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm());
   }
-  log_.line("  run directory: " + std::filesystem::absolute(runDir_).string());
+  const std::string finalRunDir = normaliseRunDirectory(input_->sublist("Output").get<std::string>("Run Directory"));
+  log_.line("  run directory: " + finalRunDir);
 
   // Planned steps in floating point first: Final Time / Time Step can exceed a long long.
   // With mechanics the count is an estimate from the first stable step (the step follows the state).
@@ -1638,6 +1648,7 @@ RunSummary Simulation::runLoop() {
     if (mech_) initialMechBalance_ = g[20];  // mechanical_energy_balance_J
     runOnRoot(*comm_, [&] { history.row(g); });
   }
+  runOnRoot(*comm_, [&] { runDirectory_->commit(); });  // the first output is written: swap the new run in
   const auto loopStart = std::chrono::steady_clock::now();
   nextDt_ = timeStep_;
   // The thermal part of a status line: since the last status line, Newton iterations per (sub-)step and Krylov
@@ -1730,7 +1741,7 @@ RunSummary Simulation::runLoop() {
   RunSummary sum;
   sum.steps = step;
   sum.finalTime = t;
-  sum.runDirectory = std::filesystem::absolute(runDir_).string();
+  sum.runDirectory = finalRunDir;
   sum.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   const auto g = globalQuantities(t, 0, step);
   log_.line("summary: " + std::to_string(step) + " steps to t = " + sci(t) + " s; mass " + sci(g[3], 6) +

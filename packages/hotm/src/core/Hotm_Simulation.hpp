@@ -156,6 +156,7 @@ class Simulation {
   long long maxSteps_ = 0;
   std::string runDir_;
   bool overwrite_ = false;
+  std::unique_ptr<class RunDirectory> runDirectory_;  // rank 0: the new run beside a previous one, then swapped in
   int statusInterval_ = 0;
   bool setupDone_ = false;
 };

@@ -211,20 +211,36 @@ class XdmfOutput : public Output {
                         : std::string());
   }
 
+  // Every name written into the XML is escaped (a writer, set or field name with & < > " ' stays readable XML);
+  // the HDF5 paths inside DataItem text get the same treatment.
+  static std::string esc(const std::string& v) {
+    std::string o;
+    for (char ch : v) {
+      switch (ch) {
+        case '&': o += "&amp;"; break;
+        case '<': o += "&lt;"; break;
+        case '>': o += "&gt;"; break;
+        case '"': o += "&quot;"; break;
+        case '\'': o += "&apos;"; break;
+        default: o += ch;
+      }
+    }
+    return o;
+  }
+
   void writeXmf() const {
     std::ostringstream x;
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-      << "  <Grid Name=\"" << stem_ << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      << "  <Grid Name=\"" << esc(stem_) << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     x.precision(17);
     for (const Entry& e : entries_) {
-      x << "   <Grid Name=\"" << e.group.substr(1) << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+      x << "   <Grid Name=\"" << esc(e.group.substr(1)) << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
         << "    <Time Value=\"" << e.time << "\"/>\n";
       for (const SetEntry& s : e.sets) {
-        const std::string base = h5Name() + ":" + e.group + "/" + s.name + "/";
-        x << "    <Grid Name=\"" << s.name << "\" GridType=\"Uniform\">\n"
+        const std::string base = esc(h5Name() + ":" + e.group + "/" + s.name + "/");
+        x << "    <Grid Name=\"" << esc(s.name) << "\" GridType=\"Uniform\">\n"
           << "     <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.count << "\" NodesPerElement=\"1\">\n"
-          << "      <DataItem Dimensions=\"" << s.count << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5Name()
-          << ":" << s.topology << "</DataItem>\n     </Topology>\n"
+          << "      <DataItem Dimensions=\"" << s.count << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << esc(h5Name() + ":" + s.topology) << "</DataItem>\n     </Topology>\n"
           << "     <Geometry GeometryType=\"XYZ\">\n"
           << "      <DataItem Dimensions=\"" << s.count << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
           << base << "position</DataItem>\n     </Geometry>\n"
@@ -233,10 +249,10 @@ class XdmfOutput : public Output {
           << "global_id</DataItem>\n     </Attribute>\n";
         for (const auto& f : s.fields) {
           const char* kind = f.second == 9 ? "Tensor" : f.second == 3 ? "Vector" : "Scalar";
-          x << "     <Attribute Name=\"" << f.first << "\" AttributeType=\"" << kind
+          x << "     <Attribute Name=\"" << esc(f.first) << "\" AttributeType=\"" << kind
             << "\" Center=\"Node\">\n      <DataItem Dimensions=\"" << s.count
             << (f.second > 1 ? " " + std::to_string(f.second) : std::string())
-            << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << f.first
+            << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << esc(f.first)
             << "</DataItem>\n     </Attribute>\n";
         }
         x << "    </Grid>\n";
