@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
           if (root) std::cout << kUsage;
           return 0;
         } else if (a == "--version") {
-          if (root) std::cout << "hotm " << hotm::version() << "\n";
+          if (root) std::cout << "hotm " << hotm::version() << " (plugin interface " << hotm::RegistryBase::interfaceStamp() << ")\n";
           return 0;
         } else if (a == "--list-types") {
           list = true;

@@ -19,6 +19,20 @@ add_test(NAME bad_inputs_np2
           ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS} ${MPIEXEC_NUMPROC_FLAG} 2)
 set_tests_properties(bad_inputs_np1 PROPERTIES LABELS "input;np1")
 set_tests_properties(bad_inputs_np2 PROPERTIES LABELS "input;mpi;np2" PROCESSORS 2)
+# Test plugins for the corpus' plugin cases: one with this HOTM's interface stamp, one with another stamp.
+add_library(hotm_test_plugin MODULE core/plugins/ZeroFluxPlugin.cpp)
+target_link_libraries(hotm_test_plugin PRIVATE hotm)
+add_library(hotm_test_plugin_other_stamp MODULE core/plugins/ZeroFluxPlugin.cpp)
+target_link_libraries(hotm_test_plugin_other_stamp PRIVATE hotm)
+target_compile_definitions(hotm_test_plugin_other_stamp PRIVATE HOTM_INTERFACE_STAMP="0123456789abcdef")
+add_dependencies(hotm_unit_tests hotm_test_plugin hotm_test_plugin_other_stamp)
+set_tests_properties(bad_inputs_np1 bad_inputs_np2 PROPERTIES
+  ENVIRONMENT "HOTM_TEST_PLUGIN_DIR=$<TARGET_FILE_DIR:hotm_test_plugin>;HOTM_LIBRARY=$<TARGET_FILE:hotm>")
+# The plugin interface stamp is the hash of the interface headers, and the list of them is complete.
+add_test(NAME plugin_interface_stamp
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/core/check_interface_stamp.py $<TARGET_FILE:hotm_exe>
+          ${PROJECT_SOURCE_DIR}/packages/hotm)
+set_tests_properties(plugin_interface_stamp PROPERTIES LABELS "plugin;core")
 
 # Output read back by ParaView (pvpython, XDMF 3 reader): 1-rank and 2-rank runs identical by global id.
 add_test(NAME xdmf_paraview_np1_vs_np2

@@ -5,6 +5,18 @@ file(GLOB_RECURSE HOTM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 file(GLOB_RECURSE HOTM_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
 
 configure_file(src/core/Hotm_Version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Hotm_Version.hpp @ONLY)
+# The plugin interface stamp: a hash of the interface headers (re-made whenever one of them changes).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/interface_headers.txt _hotm_iface REGEX "^[^#]")
+set(_hotm_iface_text "")
+foreach(_h IN LISTS _hotm_iface)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/${_h} _hotm_t HEX)
+  string(APPEND _hotm_iface_text "${_h}:${_hotm_t};")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_h})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/interface_headers.txt)
+string(SHA256 _hotm_iface_hash "${_hotm_iface_text}")
+string(SUBSTRING ${_hotm_iface_hash} 0 16 HOTM_INTERFACE_STAMP)
+configure_file(src/core/Hotm_InterfaceStamp.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Hotm_InterfaceStamp.hpp @ONLY)
 
 add_library(hotm SHARED ${HOTM_SOURCES})
 add_library(HOTM::hotm ALIAS hotm)
@@ -22,4 +34,4 @@ install(TARGETS hotm EXPORT HOTMTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hotm FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Hotm_Version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hotm/core)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Hotm_Version.hpp ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Hotm_InterfaceStamp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hotm/core)

@@ -26,6 +26,8 @@ std::vector<std::string>& RegistryBase::registrationErrors() {
   return v;
 }
 
+const char* RegistryBase::interfaceStamp() { return HOTM_INTERFACE_STAMP; }
+
 std::vector<std::string> RegistryBase::typeNames() const {
   std::vector<std::string> v;
   for (const auto* e : entries()) v.push_back(e->type);

@@ -6,6 +6,7 @@
 // plugins register when their library is dlopen'ed (core/Hotm_PluginLoader.hpp).
 #include <Teuchos_ParameterList.hpp>
 
+#include <cstring>
 #include <functional>
 #include <map>
 #include <type_traits>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/Hotm_Error.hpp"
+#include "core/Hotm_InterfaceStamp.hpp"
 #include "core/Hotm_ParameterSchema.hpp"
 
 namespace hotm {
@@ -42,8 +44,12 @@ class RegistryBase {
   static std::vector<RegistryBase*>& all();
   // Origin stamped on entries added while a plugin library loads ("built-in" otherwise).
   static std::string& currentOrigin();
-  // Clashes found while registering (a Type registered twice); checked by initialize() and the plugin loader.
+  // Clashes found while registering (a Type registered twice, another interface stamp); checked by
+  // initialize() and the plugin loader.
   static std::vector<std::string>& registrationErrors();
+  // The interface stamp libhotm was built with (HOTM_INTERFACE_STAMP of its own build; not inline, so a plugin
+  // compares its own against libhotm's).
+  static const char* interfaceStamp();
 };
 
 template <class Base>
@@ -53,8 +59,14 @@ class Registry : public RegistryBase {
 
   static Registry& instance();  // defined (explicitly instantiated) in libhotm, one per kind
 
-  bool add(const std::string& type, std::function<ParameterSchema()> schema, Factory make) {
+  bool add(const std::string& type, std::function<ParameterSchema()> schema, Factory make,
+           const char* stamp = HOTM_INTERFACE_STAMP) {
     // Never throw here: this runs in static initialisers (of libhotm, or inside dlopen of a plugin).
+    if (std::strcmp(stamp, interfaceStamp()) != 0) {
+      registrationErrors().push_back("the " + kind_ + " Type '" + type + "' was built against another HOTM interface (stamp " +
+                                     stamp + "; this HOTM has " + interfaceStamp() + ")");
+      return false;
+    }
     if (items_.count(type)) {
       registrationErrors().push_back("two modules register the " + kind_ + " Type '" + type + "' (" +
                                      items_.at(type).entry.origin + " and " + currentOrigin() + ")");
@@ -130,9 +142,14 @@ std::unique_ptr<Base> construct(const Teuchos::ParameterList& p, const InputCont
 #define HOTM_CAT_IMPL(a, b) a##b
 #define HOTM_CAT(a, b) HOTM_CAT_IMPL(a, b)
 // Registers Class under TypeName in the registry of Base. Put it at namespace scope in the class's .cpp file.
+// It also records, in the library file itself, the interface stamp of the headers it was compiled against: the
+// plugin loader reads it before it loads the library (a library built against other headers could crash in its
+// static initialisers already) and refuses another stamp.
 #define HOTM_REGISTER(Base, Class, TypeName)                                                          \
   namespace {                                                                                         \
+  __attribute__((used, section(".hotm_interface"))) const char HOTM_CAT(hotm_interface_stamp_, __LINE__)[] = \
+      "HOTM-INTERFACE-STAMP:" HOTM_INTERFACE_STAMP ":";                                              \
   const bool HOTM_CAT(hotm_registered_, __LINE__) = ::hotm::Registry<Base>::instance().add(          \
       TypeName, [] { return Class::schema(); },                                                       \
-      &::hotm::detail::construct<Base, Class>);                                                       \
+      &::hotm::detail::construct<Base, Class>, HOTM_INTERFACE_STAMP);                                 \
   }

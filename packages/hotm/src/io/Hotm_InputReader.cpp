@@ -4,7 +4,10 @@
 #include <Teuchos_XMLObject.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <map>
 #include <climits>
 #include <cstdlib>
 
@@ -69,7 +72,32 @@ std::vector<std::string> splitArray(const std::string& v, bool& ok) {
   return out;
 }
 
+// No SI parameter of HOTM comes near this magnitude (the largest, volumetric power densities, are ~1e20 W/m^3):
+// a larger number is a typo in the exponent, and would overflow the products the solvers form.
+constexpr double kPlausibleMagnitude = 1e30;
+
+std::string shortText(const std::string& v) { return v.size() > 40 ? v.substr(0, 40) + "..." : v; }
+
+void checkMagnitude(const std::string& literal, const InputContext& ctx, const std::string& name, const std::string& what) {
+  const double v = std::strtod(literal.c_str(), nullptr);
+  if (std::isfinite(v) && std::fabs(v) > kPlausibleMagnitude)
+    throw InputError(ctx, name, what + shortText(literal) + " is implausibly large for an SI quantity",
+                     "a magnitude of at most " + numberText(kPlausibleMagnitude) + " (the input is in SI units)");
+}
+
 void checkLiterals(const Teuchos::XMLObject& xml, const InputContext& ctx) {
+  // Teuchos keeps the last of two entries with one name (or merges two sublists): refuse both, naming the list.
+  std::map<std::string, int> seen;
+  for (int i = 0; i < xml.numChildren(); ++i) {
+    const Teuchos::XMLObject& c = xml.getChild(i);
+    if ((c.getTag() != "ParameterList" && c.getTag() != "Parameter") || !c.hasAttribute("name")) continue;
+    const int n = ++seen[c.getAttribute("name")];
+    if (n == 2)
+      throw InputError(ctx, c.getAttribute("name"),
+                       std::string("the ") + (c.getTag() == "Parameter" ? "parameter" : "sublist") +
+                           " is given more than once in this list (Teuchos would keep one silently)",
+                       "each parameter and sublist once per list");
+  }
   for (int i = 0; i < xml.numChildren(); ++i) {
     const Teuchos::XMLObject& c = xml.getChild(i);
     const std::string name = c.hasAttribute("name") ? c.getAttribute("name") : std::string("(unnamed)");
@@ -81,6 +109,7 @@ void checkLiterals(const Teuchos::XMLObject& xml, const InputContext& ctx) {
     const std::string type = c.getAttribute("type"), value = c.getAttribute("value");
     if (type == "double" && !strictDouble(value))
       throw InputError(ctx, name, "value '" + value + "' is not a number", "a decimal number such as 8000, 0.5 or 1.5e-3");
+    if (type == "double") checkMagnitude(value, ctx, name, "value ");
     if ((type == "int" || type == "long long") && !strictInt(value))
       throw InputError(ctx, name, "value '" + value + "' is not an integer that fits in 32 bits",
                        "an integer between " + std::to_string(INT_MIN) + " and " + std::to_string(INT_MAX));
@@ -92,15 +121,58 @@ void checkLiterals(const Teuchos::XMLObject& xml, const InputContext& ctx) {
       const auto items = splitArray(value, ok);
       if (!ok)
         throw InputError(ctx, name, "value '" + value + "' is not an array", "a braced, comma-separated list such as {0, 1e-3, 2.5}");
-      for (const auto& it : items)
+      for (std::size_t k = 0; k < items.size(); ++k) {
+        const std::string& it = items[k];
         if (!(type == "Array(double)" ? strictDouble(it) : strictInt(it)))
           throw InputError(ctx, name, "array entry '" + it + "' is not a number", "a braced, comma-separated list such as {0, 1e-3, 2.5}");
+        // Teuchos reads 'nan' and 'inf' in an array as 0 (the schema's finiteness test would never see them).
+        if (type == "Array(double)" && !std::isfinite(std::strtod(it.c_str(), nullptr)))
+          throw InputError(ctx, name, "array entry " + std::to_string(k) + " ('" + it + "') is not a finite number",
+                           "finite numbers in every entry");
+        if (type == "Array(double)") checkMagnitude(it, ctx, name, "array entry " + std::to_string(k) + " = ");
+      }
     }
   }
 }
+
+// The deepest nesting of elements, counted on the text before the (recursive) XML parser sees it: 10,000 levels
+// overflow its stack. Comments, declarations and quoted attribute values are skipped; stops counting past limit.
+int nestingDepth(const std::string& t, int limit) {
+  int depth = 0, deepest = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != '<') continue;
+    if (t.compare(i, 4, "<!--") == 0) {
+      const std::size_t e = t.find("-->", i + 4);
+      if (e == std::string::npos) break;
+      i = e + 2;
+      continue;
+    }
+    if (i + 1 < t.size() && (t[i + 1] == '?' || t[i + 1] == '!')) continue;
+    const bool closing = i + 1 < t.size() && t[i + 1] == '/';
+    char quote = 0;
+    std::size_t j = i + 1;
+    for (; j < t.size(); ++j) {
+      if (quote) {
+        if (t[j] == quote) quote = 0;
+      } else if (t[j] == '"' || t[j] == '\'') {
+        quote = t[j];
+      } else if (t[j] == '>') {
+        break;
+      }
+    }
+    if (j >= t.size()) break;  // unterminated: the parser reports it
+    if (closing) --depth;
+    else if (t[j - 1] != '/') deepest = std::max(deepest, ++depth);
+    if (deepest > limit) break;
+    i = j;
+  }
+  return deepest;
+}
 }  // namespace
 
-Teuchos::RCP<Teuchos::ParameterList> parseInputText(const std::string& text, const std::string& path) {
+Teuchos::RCP<Teuchos::ParameterList> parseInputText(const std::string& textIn, const std::string& path) {
+  // A UTF-8 byte-order mark (what some editors write first) is not part of the XML.
+  const std::string text = textIn.compare(0, 3, "\xEF\xBB\xBF") == 0 ? textIn.substr(3) : textIn;
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos)
     throw Error(ExitCode::Input, formatFileError("input", path, "the file is empty",
@@ -109,6 +181,12 @@ Teuchos::RCP<Teuchos::ParameterList> parseInputText(const std::string& text, con
     throw Error(ExitCode::Input, formatFileError("input", path, "not an XML file (the first character is '" +
                                                                     std::string(1, text[first]) + "')",
                                                  "a Teuchos XML <ParameterList name=\"HOTM\"> ... </ParameterList>"));
+  constexpr int kMaxDepth = 32;  // HOTM's own inputs nest at most 5 lists deep
+  const int depth = nestingDepth(text, kMaxDepth);
+  if (depth > kMaxDepth)
+    throw Error(ExitCode::Input, formatFileError("input", path, "the XML nests more than " + std::to_string(kMaxDepth) +
+                                                                    " elements deep",
+                                                 "at most " + std::to_string(kMaxDepth) + " nested <ParameterList> levels"));
   try {
     Teuchos::StringInputSource src(text);
     const Teuchos::XMLObject xml = src.getObject();
