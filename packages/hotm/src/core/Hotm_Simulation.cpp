@@ -823,12 +823,21 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     thermalNewton_ += r.newtonIterations;
     thermalKrylov_ += r.linearIterations;
     const bool tooBig = adaptive_ && all && change > maxChange_;
+    int nonFinite = r.nonFinite ? 1 : 0, anyNonFinite = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, nonFinite, Teuchos::outArg(anyNonFinite));
     if (!all || tooBig) {
       T.assign(Tn);
-      const std::string why = !all ? (r.failure.empty() ? std::string("the thermal solve failed on another rank")
-                                                         : "the thermal solve failed: " + r.failure)
-                                   : "the temperature changed by " + sci(change) + " K > Maximum Temperature Change";
-      if (!adaptive_)
+      std::string why = !all ? (r.failure.empty() ? std::string("the thermal solve failed on another rank")
+                                                   : "the thermal solve failed: " + r.failure)
+                             : "the temperature changed by " + sci(change) + " K > Maximum Temperature Change";
+      std::string cause;  // "; the heat flux 'X' gives ..." for a NaN or infinity
+      if (anyNonFinite) {
+        why = "the thermal solve failed: " + (r.nonFinite ? r.failure : std::string("a NaN or infinity on another rank"));
+        cause = nonFiniteCause(r.nonFiniteNode, w0, w1, pointHeat);
+      }
+      // A NaN or infinity is retried with smaller sub-steps even without Adaptive: it is a failure of the step,
+      // not a result (exit 6 when no sub-step down to Minimum Time Step cures it).
+      if (!adaptive_ && !anyNonFinite)
         throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": " + why +
                                             " (last good output kept; try a smaller Time Step or Time/Adaptive = true)");
       const double hNew = !all ? 0.5 * hh : hh * std::max(0.2, 0.9 * maxChange_ / change);
@@ -836,7 +845,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       if (hNew < minDt_)
         throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + " (t = " + sci(tc) + " s): " +
                                             why + " with a sub-step of " + sci(hh) + " s, and a smaller one would be "
-                                            "below Minimum Time Step = " + sci(minDt_) + " s (last good output kept)");
+                                            "below Minimum Time Step = " + sci(minDt_) + " s" + cause + " (last good output kept)");
       log_.fileOnly("step " + std::to_string(step) + ": thermal sub-step of " + sci(hh) + " s rejected (" + why +
                     "); retrying with " + sci(hNew) + " s");
       h = hNew;
@@ -910,6 +919,58 @@ void Simulation::thermalStep(long long step, double t, double dt) {
   fields_->updateGhosts("temperature");
   updatePointTemperatures();
   if (mech_) std::fill(mechHeat_.begin(), mechHeat_.end(), 0.0);
+}
+
+std::string Simulation::nonFiniteCause(long long residualNode, double w0, double w1, const std::vector<double>& pointHeat) {
+  // Which load is not finite at the step's start state: each heat flux module on the surface, then the point
+  // sources; the first (module, node) on any rank. Else the node whose residual was not finite.
+  const std::size_t nm = heatFluxes_.size(), ns = disc_.surfaceNode.size();
+  const long long none = std::numeric_limits<long long>::max();
+  long long key = none;  // module index * 2^40 + global node id
+  double atT = -std::numeric_limits<double>::infinity();
+  {
+    std::vector<double> xs, Ts(ns), q(ns), dq(ns), qp;
+    auto Tv = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
+    SurfaceState ss = surfaceState(w1, xs, w0);
+    ss.temperature = Ts.data();
+    PointState ps;
+    ps.count = static_cast<std::size_t>(disc_.numPoints());
+    ps.position = disc_.mpX.data();
+    ps.volume = disc_.mpVolume.data();
+    ps.temperature = points_.data("temperature");
+    ps.time = w1;
+    ps.stepStart = w0;
+    for (std::size_t m = 0; m < nm && key == none; ++m) {
+      std::fill(q.begin(), q.end(), 0.0);
+      std::fill(dq.begin(), dq.end(), 0.0);
+      heatFluxes_[m]->addNodalHeat(ss, q.data(), dq.data());
+      for (std::size_t k = 0; k < ns; ++k)
+        if (!std::isfinite(q[k]) || !std::isfinite(dq[k])) {
+          key = static_cast<long long>(m) * (1LL << 40) + static_cast<long long>(disc_.nodeGid[disc_.surfaceNode[k]]);
+          atT = Ts[k];
+          break;
+        }
+    }
+    for (std::size_t p = 0; p < pointHeat.size() && key == none; ++p)
+      if (!std::isfinite(pointHeat[p])) key = static_cast<long long>(nm) * (1LL << 40) + static_cast<long long>(p);
+  }
+  long long first = none;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, key, Teuchos::outArg(first));
+  long long node = residualNode < 0 ? none : residualNode, firstNode = none;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, node, Teuchos::outArg(firstNode));
+  double T = key == first ? atT : -std::numeric_limits<double>::infinity(), Tg = 0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, T, Teuchos::outArg(Tg));
+  if (first != none) {
+    const std::size_t m = static_cast<std::size_t>(first >> 40);
+    const long long id = first & ((1LL << 40) - 1);
+    if (m < nm)
+      return "; the heat flux '" + heatFluxNames_[m] + "' gives a non-finite heat at node " + std::to_string(id) +
+             " (T = " + fixed(Tg, 1) + " K at the step's start): check its parameters";
+    return "; the point heat (volumetric sources, mechanical dissipation) is not finite at material point " + std::to_string(id);
+  }
+  if (firstNode != none) return "; the first node with a non-finite residual is node " + std::to_string(firstNode);
+  return "";
 }
 
 void Simulation::gatherOverlapPositions() {

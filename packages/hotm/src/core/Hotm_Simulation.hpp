@@ -157,6 +157,8 @@ class Simulation {
   std::string runDir_;
   bool overwrite_ = false;
   std::unique_ptr<class RunDirectory> runDirectory_;  // rank 0: the new run beside a previous one, then swapped in
+  // What made a thermal step non-finite (collective): the load and node, for the exit-6 message.
+  std::string nonFiniteCause(long long residualNode, double w0, double w1, const std::vector<double>& pointHeat);
   int statusInterval_ = 0;
   bool setupDone_ = false;
 };

@@ -1118,6 +1118,13 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         }
       }
       res.heatInput = in;
+      if (!std::isfinite(in) && res.nonFiniteNode < 0)
+        for (LO i = 0; i < no; ++i)
+          if (!std::isfinite(b(i, 0)) || !std::isfinite(heat[i])) {
+            res.nonFiniteNode = static_cast<long long>(d.nodeGid[i]);
+            res.nonFiniteHeat = heat[i];
+            break;
+          }
     }
     Teuchos::Array<double> nrm(1);
     rhs.norm2(nrm());
@@ -1152,7 +1159,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     return res;
   };
   double r0 = -1, rNorm = residual(T);
+  // A NaN or infinity (a load that overflowed, a property table evaluated out of range) fails the step, never
+  // the run: the step control retries it smaller and, when that fails too, stops with exit 6 naming the node.
+  const auto nonFinite = [&](const std::string& where) {
+    res.nonFinite = true;
+    res.failure = where + " is not a finite number (NaN or infinity)";
+    return finish(false);
+  };
   for (int it = 0; it < maxIterations_; ++it) {
+    if (!std::isfinite(rNorm)) return nonFinite(it == 0 ? "the residual at the start of the step" : "the residual after Newton iteration " + std::to_string(it));
     if (r0 < 0) r0 = rNorm;
     res.residual = r0 > 0 ? rNorm / r0 : 0.0;
     res.newtonIterations = it;
@@ -1251,7 +1266,14 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const std::string solverType = automaticSolver_ ? (symmetricNow ? "CG" : "GMRES") : solverType_;
     auto solver = factory.create(solverType, sp);
     solver->setProblem(problem);
-    const Belos::ReturnType rt = solver->solve();
+    Belos::ReturnType rt = Belos::Unconverged;
+    try {
+      rt = solver->solve();
+    } catch (const std::exception& e) {
+      // Belos throws on a NaN in its residual norm (a global value: every rank throws alike).
+      res.linearIterations += solver->getNumIters();
+      return nonFinite("the linear solve (" + solverType + ", Krylov iteration " + std::to_string(solver->getNumIters()) + ")");
+    }
     res.linearIterations += solver->getNumIters();
     res.solveSeconds += since(ts);
     res.cpuSeconds[2] += cpuNow() - cpu0;
@@ -1296,6 +1318,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   // The residual after the last update meets the test: converged in exactly the allowed iterations.
   res.newtonIterations = maxIterations_;
   res.residual = r0 > 0 ? rNorm / r0 : 0.0;
+  if (!std::isfinite(rNorm)) return nonFinite("the residual after the last Newton iteration");
   if (rNorm == 0.0 || res.residual <= tolerance_) return finish(true);
   res.failure = "Newton did not converge in " + std::to_string(maxIterations_) + " iterations (relative residual " +
                 sci3(res.residual) + " after the last update, tolerance " + sci3(tolerance_) + ")";

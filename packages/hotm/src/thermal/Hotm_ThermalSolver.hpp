@@ -49,6 +49,11 @@ struct ThermalStepResult {
   double residual = 0;       // final relative residual
   bool converged = false;
   std::string failure;
+  // The failure was a NaN or infinity (in the residual, the loads or the Krylov solve): the first owned node of
+  // this rank whose residual was not finite (global id, -1: none here) and the surface heat there (W).
+  bool nonFinite = false;
+  long long nonFiniteNode = -1;
+  double nonFiniteHeat = 0;
   // This rank's share at the converged state: heat into the body (W: surface heat + volumetric sources + the
   // heat the prescribed temperatures supply) and the largest |T - T^n| of its owned nodes (K).
   double heatInput = 0, maxChange = 0;
