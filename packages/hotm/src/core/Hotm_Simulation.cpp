@@ -114,6 +114,13 @@ std::shared_ptr<ParameterSchema> makeSchema() {
 
   auto geometry = std::make_shared<ParameterSchema>("The bodies to mesh; each sublist is one geometry source.");
   geometry->allowNamedSublists("one per geometry source; the sublist name is the region name of a generated body; each has a \"Type\" from the Geometry registry");
+  geometry->addBool("Bodies May Overlap", false, "Accept bodies that overlap (a node or element centroid of one strictly "
+                    "inside another): their overlap is then counted twice in mass and heat capacity. Without it "
+                    "overlapping bodies are an input error; bodies that only touch never are.");
+  geometry->addDouble("Minimum Element Quality", 1e-3, "The smallest shape quality 6 sqrt(2) |V| / L^3 (L the longest "
+                      "edge; 1 for a regular tetrahedron) a tetrahedron may have: a sliver below it makes shape-function "
+                      "gradients ~1/q times larger than its neighbours' and the thermal solve's coarse space singular.",
+                      "-").nonNegative().atMost(1.0);
   top->addSublist("Geometry", geometry, true);
 
   auto materials = std::make_shared<ParameterSchema>("Materials, referenced by name from \"Regions\".");
@@ -266,6 +273,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   }
 
   for (auto it = top.sublist("Geometry").begin(); it != top.sublist("Geometry").end(); ++it) {
+    if (!top.sublist("Geometry").entry(it).isList()) continue;  // "Bodies May Overlap", "Minimum Element Quality"
     const std::string name = top.sublist("Geometry").name(it);
     geometry_.emplace_back(name, Registry<GeometrySource>::instance().create(top.sublist("Geometry").sublist(name),
                                                                             ctx("Geometry").child(name)));
@@ -432,11 +440,29 @@ void Simulation::setup() {
     PhaseTimer::Scope scope(timer_, "geometry and mesh");
     runOnRoot(*comm_, [&] {
       TetMesh mesh;
+      const Teuchos::ParameterList& geo = input_->sublist("Geometry");
+      const double minQuality = geo.get<double>("Minimum Element Quality");
+      std::vector<TetMesh> parts;
       for (const auto& g : geometry_) {
         TetMesh part = g.second->build(g.first, ctx("Geometry").child(g.first));
         checkTetMesh(part, "geometry '" + g.first + "'");
-        mesh.append(part);
+        checkMeshQuality(part, "geometry '" + g.first + "'", minQuality, ctx("Geometry"), g.first);
+        const MeshQuality q = meshQuality(part, minQuality);
+        if (q.worst < worstQuality_) worstQuality_ = q.worst, worstQualityBody_ = g.first;
+        parts.push_back(std::move(part));
       }
+      // Overlapping bodies would count their common volume twice (mass, heat capacity).
+      if (!geo.get<bool>("Bodies May Overlap"))
+        for (std::size_t i = 0; i < parts.size(); ++i)
+          for (std::size_t j = i + 1; j < parts.size(); ++j) {
+            const std::string o = bodiesOverlap(parts[i], geometry_[i].first, parts[j], geometry_[j].first);
+            if (!o.empty())
+              throw InputError(ctx("Geometry"), "Bodies May Overlap",
+                               "the bodies '" + geometry_[i].first + "' and '" + geometry_[j].first + "' overlap: " + o +
+                                   "; their common volume would be counted twice (mass, heat capacity)",
+                               "bodies that at most touch, or \"Bodies May Overlap\" = true if the overlap is meant");
+          }
+      for (auto& part : parts) mesh.append(part);
       // Every mesh region must be mapped, and every mapped region must exist.
       const Teuchos::ParameterList& regs = input_->sublist("Regions");
       std::set<std::string> inMesh(mesh.regionNames.begin(), mesh.regionNames.end());
@@ -538,6 +564,8 @@ void Simulation::setup() {
   log_.line("  mesh: " + std::to_string(disc_.numGlobalNodes) + " nodes, " + std::to_string(disc_.numGlobalPoints) +
             " material points, " + std::to_string(disc_.numBodies) + " bodies, " +
             std::to_string(disc_.regionNames.size()) + " regions");
+  log_.line("  mesh quality: worst element 6 sqrt(2) |V| / L^3 = " + fixed(worstQuality_, 4) + " (geometry '" +
+            worstQualityBody_ + "'; Minimum Element Quality " + sci(input_->sublist("Geometry").get<double>("Minimum Element Quality"), 1) + ")");
   log_.line("  distribution: owned nodes per rank " + std::to_string(st.ownedNodesMin) + ".." +
             std::to_string(st.ownedNodesMax) + ", material points per rank " + std::to_string(st.pointsMin) + ".." +
             std::to_string(st.pointsMax) + ", ghost nodes in all " + std::to_string(st.ghostNodesTotal));
@@ -596,6 +624,21 @@ void Simulation::reconnect(long long step, bool force) {
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
                                   overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl));
     connectedX_ = overlapX_;
+  }
+  if (step == 0) {
+    // At set-up nothing has run: a point without shape functions is a problem of the input (a body too thin for
+    // its elements, supports too small), named by its region, not an unstable run.
+    std::string msg;
+    if (diag.failedPoint >= 0) {
+      std::string region = "?";
+      for (std::size_t p = 0; p < disc_.mpGid.size(); ++p)
+        if (static_cast<GO>(disc_.mpGid[p]) == diag.failedPoint) region = disc_.regionNames[disc_.mpRegion[p]];
+      msg = formatFileError("input", inputPath_, "material point " + std::to_string(diag.failedPoint) + " of region '" +
+                            region + "' has no valid LME shape functions at set-up (" + diag.failure + ")",
+                            "elements small against each body (Geometry -> '" + region + "': Element Size, or the "
+                            "mesh file), or larger supports (\"Support Retries\" up, \"Gamma\" down in \"Meshfree\")");
+    }
+    agreeOnError(*comm_, msg.empty() ? ExitCode::Success : ExitCode::Input, msg);
   }
   agreeOnError(*comm_, diag.failedPoint >= 0 ? ExitCode::Unstable : ExitCode::Success,
                diag.failedPoint >= 0 ? "run stopped at step " + std::to_string(step) + ": material point " +

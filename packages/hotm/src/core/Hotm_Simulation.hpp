@@ -156,6 +156,8 @@ class Simulation {
   long long maxSteps_ = 0;
   std::string runDir_;
   bool overwrite_ = false;
+  double worstQuality_ = 1;  // rank 0: the worst tetrahedron of the mesh (mesh/Hotm_MeshCheck.hpp)
+  std::string worstQualityBody_;
   std::unique_ptr<class RunDirectory> runDirectory_;  // rank 0: the new run beside a previous one, then swapped in
   // What made a thermal step non-finite (collective): the load and node, for the exit-6 message.
   std::string nonFiniteCause(long long residualNode, double w0, double w1, const std::vector<double>& pointHeat);

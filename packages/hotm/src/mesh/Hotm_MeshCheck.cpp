@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 #include <sstream>
 
 #include "core/Hotm_Error.hpp"
@@ -168,6 +170,163 @@ void checkTetMesh(const TetMesh& mesh, const std::string& source, const MeshEnti
             "no flat or collapsed tetrahedra: re-mesh (Gmsh's Mesh.Optimize removes slivers) or merge duplicate nodes";
   }
   if (!problem.empty()) fail(problem, hint);
+}
+
+}  // namespace hotm
+
+namespace hotm {
+
+double tetQuality(const double* a, const double* b, const double* c, const double* d) {
+  const double* x[4] = {a, b, c, d};
+  double longest2 = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      longest2 = std::max(longest2, dx * dx + dy * dy + dz * dz);
+    }
+  if (longest2 == 0) return 0;
+  return 6.0 * std::sqrt(2.0) * std::abs(signedTetVolume(a, b, c, d)) / (longest2 * std::sqrt(longest2));
+}
+
+MeshQuality meshQuality(const TetMesh& mesh, double threshold) {
+  MeshQuality q;
+  const double* c = mesh.coords.data();
+  for (std::int64_t t = 0; t < mesh.numTets(); ++t) {
+    const std::int64_t* v = mesh.tets.data() + 4 * t;
+    const double qt = tetQuality(c + 3 * v[0], c + 3 * v[1], c + 3 * v[2], c + 3 * v[3]);
+    if (qt < q.worst || q.worstTet < 0) {
+      q.worst = qt;
+      q.worstTet = t;
+    }
+    if (qt < threshold) ++q.below;
+  }
+  return q;
+}
+
+void checkMeshQuality(const TetMesh& mesh, const std::string& source, double minQuality, const InputContext& ctx,
+                      const std::string& parameter) {
+  const MeshQuality q = meshQuality(mesh, minQuality);
+  if (q.below == 0) return;
+  const std::int64_t* v = mesh.tets.data() + 4 * q.worstTet;
+  std::string nodes;
+  for (int k = 0; k < 4; ++k) nodes += " " + std::to_string(v[k]);
+  throw InputError(ctx, parameter,
+                   std::to_string(q.below) + " of " + std::to_string(mesh.numTets()) + " tetrahedra of " + source +
+                       " are slivers (quality 6 sqrt(2) |V| / L^3 below " + num(minQuality) + "); the worst is tet " +
+                       std::to_string(q.worstTet) + " with nodes" + nodes + ", quality " + num(q.worst),
+                   "elements of quality at least " + num(minQuality) + " (1 is a regular tetrahedron): re-mesh "
+                   "(Gmsh's Mesh.Optimize / OptimizeNetgen remove slivers) or lower \"Minimum Element Quality\"",
+                   ExitCode::Mesh);
+}
+
+namespace {
+
+// Tetrahedra of one body binned on a uniform grid by their bounding boxes, for point-in-body queries.
+struct TetGrid {
+  const TetMesh* m = nullptr;
+  double lo[3], hi[3], cell = 1;
+  int n[3] = {1, 1, 1};
+  std::vector<std::int64_t> start, items;
+
+  explicit TetGrid(const TetMesh& mesh) : m(&mesh) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::numeric_limits<double>::max(), hi[k] = -std::numeric_limits<double>::max();
+    for (std::int64_t i = 0; i < mesh.numNodes(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], mesh.coords[3 * i + k]);
+        hi[k] = std::max(hi[k], mesh.coords[3 * i + k]);
+      }
+    // About one tetrahedron per cell: cell = (volume of the box / tets)^(1/3), at most 128 cells a side.
+    const double ext = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
+    cell = std::max(ext / 128.0, std::cbrt(std::max((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]), ext * ext * ext * 1e-9) /
+                                         double(std::max<std::int64_t>(1, mesh.numTets()))));
+    for (int k = 0; k < 3; ++k) n[k] = std::max(1, std::min(128, int(std::ceil((hi[k] - lo[k]) / cell))));
+    std::vector<std::int64_t> count(std::size_t(n[0]) * n[1] * n[2] + 1, 0);
+    forEachCell([&](std::int64_t, std::size_t c) { ++count[c + 1]; });
+    for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+    start = count;
+    items.resize(static_cast<std::size_t>(count.back()));
+    forEachCell([&](std::int64_t t, std::size_t c) { items[static_cast<std::size_t>(count[c]++)] = t; });
+  }
+  int idx(double x, int k) const { return std::max(0, std::min(n[k] - 1, int((x - lo[k]) / cell))); }
+  template <class F>
+  void forEachCell(F f) const {
+    for (std::int64_t t = 0; t < m->numTets(); ++t) {
+      double a[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+      double b[3] = {-a[0], -a[0], -a[0]};
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 3; ++k) {
+          const double x = m->coords[3 * m->tets[4 * t + j] + k];
+          a[k] = std::min(a[k], x);
+          b[k] = std::max(b[k], x);
+        }
+      for (int i = idx(a[0], 0); i <= idx(b[0], 0); ++i)
+        for (int j = idx(a[1], 1); j <= idx(b[1], 1); ++j)
+          for (int k = idx(a[2], 2); k <= idx(b[2], 2); ++k) f(t, (std::size_t(k) * n[1] + j) * n[0] + i);
+    }
+  }
+  bool inBox(const double* p) const {
+    for (int k = 0; k < 3; ++k)
+      if (p[k] <= lo[k] || p[k] >= hi[k]) return false;
+    return true;
+  }
+  // Strictly inside some tetrahedron: every barycentric coordinate above a relative 1e-9 (a point on a shared
+  // surface is not inside).
+  bool contains(const double* p) const {
+    if (!inBox(p)) return false;
+    const std::size_t c = (std::size_t(idx(p[2], 2)) * n[1] + idx(p[1], 1)) * n[0] + idx(p[0], 0);
+    const double* X = m->coords.data();
+    for (std::int64_t e = start[c]; e < start[c + 1]; ++e) {
+      const std::int64_t* v = m->tets.data() + 4 * items[static_cast<std::size_t>(e)];
+      const double* x[4] = {X + 3 * v[0], X + 3 * v[1], X + 3 * v[2], X + 3 * v[3]};
+      const double V = signedTetVolume(x[0], x[1], x[2], x[3]);
+      if (V == 0) continue;
+      bool inside = true;
+      for (int f = 0; f < 4 && inside; ++f) {
+        const double* y[4] = {x[0], x[1], x[2], x[3]};
+        y[f] = p;
+        inside = signedTetVolume(y[0], y[1], y[2], y[3]) / V > 1e-9;
+      }
+      if (inside) return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetMesh& b, const std::string& nameB) {
+  const TetGrid ga(a), gb(b);
+  for (int k = 0; k < 3; ++k)  // bounding boxes apart (or touching): no overlap
+    if (ga.hi[k] <= gb.lo[k] || gb.hi[k] <= ga.lo[k]) return "";
+  // One direction: the tetrahedra of `in` whose centroid (or a node) lies inside `out`.
+  const auto inside = [](const TetMesh& in, const TetGrid& out, double& volume) {
+    std::int64_t count = 0;
+    volume = 0;
+    std::vector<char> nodeIn(static_cast<std::size_t>(in.numNodes()), 0);
+    for (std::int64_t i = 0; i < in.numNodes(); ++i) nodeIn[i] = out.contains(&in.coords[3 * i]) ? 1 : 0;
+    for (std::int64_t t = 0; t < in.numTets(); ++t) {
+      const std::int64_t* v = in.tets.data() + 4 * t;
+      double c[3] = {0, 0, 0};
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 3; ++k) c[k] += 0.25 * in.coords[3 * v[j] + k];
+      if (nodeIn[v[0]] || nodeIn[v[1]] || nodeIn[v[2]] || nodeIn[v[3]] || out.contains(c)) {
+        ++count;
+        const double* X = in.coords.data();
+        volume += std::abs(signedTetVolume(X + 3 * v[0], X + 3 * v[1], X + 3 * v[2], X + 3 * v[3]));
+      }
+    }
+    return count;
+  };
+  double vol = 0;
+  std::int64_t n = inside(b, ga, vol);
+  if (n > 0)
+    return std::to_string(n) + " of " + std::to_string(b.numTets()) + " tetrahedra of '" + nameB + "' (about " + num(vol) +
+           " m^3) lie inside '" + nameA + "'";
+  n = inside(a, gb, vol);
+  if (n > 0)
+    return std::to_string(n) + " of " + std::to_string(a.numTets()) + " tetrahedra of '" + nameA + "' (about " + num(vol) +
+           " m^3) lie inside '" + nameB + "'";
+  return "";
 }
 
 }  // namespace hotm

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "core/Hotm_Error.hpp"
 #include "mesh/Hotm_TetMesh.hpp"
 
 namespace hotm {
@@ -24,5 +25,30 @@ struct MeshEntityNames {
 // message counts the tets (or nodes) with that problem and names the first. source: file path or description.
 void checkTetMesh(const TetMesh& mesh, const std::string& source);
 void checkTetMesh(const TetMesh& mesh, const std::string& source, const MeshEntityNames& names);
+
+}  // namespace hotm
+
+namespace hotm {
+
+// Shape quality of a tetrahedron: 6 sqrt(2) |V| / L^3, L its longest edge: 1 for the regular tetrahedron, 0 for a
+// flat one. A sliver (four nearly coplanar corners, edges of similar length) has a small q although no edge is
+// short; its shape-function gradients are ~1/q times those of a good element.
+double tetQuality(const double* a, const double* b, const double* c, const double* d);
+
+struct MeshQuality {
+  double worst = 1;           // the smallest q
+  std::int64_t worstTet = -1; // which tet
+  std::int64_t below = 0;     // how many below the threshold
+};
+MeshQuality meshQuality(const TetMesh& mesh, double threshold);
+
+// Throws Error(ExitCode::Mesh) when some tet's quality is below minQuality, naming the worst one and the count.
+void checkMeshQuality(const TetMesh& mesh, const std::string& source, double minQuality, const InputContext& ctx,
+                      const std::string& parameter);
+
+// Two bodies overlap when a tetrahedron centroid or a node of one lies strictly inside the other (a bounding-box
+// test first, then point-in-tetrahedron for the candidates; touching bodies, sharing surface points, do not
+// overlap). Returns "" or what overlaps: "N of M tetrahedra of 'B' (about V m^3) lie inside 'A'".
+std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetMesh& b, const std::string& nameB);
 
 }  // namespace hotm
