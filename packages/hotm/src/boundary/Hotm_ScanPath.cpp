@@ -1,4 +1,5 @@
 #include "boundary/Hotm_ScanPath.hpp"
+#include "core/Hotm_Limits.hpp"
 
 #include <Teuchos_Array.hpp>
 
@@ -114,6 +115,9 @@ ScanPath::ScanPath(const Teuchos::ParameterList& p, const std::string& baseDirec
     h.length = required<double>(p, "Hatch Length", type);
     h.spacing = required<double>(p, "Hatch Spacing", type);
     h.count = required<int>(p, "Hatch Count", type);
+    // A layer of a PBF part has hundreds of hatches; 1e6 is a generous bound (each takes ~256 bytes of moves).
+    const std::string tooMany = allocationProblem("Hatch Count", h.count, 1e6, 256, "hatches");
+    if (!tooMany.empty()) throw std::invalid_argument(tooMany);
     h.angleDegrees = p.get<double>("Hatch Angle");
     h.speed = required<double>(p, "Hatch Speed", type);
     h.jumpSpeed = required<double>(p, "Hatch Jump Speed", type);

@@ -1736,6 +1736,13 @@ RunSummary Simulation::runLoop() {
   plannedSteps_ = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
   const long long plannedSteps = plannedSteps_;
   const long long statusEvery = statusInterval_ > 0 ? statusInterval_ : std::max<long long>(1, plannedSteps / 20);
+  // A long run (often a typo in Final Time or Time Step) says so at once and shows its first step, so that it
+  // never looks hung.
+  const bool manySteps = plannedSteps > 1000000;
+  if (manySteps)
+    log_.line("  this run takes " + std::to_string(plannedSteps) + " steps (Final Time " + sci(finalTime_) + " s / step " +
+              sci(mech_ ? nextMechDt_ : timeStep_) + " s" + (stepsNeeded > double(maxSteps_) ? ", capped by Maximum Steps" : "") +
+              "); the first step's status follows");
   const int historyEvery = input_->sublist("Output").get<int>("Time History Interval");
 
   double t = 0;
@@ -1825,7 +1832,7 @@ RunSummary Simulation::runLoop() {
       }
     }
     if (anyDue) writeSnapshot(step, t, due);
-    if (step % statusEvery == 0 || finished()) {
+    if (step % statusEvery == 0 || finished() || (manySteps && step == 1)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
       const double eta = timeDriven ? (t > 0 ? wall * (finalTime_ - t) / t : 0.0)
                                    : wall * double(plannedSteps - step) / double(step);

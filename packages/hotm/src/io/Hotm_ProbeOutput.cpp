@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/Hotm_Limits.hpp"
 #include "boundary/Hotm_ScanPath.hpp"
 #include "io/Hotm_Output.hpp"
 
@@ -43,6 +44,9 @@ class ProbeOutput : public Output {
     if (a) {
       const Vec3 s = vec3Parameter(p, "Line Start"), e = vec3Parameter(p, "Line End");
       const int n = p.get<int>("Line Points");
+      // Each probe is an LME evaluation per output and a CSV column: 1e6 is beyond any useful line.
+      const std::string tooMany = allocationProblem("Line Points", n, 1e6, 3 * sizeof(double) + 64, "probes");
+      if (!tooMany.empty()) throw std::invalid_argument(tooMany);
       for (int k = 0; k < n; ++k)
         for (int j = 0; j < 3; ++j) points_.push_back(s[j] + (e[j] - s[j]) * double(k) / double(n - 1));
     }
