@@ -166,6 +166,251 @@ cases.update({
     "mech_bc_bad_component": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Mechanics \\-> Boundary Conditions \\-> Base\n  parameter: Components\n  problem:   has 'w', which is not a component\n  allowed:   letters x, y, z, e\\.g\\. 'z' or 'xyz'", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Components" type="string" value="xw"/></ParameterList></ParameterList>')),
 })
 
+# --- Issue 19 (robust): run directories, inputs Teuchos lets through, numerical failure, plugins. Messages are
+# written as plain text; lit() makes them patterns (regex-escaped, the @PLACES@ kept). A code "6 writes DIR" is
+# a run that started: it may write DIR only (run_bad_inputs.py checks DIR's run.log and last good output).
+import re
+
+
+def lit(text):
+    """The text as a pattern: regex-escaped, except the @PLACES@ and the wildcards NUM (a number) and ANY."""
+    parts = re.split(r"(@[A-Z]+@|\{NUM\}|\{ANY\})", text)
+    wild = {"{NUM}": r"[0-9.e+-]+", "{ANY}": r".+"}
+    return "".join(p if re.fullmatch(r"@[A-Z]+@", p) else wild.get(p, re.escape(p).replace("\\ ", " ").replace("\\-", "-")) for p in parts)
+
+
+def msg(kind, lst, param, problem, allowed, where="'@INPUT@'"):
+    lines = [f"hotm: {kind} error in {where}"]
+    if lst:
+        lines.append(f"  list:      {lst}")
+    if param:
+        lines.append(f"  parameter: {param}")
+    lines.append(f"  problem:   {problem}")
+    if allowed:
+        lines.append(f"  allowed:   {allowed}")
+    return "\n".join(lit(line) for line in lines)
+
+
+RUN = '<Parameter name="Run Directory" type="string" value="should_not_exist"/>'
+
+
+def rundir(value, overwrite=False, text=BASE):
+    extra = '<Parameter name="Overwrite" type="bool" value="true"/>' if overwrite else ''
+    return sub(RUN, f'<Parameter name="Run Directory" type="string" value="{value}"/>' + extra, text)
+
+
+def writer(name, kind="XDMF", extra=""):
+    return sub(RUN, RUN + f'<ParameterList name="{name}"><Parameter name="Type" type="string" value="{kind}"/>{extra}</ParameterList>')
+
+
+CWD = ("is, or contains, the directory hotm runs in (@WORK@): replacing it would delete the files there",
+       "a new directory below or beside the current directory, e.g. 'hotm_run'")
+EXISTS = ("the run directory '@WORK@/{}' already exists",
+          'a new directory, or set <Parameter name="Overwrite" type="bool" value="true"/> in "Output" to replace a previous HOTM run')
+NOT_HOTM = ("'@WORK@/existing_run' exists but was not made by HOTM (no .hotm_run marker): refusing to delete it even with \"Overwrite\" = true",
+            "a new directory, or a previous HOTM run directory")
+BUSY = ("'@WORK@/locked_run': another HOTM run is writing into it (its lock on .hotm_run is held)",
+        "a different Run Directory, or wait until that run has ended")
+NAME_OK = ("a plain name of letters, digits, '_', '-' and '.' (not starting with '.', at most 64 characters) that is "
+           "not 'run', 'input', 'time_history', 'melt_pool_track' or 'checkpoint...' (files HOTM writes itself)")
+DUP = "each parameter and sublist once per list"
+BIG = "a magnitude of at most 1e+30 (the input is in SI units)"
+OUT = ("output", "HOTM -> Output", "Run Directory")
+
+
+def out_err(problem, allowed):
+    return msg(*OUT, problem, allowed)
+
+
+def name_err(name, problem):
+    return msg("input", "HOTM -> Output", name, problem, NAME_OK)
+
+
+REGION_UNMAPPED = msg("input", "HOTM -> Regions", "Block", "the mesh has a region 'Block' that \"Regions\" does not map to a material",
+                      "a sublist per mesh region: 'Block'")
+UNMAPPED_TEXT = sub('<ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>',
+                    '<ParameterList name="Other"><Parameter name="Material" type="string" value="Steel"/></ParameterList>')
+BALL = ('<ParameterList name="Ball"><Parameter name="Type" type="string" value="Sphere"/>'
+        '<Parameter name="Center" type="Array(double)" value="{CENTER}"/><Parameter name="Radius" type="double" value="3e-5"/>'
+        '<Parameter name="Element Size" type="double" value="1.5e-5"/></ParameterList>')
+BALL_REGION = '<ParameterList name="Ball"><Parameter name="Material" type="string" value="Steel"/></ParameterList>'
+
+
+def with_ball(center, text=BASE, geometry_extra=""):
+    t = sub('<ParameterList name="Geometry">', '<ParameterList name="Geometry">' + geometry_extra + BALL.replace("CENTER", center), text)
+    return sub('<ParameterList name="Regions">', '<ParameterList name="Regions">' + BALL_REGION, t)
+
+
+def second_box(lower, upper, text=BASE):
+    box = ('<ParameterList name="Inner"><Parameter name="Type" type="string" value="Box"/>'
+           f'<Parameter name="Lower Corner" type="Array(double)" value="{lower}"/><Parameter name="Upper Corner" type="Array(double)" value="{upper}"/>'
+           '<Parameter name="Element Size" type="double" value="5e-5"/></ParameterList>')
+    t = sub('<ParameterList name="Geometry">', '<ParameterList name="Geometry">' + box, text)
+    return sub('<ParameterList name="Regions">', '<ParameterList name="Regions"><ParameterList name="Inner"><Parameter name="Material" type="string" value="Steel"/></ParameterList>', t)
+
+
+def overlap_err(problem):
+    return msg("input", "HOTM -> Geometry", "Bodies May Overlap", problem,
+               "bodies that at most touch, or \"Bodies May Overlap\" = true if the overlap is meant")
+
+
+TWO_TETS = ('<ParameterList name="A"><Parameter name="Type" type="string" value="Gmsh File"/><Parameter name="File Name" type="string" value="../data/mesh/two_tets.msh"/></ParameterList>'
+            '<ParameterList name="B"><Parameter name="Type" type="string" value="Gmsh File"/><Parameter name="File Name" type="string" value="../data/mesh/two_tets.msh"/></ParameterList>')
+THERMAL = '<ParameterList name="Thermal Solver"/>'
+
+
+def evaporation(boiling, adaptive=False, run="nan_run"):
+    t = sub('<ParameterList name="Time">', THERMAL + '<ParameterList name="Heat Fluxes"><ParameterList name="Evap">'
+            '<Parameter name="Type" type="string" value="Evaporation"/><Parameter name="Latent Heat of Vaporization" type="double" value="6e6"/>'
+            '<Parameter name="Molar Mass" type="double" value="0.0559"/>'
+            f'<Parameter name="Boiling Temperature" type="double" value="{boiling}"/></ParameterList></ParameterList>\n  <ParameterList name="Time">')
+    if adaptive:
+        t = sub('<Parameter name="Time Step" type="double" value="1e-7"/>',
+                '<Parameter name="Time Step" type="double" value="1e-7"/><Parameter name="Adaptive" type="bool" value="true"/>', t)
+    return rundir(run, text=t)
+
+
+NAN_EVAP = lit("hotm: run stopped at step 1 (t = 0.000e+00 s): the thermal solve failed: the residual at the start of the step is "
+               "not a finite number (NaN or infinity) with a sub-step of {NUM} s, and a smaller one would be below Minimum Time "
+               "Step = 1.000e-11 s; the heat flux 'Evap' gives a non-finite heat at node {NUM} (T = 293.1 K at the step's start): "
+               "check its parameters (last good output kept)")
+HATCH = ('<ParameterList name="Heat Fluxes"><ParameterList name="Laser"><Parameter name="Type" type="string" value="Gaussian Laser"/>'
+         '<Parameter name="Power" type="double" value="100"/><Parameter name="Beam Radius" type="double" value="5e-5"/>'
+         '<Parameter name="Absorptivity" type="double" value="0.5"/><Parameter name="Path Type" type="string" value="Hatching"/>'
+         '<Parameter name="Hatch Start" type="Array(double)" value="{0, 0, 1e-4}"/><Parameter name="Hatch Length" type="double" value="1e-4"/>'
+         '<Parameter name="Hatch Spacing" type="double" value="1e-5"/><Parameter name="Hatch Count" type="int" value="COUNT"/>'
+         '<Parameter name="Hatch Speed" type="double" value="1"/><Parameter name="Hatch Jump Speed" type="double" value="1"/></ParameterList></ParameterList>')
+SLIVER_MESH = "meshes/sliver_tet.msh"
+SLIVER_MSG = msg("mesh", "HOTM -> Geometry", "Block",
+                 "1 of 2 tetrahedra of geometry 'Block' are slivers (quality 6 sqrt(2) |V| / L^3 below 0.001); the worst is tet 1 "
+                 "with nodes 1 2 3 4, quality 8.659e-05",
+                 "elements of quality at least 0.001 (1 is a regular tetrahedron): re-mesh (Gmsh's Mesh.Optimize / OptimizeNetgen "
+                 "remove slivers) or lower \"Minimum Element Quality\"")
+DEEP = '<ParameterList name="HOTM">' + '<ParameterList name="a">' * 10000 + '</ParameterList>' * 10001 + "\n"
+DEPTH_MSG = msg("input", "", "", "the XML nests more than 32 elements deep", "at most 32 nested <ParameterList> levels")
+BOM = "\ufeff"
+UNKNOWN_TIME = cases["unknown_parameter"][1]
+
+cases.update({
+    # 3. Run directories: spelt with '.', '..', '/', a trailing '/', a symlink; locked by a running HOTM; a previous
+    # run beside an input that fails later (it must stay untouched).
+    "rundir_dot": (5, out_err("the run directory '.' (@WORK@) " + CWD[0], CWD[1]), rundir(".")),
+    "rundir_dot_slash": (5, out_err("the run directory './' (@WORK@) " + CWD[0], CWD[1]), rundir("./")),
+    "rundir_dotdot": (5, out_err("the run directory '..' (@PARENT@) " + CWD[0], CWD[1]), rundir("..", True)),
+    "rundir_root": (5, out_err("the run directory '/' " + CWD[0], CWD[1]), rundir("/", True)),
+    "rundir_previous_dotdot": (5, out_err("the run directory 'previous_run/..' (@WORK@) " + CWD[0], CWD[1]), rundir("previous_run/..", True)),
+    "rundir_trailing_slash_exists": (5, out_err(EXISTS[0].format("existing_run"), EXISTS[1]), rundir("existing_run/")),
+    "rundir_dot_components_exists": (5, out_err(EXISTS[0].format("existing_run"), EXISTS[1]), rundir("./existing_run/.")),
+    "rundir_double_slash_exists": (5, out_err(EXISTS[0].format("previous_run"), EXISTS[1]), rundir("previous_run//")),
+    "rundir_trailing_slash_not_hotm": (5, out_err(*NOT_HOTM), rundir("existing_run/", True)),
+    "rundir_locked": (5, out_err(*BUSY), rundir("locked_run", True)),
+    "rundir_locked_trailing_slash": (5, out_err(*BUSY), rundir("locked_run//", True)),
+    "rundir_locked_dot_spelling": (5, out_err(*BUSY), rundir("./previous_run/../locked_run/", True)),
+    "rundir_symlink": (5, out_err("'@WORK@/link_run' is a symbolic link", "the path of a directory itself, not of a link to one"),
+                       rundir("link_run", True)),
+    "rundir_previous_no_overwrite": (5, out_err(EXISTS[0].format("previous_run"), EXISTS[1]), rundir("previous_run")),
+    "rundir_previous_then_region_error": (2, REGION_UNMAPPED, rundir("previous_run/", True, UNMAPPED_TEXT)),
+    "rundir_previous_then_mesh_error": (3, cases["missing_mesh_file"][1], rundir("previous_run/", True, gmsh("no_such_mesh.msh"))),
+    "rundir_previous_then_overlap": (2, overlap_err("the bodies 'Ball' and 'Block' overlap: 22 of 101 tetrahedra of 'Block' "
+                                                    "(about 2.24488e-13 m^3) reach into 'Ball'; their common volume would be counted twice (mass, heat capacity)"),
+                                     rundir("previous_run", True, with_ball("5e-5, 5e-5, 1e-4"))),
+    "rundir_previous_then_sliver": (3, SLIVER_MSG, rundir("previous_run", True, gmsh(SLIVER_MESH))),
+    # Output writers' names become file names: plain names only, none of HOTM's own files.
+    "output_name_dotdot": (2, name_err("../evil", "the output writer's name has the character '/'; it becomes the name of its files in the run directory"), writer("../evil")),
+    "output_name_slash": (2, name_err("sub/fields", "the output writer's name has the character '/'; it becomes the name of its files in the run directory"), writer("sub/fields")),
+    "output_name_ampersand": (2, name_err("a&b", "the output writer's name has the character '&'; it becomes the name of its files in the run directory"), writer("a&amp;b")),
+    "output_name_less_than": (2, name_err("a<b", "the output writer's name has the character '<'; it becomes the name of its files in the run directory"), writer("a&lt;b")),
+    "output_name_quote": (2, name_err('a"b', "the output writer's name has the character '\"'; it becomes the name of its files in the run directory"), writer("a&quot;b")),
+    "output_name_space": (2, name_err("my fields", "the output writer's name has the character ' '; it becomes the name of its files in the run directory"), writer("my fields")),
+    "output_name_non_ascii": (2, name_err("fi\u00e9ld", "the output writer's name has the character '?'; it becomes the name of its files in the run directory"), writer("fi\u00e9ld")),
+    "output_name_hidden": (2, name_err(".fields", "the output writer's name starts with '.'; it becomes the name of its files in the run directory"), writer(".fields")),
+    "output_name_run": (2, name_err("run", "the output writer's name 'run' is that of a file HOTM writes itself (run.*)"), writer("run")),
+    "output_name_input_upper_case": (2, name_err("Input", "the output writer's name 'Input' is that of a file HOTM writes itself (Input.*)"), writer("Input")),
+    "output_name_time_history": (2, name_err("time_history", "the output writer's name 'time_history' is that of a file HOTM writes itself (time_history.*)"),
+                                 writer("time_history", "Probes", '<Parameter name="Points" type="Array(double)" value="{5e-5, 5e-5, 5e-5}"/>')),
+    "output_name_melt_pool_track": (2, name_err("melt_pool_track", "the output writer's name 'melt_pool_track' is that of a file HOTM writes itself (melt_pool_track.*)"), writer("melt_pool_track")),
+    "output_name_checkpoint": (2, name_err("checkpoint_1", "the output writer's name 'checkpoint_1' is that of HOTM's checkpoint files"), writer("checkpoint_1")),
+    "output_name_too_long": (2, name_err("f" * 65, "the output writer's name has 65 characters; it becomes the name of its files"), writer("f" * 65)),
+    # 4. What Teuchos would let through: a byte-order mark (accepted), nesting, duplicated names, NaN/Inf in
+    # arrays, implausible magnitudes and counts, overlapping bodies, slivers.
+    "bom_then_unknown_parameter": (2, UNKNOWN_TIME, BOM + cases["unknown_parameter"][2]),
+    "bom_then_text": (2, cases["not_xml"][1], BOM + "this is not XML\n"),
+    "nesting_10000_deep": (2, DEPTH_MSG, DEEP),
+    "nesting_33_deep": (2, DEPTH_MSG, sub("</ParameterList>\n</ParameterList>", "</ParameterList>" + '<ParameterList name="x">' * 32 + "</ParameterList>" * 32 + "\n</ParameterList>")),
+    "duplicate_parameter": (2, msg("input", "HOTM -> Materials -> Steel", "Density", "the parameter is given more than once in this list (Teuchos would keep one silently)", DUP),
+                            sub('<Parameter name="Density" type="double" value="8000"/>', '<Parameter name="Density" type="double" value="8000"/><Parameter name="Density" type="double" value="7000"/>')),
+    "duplicate_parameter_other_type": (2, msg("input", "HOTM -> Time", "Time Step", "the parameter is given more than once in this list (Teuchos would keep one silently)", DUP),
+                                       sub('<Parameter name="Time Step" type="double" value="1e-7"/>', '<Parameter name="Time Step" type="double" value="1e-7"/><Parameter name="Time Step" type="string" value="1e-8"/>')),
+    "duplicate_top_sublist": (2, msg("input", "HOTM", "Time", "the sublist is given more than once in this list (Teuchos would keep one silently)", DUP),
+                              sub('<ParameterList name="Output">', '<ParameterList name="Time"><Parameter name="Final Time" type="double" value="2e-6"/></ParameterList>\n  <ParameterList name="Output">')),
+    "duplicate_material": (2, msg("input", "HOTM -> Materials", "Steel", "the sublist is given more than once in this list (Teuchos would keep one silently)", DUP),
+                           sub('  </ParameterList>\n  <ParameterList name="Regions">', '  <ParameterList name="Steel"><Parameter name="Type" type="string" value="Constant Properties"/></ParameterList>\n  </ParameterList>\n  <ParameterList name="Regions">')),
+    "duplicate_body": (2, msg("input", "HOTM -> Geometry", "Block", "the sublist is given more than once in this list (Teuchos would keep one silently)", DUP),
+                       sub('<ParameterList name="Geometry">', '<ParameterList name="Geometry">' + BOX)),
+    "duplicate_region": (2, msg("input", "HOTM -> Regions", "Block", "the sublist is given more than once in this list (Teuchos would keep one silently)", DUP),
+                         sub('<ParameterList name="Regions">', '<ParameterList name="Regions"><ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>')),
+    "duplicate_parameter_and_sublist": (2, msg("input", "HOTM", "Output", "the sublist is given more than once in this list (Teuchos would keep one silently)", DUP),
+                                        sub('<ParameterList name="Output">', '<Parameter name="Output" type="string" value="x"/>\n  <ParameterList name="Output">')),
+    "array_nan": (2, msg("input", "HOTM -> Geometry -> Block", "Lower Corner", "array entry 1 ('nan') is not a finite number", "finite numbers in every entry"),
+                  sub('value="{0, 0, 0}"', 'value="{0, nan, 0}"')),
+    "array_nan_upper_case": (2, msg("input", "HOTM -> Geometry -> Block", "Lower Corner", "array entry 0 ('NaN') is not a finite number", "finite numbers in every entry"),
+                             sub('value="{0, 0, 0}"', 'value="{NaN, 0, 0}"')),
+    "array_inf": (2, msg("input", "HOTM -> Geometry -> Block", "Upper Corner", "array entry 1 ('inf') is not a finite number", "finite numbers in every entry"),
+                  sub('value="{1e-4, 1e-4, 1e-4}"', 'value="{1e-4, inf, 1e-4}"')),
+    "array_minus_infinity": (2, msg("input", "HOTM -> Geometry -> Block", "Upper Corner", "array entry 2 ('-infinity') is not a finite number", "finite numbers in every entry"),
+                             sub('value="{1e-4, 1e-4, 1e-4}"', 'value="{1e-4, 1e-4, -infinity}"')),
+    "array_nan_probe_point": (2, msg("input", "HOTM -> Output -> p", "Points", "array entry 1 ('nan') is not a finite number", "finite numbers in every entry"),
+                              writer("p", "Probes", '<Parameter name="Points" type="Array(double)" value="{5e-5, nan, 5e-5}"/>')),
+    "array_nan_velocity": (2, msg("input", "HOTM -> Prescribed Motion", "Velocity", "array entry 2 ('nan') is not a finite number", "finite numbers in every entry"),
+                           sub('<ParameterList name="Output">', '<ParameterList name="Prescribed Motion"><Parameter name="Velocity" type="Array(double)" value="{0, 0, nan}"/></ParameterList>\n  <ParameterList name="Output">')),
+    "array_huge_entry": (2, msg("input", "HOTM -> Geometry -> Block", "Upper Corner", "array entry 0 = 1e35 is implausibly large for an SI quantity", BIG),
+                         sub('value="{1e-4, 1e-4, 1e-4}"', 'value="{1e35, 1e-4, 1e-4}"')),
+    "huge_density": (2, msg("input", "HOTM -> Materials -> Steel", "Density", "value 1e300 is implausibly large for an SI quantity", BIG), sub('value="8000"', 'value="1e300"')),
+    "huge_conductivity": (2, msg("input", "HOTM -> Materials -> Steel", "Thermal Conductivity", "value 2e40 is implausibly large for an SI quantity", BIG), sub('value="20"', 'value="2e40"')),
+    "huge_negative_temperature": (2, msg("input", "HOTM -> Regions -> Block", "Initial Temperature", "value -1e31 is implausibly large for an SI quantity", BIG),
+                                  sub('<Parameter name="Material" type="string" value="Steel"/></ParameterList>', '<Parameter name="Material" type="string" value="Steel"/><Parameter name="Initial Temperature" type="double" value="-1e31"/></ParameterList>')),
+    "huge_final_time": (2, msg("input", "HOTM -> Time", "Final Time", "value 9e99 is implausibly large for an SI quantity", BIG), sub('value="1e-6"', 'value="9e99"')),
+    "hatch_count_huge": (2, msg("input", "HOTM -> Heat Fluxes -> Laser", "", "the Heat Flux 'Gaussian Laser' rejected its parameters: 'Hatch Count' = 2000000000 hatches is implausible: "
+                                "at most 1000000 hatches are allowed, and these would take 512 GB where this machine has {NUM} GB available", ""),
+                         sub('<ParameterList name="Time">', THERMAL + HATCH.replace("COUNT", "2000000000") + '\n  <ParameterList name="Time">')),
+    "probe_line_points_huge": (2, msg("input", "HOTM -> Output -> p", "", "the Output 'Probes' rejected its parameters: 'Line Points' = 2000000000 probes is implausible: "
+                                      "at most 1000000 probes are allowed, and these would take 176 GB where this machine has {NUM} GB available", ""),
+                               writer("p", "Probes", '<Parameter name="Line Start" type="Array(double)" value="{0, 0, 0}"/><Parameter name="Line End" type="Array(double)" value="{1e-4, 0, 0}"/>'
+                                      '<Parameter name="Line Points" type="int" value="2000000000"/>')),
+    "overlap_particle_in_substrate": (2, overlap_err("the bodies 'Ball' and 'Block' overlap: 22 of 101 tetrahedra of 'Block' (about 2.24488e-13 m^3) reach into 'Ball'; "
+                                                     "their common volume would be counted twice (mass, heat capacity)"), with_ball("5e-5, 5e-5, 1e-4")),
+    "overlap_same_mesh_twice": (2, overlap_err("the bodies 'A' and 'B' overlap: 2 of 2 tetrahedra of 'B' (about 0.5 m^3) reach into 'A'; "
+                                               "their common volume would be counted twice (mass, heat capacity)"),
+                                sub('<ParameterList name="Block"><Parameter name="Material" type="string" value="Steel"/></ParameterList>',
+                                    '<ParameterList name="Particle"><Parameter name="Material" type="string" value="Steel"/></ParameterList>', sub(BOX, TWO_TETS))),
+    "overlap_box_inside_box": (2, overlap_err("the bodies 'Inner' and 'Block' overlap: 50 of 101 tetrahedra of 'Block' (about 5.94663e-13 m^3) reach into 'Inner'; "
+                                              "their common volume would be counted twice (mass, heat capacity)"), second_box("{2.5e-5, 2.5e-5, 2.5e-5}", "{7.5e-5, 7.5e-5, 7.5e-5}")),
+    "overlap_boxes_partly": (2, overlap_err("the bodies 'Inner' and 'Block' overlap: {NUM} of {NUM} tetrahedra of 'Block' (about {NUM} m^3) reach into 'Inner'; "
+                                            "their common volume would be counted twice (mass, heat capacity)"), second_box("{5e-5, 5e-5, 5e-5}", "{1.5e-4, 1.5e-4, 1.5e-4}")),
+    "sliver_tetrahedron": (3, SLIVER_MSG, gmsh(SLIVER_MESH)),
+    "minimum_quality_above_one": (2, msg("input", "HOTM -> Geometry", "Minimum Element Quality", "value 2 is out of range", "a value of type double in [0, 1]"),
+                                  sub('<ParameterList name="Geometry">', '<ParameterList name="Geometry"><Parameter name="Minimum Element Quality" type="double" value="2"/>')),
+    "bodies_may_overlap_not_bool": (2, msg("input", "HOTM -> Geometry", "Bodies May Overlap", "value 'yes' is not a bool", "true or false"),
+                                    sub('<ParameterList name="Geometry">', '<ParameterList name="Geometry"><Parameter name="Bodies May Overlap" type="bool" value="yes"/>')),
+    # The plugin loader reads the interface stamp first: a library without one is not an HOTM plugin.
+    "plugin_registers_nothing": (4, msg("plugin", "HOTM -> Plugins", "Libraries", "'{ANY}/libz.so.1{ANY}' is not an HOTM plugin: it carries no HOTM interface stamp (HOTM_REGISTER records one)",
+                                        "a library whose sources use HOTM_REGISTER(...) (docs/writing_a_plugin.md)"), cases["plugin_registers_nothing"][2]),
+    # 5. Numerical failure in a run that started: exit 6 naming the load and node, the last good output kept.
+    "nan_evaporation_boiling_1K": ("6 writes nan_run", NAN_EVAP, evaporation(1)),
+    "nan_evaporation_boiling_1K_adaptive": ("6 writes nan_run", NAN_EVAP, evaporation(1, adaptive=True)),
+    "nan_evaporation_boiling_1mK": ("6 writes nan_run", NAN_EVAP, evaporation(1e-3)),
+})
+
+os.makedirs(os.path.join(os.path.dirname(os.path.abspath(__file__)), "meshes"), exist_ok=True)
+os.makedirs(os.path.join(os.path.dirname(os.path.abspath(__file__)), "valid"), exist_ok=True)
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "valid", "base.xml"), "w") as f:
+    f.write(BASE)  # valid: the command-line run-directory cases of run_bad_inputs.py use it
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), SLIVER_MESH), "w") as f:
+    # A tetrahedron and a flat cap on its slanted face (10 nm high on 100 um edges): not degenerate, a sliver.
+    f.write("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"Block\"\n$EndPhysicalNames\n$Entities\n0 0 0 1\n"
+            "1 0 0 0 1 1 1 1 1 0\n$EndEntities\n$Nodes\n1 5 1 5\n3 1 0 5\n1\n2\n3\n4\n5\n0 0 0\n1e-4 0 0\n0 1e-4 0\n0 0 1e-4\n"
+            "3.3339106e-05 3.3339106e-05 3.3339106e-05\n$EndNodes\n$Elements\n1 2 1 2\n3 1 4 2\n1 1 2 3 4\n2 2 3 4 5\n$EndElements\n")
+
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".xml"), "w") as f:

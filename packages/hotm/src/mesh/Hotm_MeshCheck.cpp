@@ -321,11 +321,11 @@ std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetM
   std::int64_t n = inside(b, ga, vol);
   if (n > 0)
     return std::to_string(n) + " of " + std::to_string(b.numTets()) + " tetrahedra of '" + nameB + "' (about " + num(vol) +
-           " m^3) lie inside '" + nameA + "'";
+           " m^3) reach into '" + nameA + "'";
   n = inside(a, gb, vol);
   if (n > 0)
     return std::to_string(n) + " of " + std::to_string(a.numTets()) + " tetrahedra of '" + nameA + "' (about " + num(vol) +
-           " m^3) lie inside '" + nameB + "'";
+           " m^3) reach into '" + nameB + "'";
   return "";
 }
 

@@ -48,7 +48,7 @@ void checkMeshQuality(const TetMesh& mesh, const std::string& source, double min
 
 // Two bodies overlap when a tetrahedron centroid or a node of one lies strictly inside the other (a bounding-box
 // test first, then point-in-tetrahedron for the candidates; touching bodies, sharing surface points, do not
-// overlap). Returns "" or what overlaps: "N of M tetrahedra of 'B' (about V m^3) lie inside 'A'".
+// overlap). Returns "" or what overlaps: "N of M tetrahedra of 'B' (about V m^3) reach into 'A' (a node or the centroid inside it)".
 std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetMesh& b, const std::string& nameB);
 
 }  // namespace hotm
