@@ -104,6 +104,10 @@ void checkRunDirectory(const std::string& path, bool overwrite, const InputConte
   if (fs::exists(s / kMarker, ec) && lockedByAnother(s / kMarker))
     throw InputError(ctx, param, "'" + p.string() + "': another HOTM run is starting in it (" + s.string() + " is locked)",
                      "a different Run Directory, or wait until that run has ended", ExitCode::Output);
+  if (!fs::is_symlink(s, ec) && fs::exists(s, ec) && !fs::exists(s / kMarker, ec))
+    throw InputError(ctx, param, "'" + s.string() + "', where HOTM writes a new run before it replaces '" + p.filename().string() +
+                                     "', exists and was not made by HOTM",
+                     "remove or rename '" + s.string() + "'", ExitCode::Output);
   // The nearest existing ancestor must be a writable directory.
   fs::path a = p.parent_path();
   while (!a.empty() && !fs::exists(a, ec)) a = a.parent_path();

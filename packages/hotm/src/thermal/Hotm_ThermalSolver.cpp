@@ -1,4 +1,5 @@
 #include "thermal/Hotm_ThermalSolver.hpp"
+#include "core/Hotm_Error.hpp"
 
 #include <BelosLinearProblem.hpp>
 #include <BelosTpetraAdapter.hpp>
@@ -905,7 +906,18 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const double cpu0 = cpuNow();
     if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
-      const auto st = vci_->compute(d, c);
+      IntegrationCorrectionStats st;
+      try {
+        st = vci_->compute(d, c);
+      } catch (const std::runtime_error& e) {
+        // The coarse operator is reduced over all ranks, so every rank fails alike: a set-up problem of the
+        // mesh (slivers, nearly detached parts), not a bug.
+        throw Error(ExitCode::Mesh,
+                    formatFileError("mesh", "the bodies' mesh", std::string("the integration correction failed: ") + e.what() +
+                                        " (a mesh with slivers or nearly detached parts: --check prints the worst element)",
+                                    "a mesh of better elements (raise Geometry / \"Minimum Element Quality\"), or Thermal Solver / "
+                                    "\"Integration Correction Preconditioner\" 'Jacobi', or \"Integration Correction\" 'None'"));
+      }
       res.correctionIterations = st.iterations;
       res.correctionResidual = st.finalResidual;
       res.correctionAggregates = st.aggregates;
