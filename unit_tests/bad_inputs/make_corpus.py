@@ -308,6 +308,8 @@ cases.update({
     "rundir_locked_dot_spelling": (5, out_err(*BUSY), rundir("./previous_run/../locked_run/", True)),
     "rundir_symlink": (5, out_err("'@WORK@/link_run' is a symbolic link", "the path of a directory itself, not of a link to one"),
                        rundir("link_run", True)),
+    "rundir_staging_place_taken": (5, out_err("'@WORK@/.blocked_run.hotm_new', where HOTM writes a new run before it replaces 'blocked_run', exists and was not made by HOTM",
+                                              "remove or rename '@WORK@/.blocked_run.hotm_new'"), rundir("blocked_run")),
     "rundir_previous_no_overwrite": (5, out_err(EXISTS[0].format("previous_run"), EXISTS[1]), rundir("previous_run")),
     "rundir_previous_then_region_error": (2, REGION_UNMAPPED, rundir("previous_run/", True, UNMAPPED_TEXT)),
     "rundir_previous_then_mesh_error": (3, cases["missing_mesh_file"][1], rundir("previous_run/", True, gmsh("no_such_mesh.msh"))),

@@ -8,8 +8,8 @@
   - shows no crash, uncaught exception, stack trace or MPI abort,
   - writes nothing: the directory it runs in and the input's directory have the same entries with the same
     contents before and after: the user's directory existing_run/, a previous HOTM run previous_run/ (marker,
-    fields, log), a HOTM run locked_run/ whose marker this script holds locked (a run in progress) and a symlink
-    link_run -> previous_run, all placed beside it, are untouched;
+    fields, log), a HOTM run locked_run/ whose marker this script holds locked (a run in progress), a symlink
+    link_run -> previous_run and a user's directory .blocked_run.hotm_new/, all placed beside it, are untouched;
   - a case whose .expect says "<code> writes <dir>" (a run that started and then stopped, exit 6) may create
     <dir> only, which must hold run.log ending in the message and the last good output (fields.xmf); stdout is
     then allowed (the run's status lines).
@@ -89,6 +89,7 @@ def prepare_work():
             with open(os.path.join(work, run, name), "w") as f:
                 f.write(text)
     os.symlink("previous_run", os.path.join(work, "link_run"))
+    os.makedirs(os.path.join(work, ".blocked_run.hotm_new", "user_data"))  # a user's directory where HOTM stages
     lock = open(os.path.join(work, "locked_run", ".hotm_run"))
     fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     return work, lock
