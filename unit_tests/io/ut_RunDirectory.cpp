@@ -155,3 +155,20 @@ TEST(RunDirectory, OutputNamesArePlainFileNames) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RunDirectory, AdoptLocksAnExistingRun) {
+  Scratch s;
+  const fs::path p = s.dir / "out";
+  previousRun(p);
+  hotm::RunDirectory a;
+  EXPECT_EQ(a.adopt(p.string() + "/"), fs::canonical(p).string());
+  hotm::RunDirectory b;
+  EXPECT_THROW(b.adopt(p.string()), hotm::Error);  // held by a
+  hotm::RunDirectory c;
+  EXPECT_THROW(c.adopt((s.dir / "not_a_run").string()), hotm::Error);
+  EXPECT_EQ(read(p / "fields.xmf"), "previous\n");
+}
+
+}  // namespace

@@ -186,6 +186,19 @@ std::string RunDirectory::stage(const std::string& path, bool overwrite) {
   return staging_;
 }
 
+std::string RunDirectory::adopt(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = normaliseRunDirectory(path);
+  if (!fs::is_directory(p, ec) || !fs::exists(p / kMarker, ec))
+    throw outputError(p, "is not a HOTM run directory (no " + std::string(kMarker) + " marker)", "the directory of an earlier HOTM run");
+  lockFd_ = ::open((p / kMarker).c_str(), O_RDWR | O_CLOEXEC);
+  if (lockFd_ < 0 || ::flock(lockFd_, LOCK_EX | LOCK_NB) != 0)
+    throw outputError(p, std::string(kBusy) + kMarker + " is held)", "wait until that run has ended");
+  final_ = p.string();
+  committed_ = true;  // nothing to swap; staging_ stays empty, so the destructor only releases the lock
+  return final_;
+}
+
 void RunDirectory::commit() {
   if (committed_ || staging_.empty()) return;
   const fs::path p = final_, s = staging_;

@@ -43,6 +43,9 @@ class RunDirectory {
   ~RunDirectory();
 
   std::string stage(const std::string& path, bool overwrite);  // throws Error(ExitCode::Output)
+  // For a run that continues in an existing HOTM run directory (a restart): locks its marker (exit 5 if another
+  // run holds it or the directory is not HOTM's) and returns its path; nothing is staged or swapped.
+  std::string adopt(const std::string& path);
   void commit();                                               // throws Error(ExitCode::Output)
   bool committed() const { return committed_; }
   const std::string& finalPath() const { return final_; }
