@@ -1130,16 +1130,18 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
         }
       }
       res.heatInput = in;
-      if (!std::isfinite(in) && res.nonFiniteNode < 0)
-        for (LO i = 0; i < no; ++i)
-          if (!std::isfinite(b(i, 0)) || !std::isfinite(heat[i])) {
-            res.nonFiniteNode = static_cast<long long>(d.nodeGid[i]);
-            res.nonFiniteHeat = heat[i];
-            break;
-          }
     }
     Teuchos::Array<double> nrm(1);
     rhs.norm2(nrm());
+    if (!std::isfinite(nrm[0]) && res.nonFiniteNode < 0) {  // this rank's first node that made it so
+      auto b = rhs.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (LO i = 0; i < no; ++i)
+        if (!std::isfinite(b(i, 0)) || !std::isfinite(heat[i])) {
+          res.nonFiniteNode = static_cast<long long>(d.nodeGid[i]);
+          res.nonFiniteHeat = heat[i];
+          break;
+        }
+    }
     res.residualSeconds += since(t0);
     res.cpuSeconds[3] += cpuNow() - cpu0;
     return nrm[0];
