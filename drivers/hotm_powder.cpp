@@ -93,10 +93,12 @@ int main(int argc, char** argv) {
     const hotm::powder::ParticleBed bed =
         hotm::powder::generateBed(params->sublist("Generator"), gctx, &report, quiet ? nullptr : &std::cout);
 
-    hotm::createRunDirectory(dir, overwrite);
-    hotm::powder::writeParticleCsv(dir + "/particles.csv", bed);
-    hotm::powder::writeParticleHdf5(dir + "/particles.h5", bed);
-    hotm::powder::writeParticleXdmf(dir + "/particles.xmf", "particles.h5", bed);
+    // Staged beside any previous bed and swapped in once written (io/Hotm_RunDirectory.hpp).
+    hotm::RunDirectory runDir;
+    const std::string out = runDir.stage(dir, overwrite);
+    hotm::powder::writeParticleCsv(out + "/particles.csv", bed);
+    hotm::powder::writeParticleHdf5(out + "/particles.h5", bed);
+    hotm::powder::writeParticleXdmf(out + "/particles.xmf", "particles.h5", bed);
     const bool periodic = params->sublist("Generator").get<std::string>("Sides", "Walls") == "Periodic";
     const hotm::powder::BedStatistics st = hotm::powder::computeStatistics(bed, report.layerThickness, periodic);
     std::string text = hotm::powder::formatStatistics(st);
@@ -121,9 +123,12 @@ int main(int argc, char** argv) {
         text += buf;
       }
     }
-    std::ofstream stats(dir + "/statistics.txt");
-    stats << text;
-    if (!stats) throw hotm::Error(hotm::ExitCode::Output, hotm::formatFileError("output", dir + "/statistics.txt", "writing failed"));
+    {
+      std::ofstream stats(out + "/statistics.txt");
+      stats << text;
+      if (!stats) throw hotm::Error(hotm::ExitCode::Output, hotm::formatFileError("output", dir + "/statistics.txt", "writing failed"));
+    }
+    runDir.commit();
     if (!quiet) std::cout << text << "written: " << dir << "/particles.{csv,h5,xmf}, statistics.txt\n";
   } catch (const hotm::Error& e) {
     std::cerr << "hotm: " << e.what() << std::endl;

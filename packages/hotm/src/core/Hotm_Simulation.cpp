@@ -119,6 +119,13 @@ std::shared_ptr<ParameterSchema> makeSchema() {
 
   auto geometry = std::make_shared<ParameterSchema>("The bodies to mesh; each sublist is one geometry source.");
   geometry->allowNamedSublists("one per geometry source; the sublist name is the region name of a generated body; each has a \"Type\" from the Geometry registry");
+  geometry->addBool("Bodies May Overlap", false, "Accept bodies that overlap (a node or element centroid of one strictly "
+                    "inside another): their overlap is then counted twice in mass and heat capacity. Without it "
+                    "overlapping bodies are an input error; bodies that only touch never are.");
+  geometry->addDouble("Minimum Element Quality", 1e-3, "The smallest shape quality 6 sqrt(2) |V| / L^3 (L the longest "
+                      "edge; 1 for a regular tetrahedron) a tetrahedron may have: a sliver below it makes shape-function "
+                      "gradients ~1/q times larger than its neighbours' and the thermal solve's coarse space singular.",
+                      "-").nonNegative().atMost(1.0);
   top->addSublist("Geometry", geometry, true);
 
   auto materials = std::make_shared<ParameterSchema>("Materials, referenced by name from \"Regions\".");
@@ -271,6 +278,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   }
 
   for (auto it = top.sublist("Geometry").begin(); it != top.sublist("Geometry").end(); ++it) {
+    if (!top.sublist("Geometry").entry(it).isList()) continue;  // "Bodies May Overlap", "Minimum Element Quality"
     const std::string name = top.sublist("Geometry").name(it);
     geometry_.emplace_back(name, Registry<GeometrySource>::instance().create(top.sublist("Geometry").sublist(name),
                                                                             ctx("Geometry").child(name)));
@@ -381,6 +389,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
   for (auto it = out.begin(); it != out.end(); ++it) {
     if (!out.entry(it).isList()) continue;
     const std::string name = out.name(it);
+    checkOutputName(name, ctx("Output").child(name));  // it names the writer's files
     outputs_.emplace_back(name, Registry<Output>::instance().create(out.sublist(name), ctx("Output").child(name)));
   }
   runDir_ = out.get<std::string>("Run Directory");
@@ -424,7 +433,7 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
     motion_->c[c] = mo.get<Teuchos::Array<double>>("Center")[c];
   }
   // The run directory is checked now (on rank 0), so that a bad one fails before any work.
-  runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output")); });
+  runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output"), ctx("Output").file); });
 }
 
 Simulation::~Simulation() = default;
@@ -436,13 +445,31 @@ void Simulation::setup() {
     PhaseTimer::Scope scope(timer_, "geometry and mesh");
     runOnRoot(*comm_, [&] {
       TetMesh mesh;
+      const Teuchos::ParameterList& geo = input_->sublist("Geometry");
+      const double minQuality = geo.get<double>("Minimum Element Quality");
+      std::vector<TetMesh> parts;
       for (const auto& g : geometry_) {
         TetMesh part = g.second->build(g.first, ctx("Geometry").child(g.first));
         checkTetMesh(part, "geometry '" + g.first + "'");
         for (const auto& line : part.report) meshReport_.push_back("geometry '" + g.first + "': " + line);
         part.report.clear();
-        mesh.append(part);
+        checkMeshQuality(part, "geometry '" + g.first + "'", minQuality, ctx("Geometry"), g.first);
+        const MeshQuality q = meshQuality(part, minQuality);
+        if (q.worst < worstQuality_) worstQuality_ = q.worst, worstQualityBody_ = g.first;
+        parts.push_back(std::move(part));
       }
+      // Overlapping bodies would count their common volume twice (mass, heat capacity).
+      if (!geo.get<bool>("Bodies May Overlap"))
+        for (std::size_t i = 0; i < parts.size(); ++i)
+          for (std::size_t j = i + 1; j < parts.size(); ++j) {
+            const std::string o = bodiesOverlap(parts[i], geometry_[i].first, parts[j], geometry_[j].first);
+            if (!o.empty())
+              throw InputError(ctx("Geometry"), "Bodies May Overlap",
+                               "the bodies '" + geometry_[i].first + "' and '" + geometry_[j].first + "' overlap: " + o +
+                                   "; their common volume would be counted twice (mass, heat capacity)",
+                               "bodies that at most touch, or \"Bodies May Overlap\" = true if the overlap is meant");
+          }
+      for (auto& part : parts) mesh.append(part);
       // Every mesh region must be mapped, and every mapped region must exist.
       const Teuchos::ParameterList& regs = input_->sublist("Regions");
       std::set<std::string> inMesh(mesh.regionNames.begin(), mesh.regionNames.end());
@@ -545,6 +572,8 @@ void Simulation::setup() {
             " material points, " + std::to_string(disc_.numBodies) + " bodies, " +
             std::to_string(disc_.regionNames.size()) + " regions");
   for (const auto& line : meshReport_) log_.line("  " + line);
+  log_.line("  mesh quality: worst element 6 sqrt(2) |V| / L^3 = " + fixed(worstQuality_, 4) + " (geometry '" +
+            worstQualityBody_ + "'; Minimum Element Quality " + sci(input_->sublist("Geometry").get<double>("Minimum Element Quality"), 1) + ")");
   log_.line("  distribution: owned nodes per rank " + std::to_string(st.ownedNodesMin) + ".." +
             std::to_string(st.ownedNodesMax) + ", material points per rank " + std::to_string(st.pointsMin) + ".." +
             std::to_string(st.pointsMax) + ", ghost nodes in all " + std::to_string(st.ghostNodesTotal));
@@ -607,6 +636,21 @@ void Simulation::reconnect(long long step, bool force) {
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
                                   overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl));
     connectedX_ = overlapX_;
+  }
+  if (step == 0) {
+    // At set-up nothing has run: a point without shape functions is a problem of the input (a body too thin for
+    // its elements, supports too small), named by its region, not an unstable run.
+    std::string msg;
+    if (diag.failedPoint >= 0) {
+      std::string region = "?";
+      for (std::size_t p = 0; p < disc_.mpGid.size(); ++p)
+        if (static_cast<GO>(disc_.mpGid[p]) == diag.failedPoint) region = disc_.regionNames[disc_.mpRegion[p]];
+      msg = formatFileError("input", inputPath_, "material point " + std::to_string(diag.failedPoint) + " of region '" +
+                            region + "' has no valid LME shape functions at set-up (" + diag.failure + ")",
+                            "elements small against each body (Geometry -> '" + region + "': Element Size, or the "
+                            "mesh file), or larger supports (\"Support Retries\" up, \"Gamma\" down in \"Meshfree\")");
+    }
+    agreeOnError(*comm_, msg.empty() ? ExitCode::Success : ExitCode::Input, msg);
   }
   agreeOnError(*comm_, diag.failedPoint >= 0 ? ExitCode::Unstable : ExitCode::Success,
                diag.failedPoint >= 0 ? "run stopped at step " + std::to_string(step) + ": material point " +
@@ -858,12 +902,21 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     thermalNewton_ += r.newtonIterations;
     thermalKrylov_ += r.linearIterations;
     const bool tooBig = adaptive_ && all && change > maxChange_;
+    int nonFinite = r.nonFinite ? 1 : 0, anyNonFinite = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, nonFinite, Teuchos::outArg(anyNonFinite));
     if (!all || tooBig) {
       T.assign(Tn);
-      const std::string why = !all ? (r.failure.empty() ? std::string("the thermal solve failed on another rank")
-                                                         : "the thermal solve failed: " + r.failure)
-                                   : "the temperature changed by " + sci(change) + " K > Maximum Temperature Change";
-      if (!adaptive_)
+      std::string why = !all ? (r.failure.empty() ? std::string("the thermal solve failed on another rank")
+                                                   : "the thermal solve failed: " + r.failure)
+                             : "the temperature changed by " + sci(change) + " K > Maximum Temperature Change";
+      std::string cause;  // "; the heat flux 'X' gives ..." for a NaN or infinity
+      if (anyNonFinite) {
+        why = "the thermal solve failed: " + (r.nonFinite ? r.failure : std::string("a NaN or infinity on another rank"));
+        cause = nonFiniteCause(r.nonFiniteNode, w0, w1, pointHeat);
+      }
+      // A NaN or infinity is retried with smaller sub-steps even without Adaptive: it is a failure of the step,
+      // not a result (exit 6 when no sub-step down to Minimum Time Step cures it).
+      if (!adaptive_ && !anyNonFinite)
         throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + ": " + why +
                                             " (last good output kept; try a smaller Time Step or Time/Adaptive = true)");
       const double hNew = !all ? 0.5 * hh : hh * std::max(0.2, 0.9 * maxChange_ / change);
@@ -871,7 +924,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       if (hNew < minDt_)
         throw Error(ExitCode::Unstable, "run stopped at step " + std::to_string(step) + " (t = " + sci(tc) + " s): " +
                                             why + " with a sub-step of " + sci(hh) + " s, and a smaller one would be "
-                                            "below Minimum Time Step = " + sci(minDt_) + " s (last good output kept)");
+                                            "below Minimum Time Step = " + sci(minDt_) + " s" + cause + " (last good output kept)");
       log_.fileOnly("step " + std::to_string(step) + ": thermal sub-step of " + sci(hh) + " s rejected (" + why +
                     "); retrying with " + sci(hNew) + " s");
       h = hNew;
@@ -945,6 +998,58 @@ void Simulation::thermalStep(long long step, double t, double dt) {
   fields_->updateGhosts("temperature");
   updatePointTemperatures();
   if (mech_) std::fill(mechHeat_.begin(), mechHeat_.end(), 0.0);
+}
+
+std::string Simulation::nonFiniteCause(long long residualNode, double w0, double w1, const std::vector<double>& pointHeat) {
+  // Which load is not finite at the step's start state: each heat flux module on the surface, then the point
+  // sources; the first (module, node) on any rank. Else the node whose residual was not finite.
+  const std::size_t nm = heatFluxes_.size(), ns = disc_.surfaceNode.size();
+  const long long none = std::numeric_limits<long long>::max();
+  long long key = none;  // module index * 2^40 + global node id
+  double atT = -std::numeric_limits<double>::infinity();
+  {
+    std::vector<double> xs, Ts(ns), q(ns), dq(ns), qp;
+    auto Tv = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
+    SurfaceState ss = surfaceState(w1, xs, w0);
+    ss.temperature = Ts.data();
+    PointState ps;
+    ps.count = static_cast<std::size_t>(disc_.numPoints());
+    ps.position = disc_.mpX.data();
+    ps.volume = disc_.mpVolume.data();
+    ps.temperature = points_.data("temperature");
+    ps.time = w1;
+    ps.stepStart = w0;
+    for (std::size_t m = 0; m < nm && key == none; ++m) {
+      std::fill(q.begin(), q.end(), 0.0);
+      std::fill(dq.begin(), dq.end(), 0.0);
+      heatFluxes_[m]->addNodalHeat(ss, q.data(), dq.data());
+      for (std::size_t k = 0; k < ns; ++k)
+        if (!std::isfinite(q[k]) || !std::isfinite(dq[k])) {
+          key = static_cast<long long>(m) * (1LL << 40) + static_cast<long long>(disc_.nodeGid[disc_.surfaceNode[k]]);
+          atT = Ts[k];
+          break;
+        }
+    }
+    for (std::size_t p = 0; p < pointHeat.size() && key == none; ++p)
+      if (!std::isfinite(pointHeat[p])) key = static_cast<long long>(nm) * (1LL << 40) + static_cast<long long>(p);
+  }
+  long long first = none;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, key, Teuchos::outArg(first));
+  long long node = residualNode < 0 ? none : residualNode, firstNode = none;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, node, Teuchos::outArg(firstNode));
+  double T = key == first ? atT : -std::numeric_limits<double>::infinity(), Tg = 0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, T, Teuchos::outArg(Tg));
+  if (first != none) {
+    const std::size_t m = static_cast<std::size_t>(first >> 40);
+    const long long id = first & ((1LL << 40) - 1);
+    if (m < nm)
+      return "; the heat flux '" + heatFluxNames_[m] + "' gives a non-finite heat at node " + std::to_string(id) +
+             " (T = " + fixed(Tg, 1) + " K at the step's start): check its parameters";
+    return "; the point heat (volumetric sources, mechanical dissipation) is not finite at material point " + std::to_string(id);
+  }
+  if (firstNode != none) return "; the first node with a non-finite residual is node " + std::to_string(firstNode);
+  return "";
 }
 
 void Simulation::gatherOverlapPositions() {
@@ -1668,8 +1773,16 @@ RunSummary Simulation::runLoop() {
   TimeHistory history;
   {
     PhaseTimer::Scope scope(timer_, "output");
+    // The run writes into a new directory beside the run directory; it replaces a previous run only once the
+    // first output is written (below).
+    std::string writeDir;
     runOnRoot(*comm_, [&] {
-      createRunDirectory(runDir_, overwrite_);
+      runDirectory_ = std::make_unique<RunDirectory>();
+      writeDir = runDirectory_->stage(runDir_, overwrite_);
+    });
+    broadcastString(*comm_, writeDir);
+    runDir_ = writeDir;
+    runOnRoot(*comm_, [&] {
       log_.attach(runDir_ + "/run.log");
       std::ofstream copy(runDir_ + "/input.xml");
       copy << inputText_;
@@ -1684,7 +1797,8 @@ RunSummary Simulation::runLoop() {
     });
     for (auto& o : outputs_) o.second->open(runDir_, o.first, *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm());
   }
-  log_.line("  run directory: " + std::filesystem::absolute(runDir_).string());
+  const std::string finalRunDir = normaliseRunDirectory(input_->sublist("Output").get<std::string>("Run Directory"));
+  log_.line("  run directory: " + finalRunDir);
 
   // Planned steps in floating point first: Final Time / Time Step can exceed a long long.
   // With mechanics the count is an estimate from the first stable step (the step follows the state).
@@ -1692,6 +1806,13 @@ RunSummary Simulation::runLoop() {
   plannedSteps_ = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
   const long long plannedSteps = plannedSteps_;
   const long long statusEvery = statusInterval_ > 0 ? statusInterval_ : std::max<long long>(1, plannedSteps / 20);
+  // A long run (often a typo in Final Time or Time Step) says so at once and shows its first step, so that it
+  // never looks hung.
+  const bool manySteps = plannedSteps > 1000000;
+  if (manySteps)
+    log_.line("  this run takes " + std::to_string(plannedSteps) + " steps (Final Time " + sci(finalTime_) + " s / step " +
+              sci(mech_ ? nextMechDt_ : timeStep_) + " s" + (stepsNeeded > double(maxSteps_) ? ", capped by Maximum Steps" : "") +
+              "); the first step's status follows");
   const int historyEvery = input_->sublist("Output").get<int>("Time History Interval");
 
   double t = 0;
@@ -1708,6 +1829,7 @@ RunSummary Simulation::runLoop() {
     if (mech_) initialMechBalance_ = g[20];  // mechanical_energy_balance_J
     runOnRoot(*comm_, [&] { history.row(g); });
   }
+  runOnRoot(*comm_, [&] { runDirectory_->commit(); });  // the first output is written: swap the new run in
   const auto loopStart = std::chrono::steady_clock::now();
   nextDt_ = timeStep_;
   // The thermal part of a status line: since the last status line, Newton iterations per (sub-)step and Krylov
@@ -1780,7 +1902,7 @@ RunSummary Simulation::runLoop() {
       }
     }
     if (anyDue) writeSnapshot(step, t, due);
-    if (step % statusEvery == 0 || finished()) {
+    if (step % statusEvery == 0 || finished() || (manySteps && step == 1)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
       const double eta = timeDriven ? (t > 0 ? wall * (finalTime_ - t) / t : 0.0)
                                    : wall * double(plannedSteps - step) / double(step);
@@ -1800,7 +1922,7 @@ RunSummary Simulation::runLoop() {
   RunSummary sum;
   sum.steps = step;
   sum.finalTime = t;
-  sum.runDirectory = std::filesystem::absolute(runDir_).string();
+  sum.runDirectory = finalRunDir;
   sum.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   const auto g = globalQuantities(t, 0, step);
   log_.line("summary: " + std::to_string(step) + " steps to t = " + sci(t) + " s; mass " + sci(g[3], 6) +

@@ -1,4 +1,5 @@
 #include "thermal/Hotm_ThermalSolver.hpp"
+#include "core/Hotm_Error.hpp"
 
 #include <BelosLinearProblem.hpp>
 #include <BelosTpetraAdapter.hpp>
@@ -905,7 +906,18 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const double cpu0 = cpuNow();
     if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
-      const auto st = vci_->compute(d, c);
+      IntegrationCorrectionStats st;
+      try {
+        st = vci_->compute(d, c);
+      } catch (const std::runtime_error& e) {
+        // The coarse operator is reduced over all ranks, so every rank fails alike: a set-up problem of the
+        // mesh (slivers, nearly detached parts), not a bug.
+        throw Error(ExitCode::Mesh,
+                    formatFileError("mesh", "the bodies' mesh", std::string("the integration correction failed: ") + e.what() +
+                                        " (a mesh with slivers or nearly detached parts: --check prints the worst element)",
+                                    "a mesh of better elements (raise Geometry / \"Minimum Element Quality\"), or Thermal Solver / "
+                                    "\"Integration Correction Preconditioner\" 'Jacobi', or \"Integration Correction\" 'None'"));
+      }
       res.correctionIterations = st.iterations;
       res.correctionResidual = st.finalResidual;
       res.correctionAggregates = st.aggregates;
@@ -1121,6 +1133,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     }
     Teuchos::Array<double> nrm(1);
     rhs.norm2(nrm());
+    if (!std::isfinite(nrm[0]) && res.nonFiniteNode < 0) {  // this rank's first node that made it so
+      auto b = rhs.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (LO i = 0; i < no; ++i)
+        if (!std::isfinite(b(i, 0)) || !std::isfinite(heat[i])) {
+          res.nonFiniteNode = static_cast<long long>(d.nodeGid[i]);
+          res.nonFiniteHeat = heat[i];
+          break;
+        }
+    }
     res.residualSeconds += since(t0);
     res.cpuSeconds[3] += cpuNow() - cpu0;
     return nrm[0];
@@ -1152,7 +1173,15 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     return res;
   };
   double r0 = -1, rNorm = residual(T);
+  // A NaN or infinity (a load that overflowed, a property table evaluated out of range) fails the step, never
+  // the run: the step control retries it smaller and, when that fails too, stops with exit 6 naming the node.
+  const auto nonFinite = [&](const std::string& where) {
+    res.nonFinite = true;
+    res.failure = where + " is not a finite number (NaN or infinity)";
+    return finish(false);
+  };
   for (int it = 0; it < maxIterations_; ++it) {
+    if (!std::isfinite(rNorm)) return nonFinite(it == 0 ? "the residual at the start of the step" : "the residual after Newton iteration " + std::to_string(it));
     if (r0 < 0) r0 = rNorm;
     res.residual = r0 > 0 ? rNorm / r0 : 0.0;
     res.newtonIterations = it;
@@ -1251,7 +1280,14 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const std::string solverType = automaticSolver_ ? (symmetricNow ? "CG" : "GMRES") : solverType_;
     auto solver = factory.create(solverType, sp);
     solver->setProblem(problem);
-    const Belos::ReturnType rt = solver->solve();
+    Belos::ReturnType rt = Belos::Unconverged;
+    try {
+      rt = solver->solve();
+    } catch (const std::exception& e) {
+      // Belos throws on a NaN in its residual norm (a global value: every rank throws alike).
+      res.linearIterations += solver->getNumIters();
+      return nonFinite("the linear solve (" + solverType + ", Krylov iteration " + std::to_string(solver->getNumIters()) + ")");
+    }
     res.linearIterations += solver->getNumIters();
     res.solveSeconds += since(ts);
     res.cpuSeconds[2] += cpuNow() - cpu0;
@@ -1296,6 +1332,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
   // The residual after the last update meets the test: converged in exactly the allowed iterations.
   res.newtonIterations = maxIterations_;
   res.residual = r0 > 0 ? rNorm / r0 : 0.0;
+  if (!std::isfinite(rNorm)) return nonFinite("the residual after the last Newton iteration");
   if (rNorm == 0.0 || res.residual <= tolerance_) return finish(true);
   res.failure = "Newton did not converge in " + std::to_string(maxIterations_) + " iterations (relative residual " +
                 sci3(res.residual) + " after the last update, tolerance " + sci3(tolerance_) + ")";
