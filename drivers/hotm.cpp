@@ -34,9 +34,14 @@ const char* kUsage =
     "  --check                validate the input and build the discretization, write nothing\n"
     "  --run-directory DIR    write into DIR instead of the input's Output/\"Run Directory\"\n"
     "  --quiet                print only errors\n"
+    "  --restart RUN_DIR      continue the run in RUN_DIR from its newest checkpoint (docs/restart.md); with an\n"
+    "                         input file, that input (it may change Final Time, output intervals, the loads'\n"
+    "                         parameters), else RUN_DIR/input.xml\n"
     "\n"
     "exit codes: 0 success, 1 bad command line, 2 input error, 3 mesh error, 4 plugin error,\n"
-    "            5 output error, 6 run stopped unstable (last good output kept), 10 internal error\n";
+    "            5 output error, 6 run stopped unstable (last good output kept),\n"
+    "            7 interrupted by SIGTERM/SIGINT (snapshot and checkpoint written; continue with --restart),\n"
+    "            10 internal error\n";
 
 std::string listTypes(const std::string& only, bool markdown) {
   std::ostringstream os;
@@ -79,7 +84,7 @@ int main(int argc, char** argv) {
     const bool root = comm->getRank() == 0;
     try {
       hotm::initialize();
-      std::string input, listKind, runDirectory;
+      std::string input, listKind, runDirectory, restartDirectory;
       bool list = false, markdown = false, check = false, quiet = false;
       std::vector<std::string> plugins;
       for (int i = 1; i < argc; ++i) {
@@ -101,6 +106,10 @@ int main(int argc, char** argv) {
         } else if (a == "--run-directory") {
           if (i + 1 >= argc) throw hotm::Error(hotm::ExitCode::Usage, "--run-directory needs a directory");
           runDirectory = argv[++i];
+        } else if (a == "--restart") {
+          if (i + 1 >= argc) throw hotm::Error(hotm::ExitCode::Usage, "--restart needs the run directory to continue");
+          restartDirectory = argv[++i];
+          while (restartDirectory.size() > 1 && restartDirectory.back() == '/') restartDirectory.pop_back();
         } else if (a == "--check") {
           check = true;
         } else if (a == "--quiet") {
@@ -129,7 +138,11 @@ int main(int argc, char** argv) {
         if (root) std::cout << listTypes(listKind, markdown);
         return 0;
       }
+      if (!restartDirectory.empty() && !runDirectory.empty())
+        throw hotm::Error(hotm::ExitCode::Usage, "--restart continues the run in its own directory; --run-directory cannot be given with it");
+      if (input.empty() && !restartDirectory.empty()) input = restartDirectory + "/input.xml";
       if (input.empty()) throw hotm::Error(hotm::ExitCode::Usage, "no input file given\n" + std::string(kUsage));
+      if (!restartDirectory.empty()) runDirectory = restartDirectory;
 
       std::string text;
       auto params = hotm::readInputFile(input, *comm, &text);
@@ -138,13 +151,13 @@ int main(int argc, char** argv) {
           throw hotm::InputError({input, {"HOTM"}}, "Output", "must be a sublist", "<ParameterList name=\"Output\">");
         params->sublist("Output").set("Run Directory", runDirectory);
       }
-      hotm::Simulation sim(params, input, text, comm);
+      hotm::Simulation sim(params, input, text, comm, restartDirectory);
       sim.setQuiet(quiet);
       sim.setup();
       if (check) {
         if (root && !quiet) std::cout << "input '" << input << "' is valid; nothing written (--check)\n";
-      } else {
-        sim.run();
+      } else if (sim.run().interrupted) {
+        exitCode = static_cast<int>(hotm::ExitCode::Interrupted);
       }
     } catch (const hotm::Error& e) {
       if (root) std::cerr << "hotm: " << e.what() << std::endl;

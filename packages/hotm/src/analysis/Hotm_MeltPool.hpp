@@ -59,6 +59,8 @@ class MeltPoolAnalysis {
   TrackSummary track(const LocalDiscretization& d, const Teuchos::Comm<int>& comm) const;
 
   double substrateTop() const { return top_; }
+  // The track so far, 1 per owned point that has been liquid at some step, else 0: restart state (a point field).
+  std::vector<double>& meltedState() { return melted_; }
 
  private:
   void frame(const double* x, double& s, double& c) const {  // along / across the scan, horizontal
@@ -75,7 +77,7 @@ class MeltPoolAnalysis {
   double start_ = 0, end_ = 0;
   bool boxLowerGiven_ = false, boxUpperGiven_ = false;
   double boxLower_[3] = {0, 0, 0}, boxUpper_[3] = {0, 0, 0};
-  std::vector<char> melted_;      // per owned point: liquid at some step
+  std::vector<double> melted_;    // per owned point: 1 if liquid at some step (double: a registered point field)
   std::vector<char> inRegion_;    // per body: a particle whose reference centroid is inside the particle box
   std::vector<char> isParticle_;  // per body: not a substrate body
 };

@@ -24,6 +24,7 @@ enum class ExitCode : int {
   Plugin = 4,      // plugin library missing, not loadable, or registers nothing
   Output = 5,      // run directory exists (and Overwrite is false) or is not writable; HDF5 write failure
   Unstable = 6,    // run stopped: NaN, inverted volume, runaway temperature (last good output is kept)
+  Interrupted = 7,  // run stopped by SIGTERM/SIGINT after a snapshot and a checkpoint (continue with --restart)
   Internal = 10    // a bug in HOTM: please report
 };
 

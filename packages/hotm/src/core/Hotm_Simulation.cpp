@@ -2,6 +2,8 @@
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
 
 #include <Eigen/Dense>
 
@@ -17,6 +19,7 @@
 #include "boundary/Hotm_HeatFlux.hpp"
 #include "boundary/Hotm_Traction.hpp"
 #include "core/Hotm_Initialize.hpp"
+#include "core/Hotm_Signals.hpp"
 #include "io/Hotm_Output.hpp"
 #include "io/Hotm_RunDirectory.hpp"
 #include "materials/Hotm_Material.hpp"
@@ -183,6 +186,17 @@ std::shared_ptr<ParameterSchema> makeSchema() {
   output->addInt("Time History Interval", 1, "Append a row to time_history.csv every this many steps.").positive();
   output->allowNamedSublists("field writers, each with a \"Type\" from the Output registry; without any, one \"fields\" writer of Type \"XDMF\" is used");
   top->addSublist("Output", output);
+
+  auto checkpoint = std::make_shared<ParameterSchema>(
+      "Checkpoints for restarting the run (hotm --restart RUN_DIR; docs/restart.md), written into "
+      "<Run Directory>/checkpoints. A checkpoint is also written at the end of the run and when the run is "
+      "stopped by SIGTERM or SIGINT, or asked by SIGUSR1.");
+  checkpoint->addInt("Step Interval", 0, "Write a checkpoint every this many steps (0: not by steps).").nonNegative();
+  checkpoint->addDouble("Wall Time Interval", 0.0, "Write a checkpoint whenever this much wall-clock time has passed "
+                        "since the last one (0: not by time).", "s").nonNegative();
+  checkpoint->addInt("Keep", 2, "Keep the newest this many checkpoints; older ones are removed.").positive();
+  checkpoint->addBool("At End", true, "Write a checkpoint when the run ends (a restart can then extend Final Time).");
+  top->addSublist("Checkpoint", checkpoint);
   return top;
 }
 
@@ -219,7 +233,8 @@ InputContext Simulation::ctx(const std::string& list) const {
 }
 
 Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::string& inputPath,
-                       const std::string& inputText, Teuchos::RCP<const Teuchos::Comm<int>> comm)
+                       const std::string& inputText, Teuchos::RCP<const Teuchos::Comm<int>> comm,
+                       const std::string& restartDirectory)
     : input_(input), inputPath_(inputPath), inputText_(inputText), comm_(comm), log_(comm->getRank() == 0) {
   PhaseTimer::Scope scope(timer_, "input");
   Teuchos::ParameterList& top = *input_;
@@ -418,8 +433,27 @@ Simulation::Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::st
     motion_->w[c] = mo.get<Teuchos::Array<double>>("Angular Velocity")[c];
     motion_->c[c] = mo.get<Teuchos::Array<double>>("Center")[c];
   }
-  // The run directory is checked now (on rank 0), so that a bad one fails before any work.
-  runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output")); });
+  const Teuchos::ParameterList& ck = top.sublist("Checkpoint");
+  checkpointEvery_ = ck.get<int>("Step Interval");
+  checkpointWall_ = ck.get<double>("Wall Time Interval");
+  checkpointKeep_ = ck.get<int>("Keep");
+  checkpointAtEnd_ = ck.get<bool>("At End");
+  if (restartDirectory.empty()) {
+    // The run directory is checked now (on rank 0), so that a bad one fails before any work.
+    runOnRoot(*comm_, [&] { checkRunDirectory(runDir_, overwrite_, ctx("Output")); });
+    return;
+  }
+  // A restart: the newest whole checkpoint of the run, and an input that changes only what a restart may change.
+  std::string info;
+  runOnRoot(*comm_, [&] {
+    restartFrom_ = latestCheckpoint(restartDirectory + "/checkpoints");
+    if (restartFrom_.empty())
+      throw Error(ExitCode::Input, formatFileError("restart", restartDirectory, "no checkpoint in " + restartDirectory +
+                                                   "/checkpoints (a run writes one at its end, on SIGTERM/SIGINT/SIGUSR1 "
+                                                   "and as \"Checkpoint\" asks)"));
+    checkRestartInput(readCheckpointInfo(restartFrom_));
+  });
+  broadcastString(*comm_, restartFrom_);
 }
 
 Simulation::~Simulation() = default;
@@ -516,15 +550,38 @@ void Simulation::setup() {
   points_.addView({"spacing", 1, {}, outRestart, "m", "point size h"}, &disc_.mpSpacing);
   points_.add({"support_nodes", 1, {0.0}, kPointOutput, "-", "nodes in the LME support"});
   points_.addView({"deformation_gradient", 9, {}, outRestart, "-", "F, row-major"}, &disc_.mpF);
+  points_.addView({"position", 3, {}, kPointRestart, "m", "current position (the writers' geometry)"}, &disc_.mpX);
+  points_.add({"lme_warm_start", 3, {0.0}, kPointRestart, "1/m",
+               "the LME multipliers the last connectivity started from (a restart rebuilds it from them)"});
+  surfaceNodeGid_.resize(disc_.surfaceNode.size());
+  for (std::size_t k = 0; k < disc_.surfaceNode.size(); ++k) surfaceNodeGid_[k] = disc_.nodeGid[disc_.surfaceNode[k]];
+  fields_->addState({"ghost_reference", 3,
+                     [this](std::vector<double>& out) {
+                       if (ghostReference_.size() == out.size()) out = ghostReference_;
+                     },
+                     [this](const std::vector<double>& in) { ghostReference_ = in; }});
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
   reconnect(0, true);
   if (mech_) {
     correctGradients();
     setupMechanics();
+    points_.addView({"mechanical_heat", 1, {}, kPointRestart, "J", "dissipated energy since the last thermal step"},
+                    &mechHeat_);
+    fields_->addState({"mechanics_correction_warm_start", 3,
+                       [this](std::vector<double>& out) {
+                         if (mechWarmIn_.size() == out.size()) out = mechWarmIn_;
+                       },
+                       [this](const std::vector<double>& in) { mechWarmIn_ = in; }});
   }
   updateLoadGeometry(0);
-  if (meltPool_) meltPool_->setup(disc_, *comm_);
+  if (meltPool_) {
+    meltPool_->setup(disc_, *comm_);
+    points_.addView({"melted", 1, {}, kPointRestart, "-", "1 if the point has been liquid (melt-pool track)"},
+                    &meltPool_->meltedState());
+  }
+  if (thermal_) thermal_->registerRestart(*fields_, restart_, disc_, *connectivity_);
+  registerRestartState();
 
   const DistributionStats st = distributionStats(disc_);
   log_.line("HOTM " + version() + " on " + std::to_string(comm_->getSize()) + " MPI rank(s); input '" + inputPath_ + "'");
@@ -592,6 +649,13 @@ void Simulation::reconnect(long long step, bool force) {
     const LO nl = disc_.numOverlapNodes();
     // The kinematic update gathered the current positions already, unless the ghost layer changed since.
     if (rebuilt || overlapX_.size() != 3 * static_cast<std::size_t>(nl)) gatherOverlapPositions();
+    // The warm start is restart state: a restart rebuilds this connectivity from the same start, bit for bit.
+    std::vector<double>& lambda = connectivity_->multipliers();
+    double* w = points_.data("lme_warm_start");
+    const std::size_t n3 = 3 * static_cast<std::size_t>(disc_.numPoints());
+    if (replaying_) lambda.assign(w, w + n3);
+    else if (lambda.size() == n3) std::copy(lambda.begin(), lambda.end(), w);
+    else std::fill(w, w + n3, 0.0);
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
                                   overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl));
     connectedX_ = overlapX_;
@@ -1136,6 +1200,15 @@ void Simulation::correctGradients() {
   {
     PhaseTimer::Scope scope(timer_, "gradient correction");
     if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(mech_->settings().correctionTolerance, 2000);
+    // Its warm start before the solve is restart state (a restart redoes this solve from it).
+    WarmStart& warm = mechCorrection_->warmStart();
+    const std::size_t no = static_cast<std::size_t>(disc_.numOwnedNodes);
+    if (replaying_) {
+      warm.gid.assign(disc_.nodeGid.begin(), disc_.nodeGid.begin() + static_cast<std::ptrdiff_t>(no));
+      warm.x = mechWarmIn_;
+    } else {
+      mechWarmIn_ = warm.x.size() == 3 * no ? warm.x : std::vector<double>(3 * no, 0.0);
+    }
     const SymmetricCorrectionStats cs = mechCorrection_->compute(disc_, *connectivity_);
     correctionIterations_ += cs.iterations;
     ++correctionSolves_;
@@ -1200,7 +1273,7 @@ void Simulation::moveSurfaceGeometry() {
   // to the reference b_0 instead was measured worse: in the slumping liquid the points' F differ so much that
   // their mean is a poor nodal F, and the thermal correction's CG diverged at 32 us.)
   PhaseTimer::Scope scope(timer_, "surface geometry");
-  if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false);
+  if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false, false);
   const auto& off = connectivity_->offsets();
   const auto& nodes = connectivity_->nodes();
   const auto& N = connectivity_->shape();
@@ -1249,7 +1322,7 @@ void Simulation::lumpMomentum(double dt) {
   // Eq. 29: l_a = sum_p N_a(x_p,n+1) m_p (x_p,n+1 - x_p,n) / dt on the new connectivity, v_a = l_a / m_a. Sums
   // to the points' momentum exactly (partition of unity), which is the nodes' before the step.
   PhaseTimer::Scope scope(timer_, "momentum");
-  if (!fields_->has("momentum")) fields_->add("momentum", 3, false);
+  if (!fields_->has("momentum")) fields_->add("momentum", 3, false, false);
   const auto& off = connectivity_->offsets();
   const auto& nodes = connectivity_->nodes();
   const auto& N = connectivity_->shape();
@@ -1306,7 +1379,7 @@ void Simulation::applyForces(long long step, double dt) {
   // f_a = f_ext - f_int (A5, A6): internal forces from the stresses, gravity m_a g, tractions on the surface
   // nodes; a_a = f_a / m_a; v_n+3/2 = v_n+1/2 + (dt_n + dt_n+1)/2 a_n+1 (central difference with variable steps).
   PhaseTimer::Scope scope(timer_, "forces");
-  if (!fields_->has("force")) fields_->add("force", 3, false);
+  if (!fields_->has("force")) fields_->add("force", 3, false, false);
   const LO nl = disc_.numOverlapNodes();
   std::vector<double> f(3 * static_cast<std::size_t>(nl), 0.0);
   const double* grad = (mech_->settings().correctedGradients && mechCorrection_) ? mechCorrection_->gradients().data()
@@ -1596,7 +1669,26 @@ RunSummary Simulation::runLoop() {
   if (!setupDone_) throw Error(ExitCode::Internal, "Simulation::run() before setup()");
   const auto wallStart = std::chrono::steady_clock::now();
   TimeHistory history;
-  {
+  const bool restart = !restartFrom_.empty();
+  MPI_Comm rawComm = *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm();
+  lastOutputTime_.assign(outputs_.size(), 0.0);
+  lastOutputStep_.assign(outputs_.size(), 0);
+  if (restart) {
+    // Into the same directory: the log goes on, the time history and the writers' files are cut back to the
+    // checkpoint (what a killed run wrote after it goes), and this run's input is kept beside the first one.
+    PhaseTimer::Scope scope(timer_, "restart");
+    runOnRoot(*comm_, [&] { log_.attach(runDir_ + "/run.log", true); });
+    restoreCheckpoint();
+    runOnRoot(*comm_, [&] {
+      std::ofstream copy(runDir_ + "/input_restart_" + std::to_string(stepNow_) + ".xml");
+      copy << inputText_;
+      if (!copy.flush()) throw Error(ExitCode::Output, "output error: cannot write the input copy into " + runDir_);
+      history.reopen(runDir_ + "/time_history.csv", historyPosition_);
+    });
+    for (std::size_t k = 0; k < outputs_.size(); ++k)
+      outputs_[k].second->reopen(runDir_, outputs_[k].first, rawComm, writerStates_[k]);
+  }
+  if (!restart) {
     PhaseTimer::Scope scope(timer_, "output");
     runOnRoot(*comm_, [&] {
       createRunDirectory(runDir_, overwrite_);
@@ -1619,27 +1711,31 @@ RunSummary Simulation::runLoop() {
   // Planned steps in floating point first: Final Time / Time Step can exceed a long long.
   // With mechanics the count is an estimate from the first stable step (the step follows the state).
   const double stepsNeeded = finalTime_ > 0 ? std::ceil(finalTime_ / (mech_ ? nextMechDt_ : timeStep_) - 1e-9) : 0.0;
-  plannedSteps_ = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
+  // A restart keeps the mechanics' estimate (it came from the first step); the fixed-step count follows the input.
+  if (!(restart && mech_)) plannedSteps_ = stepsNeeded >= double(maxSteps_) ? maxSteps_ : static_cast<long long>(stepsNeeded);
   const long long plannedSteps = plannedSteps_;
   const long long statusEvery = statusInterval_ > 0 ? statusInterval_ : std::max<long long>(1, plannedSteps / 20);
   const int historyEvery = input_->sublist("Output").get<int>("Time History Interval");
 
-  double t = 0;
-  long long step = 0;
-  if (!mech_) advanceTo(0);
-  const std::vector<bool> all(outputs_.size(), true);
-  writeSnapshot(0, 0, all);
-  std::vector<double> lastOutputTime(outputs_.size(), 0.0);
-  std::vector<long long> lastOutputStep(outputs_.size(), 0);
-  if (meltPool_) meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
-  {
+  double t = restart ? tNow_ : 0.0;
+  long long step = restart ? stepNow_ : 0;
+  std::vector<double>& lastOutputTime = lastOutputTime_;
+  std::vector<long long>& lastOutputStep = lastOutputStep_;
+  if (!restart) {
+    if (!mech_) advanceTo(0);
+    const std::vector<bool> all(outputs_.size(), true);
+    writeSnapshot(0, 0, all);
+    if (meltPool_) meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
     auto g = globalQuantities(0, 0, 0);
     initialEnthalpy_ = g[14];
     if (mech_) initialMechBalance_ = g[20];  // mechanical_energy_balance_J
     runOnRoot(*comm_, [&] { history.row(g); });
+    nextDt_ = timeStep_;
   }
   const auto loopStart = std::chrono::steady_clock::now();
-  nextDt_ = timeStep_;
+  auto lastCheckpoint = loopStart;
+  installSignalHandlers();
+  int stopSignal = 0;
   // The thermal part of a status line: since the last status line, Newton iterations per (sub-)step and Krylov
   // iterations per Newton iteration; the hottest node; the melt pool now.
   long long newtonMark = 0, krylovMark = 0, subMark = 0;
@@ -1705,7 +1801,8 @@ RunSummary Simulation::runLoop() {
       const bool last = finished() && lastOutputStep[k] != step;  // the final state is always written
       if (byStep || byTime || last) {
         due[k] = anyDue = true;
-        lastOutputTime[k] = t;
+        // The final snapshot does not move the time schedule: a restart that extends the run keeps it.
+        if (byStep || byTime) lastOutputTime[k] = t;
         lastOutputStep[k] = step;
       }
     }
@@ -1721,7 +1818,33 @@ RunSummary Simulation::runLoop() {
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " its/pt (max " +
                 std::to_string(lastDiag_.maxIterations) + ")" + thermalStatus());
     }
+    // Checkpoint stage: the signal flags and the wall clock, polled on all ranks together once per step.
+    const bool wallDue = checkpointWall_ > 0 &&
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - lastCheckpoint).count() >= checkpointWall_;
+    bool asked = false;
+    const SignalRequest req = pollSignals(rawComm, wallDue, &stopSignal, &asked);
+    if (req == SignalRequest::Stop) {
+      // A snapshot for every writer that has none of this step (not counted as scheduled: a restart keeps the
+      // schedule of the uninterrupted run), then the checkpoint.
+      std::vector<bool> extra(outputs_.size(), false);
+      bool any = false;
+      for (std::size_t k = 0; k < outputs_.size(); ++k) any = (extra[k] = lastOutputStep[k] != step) || any;
+      if (any) writeSnapshot(step, t, extra);
+      historyPosition_ = 0;
+      runOnRoot(*comm_, [&] { historyPosition_ = history.position(); });
+      checkpointStage(step, t, signalName(stopSignal), true);
+      lastCheckpoint = std::chrono::steady_clock::now();
+      break;
+    }
+    const bool byStep = checkpointEvery_ > 0 && step % checkpointEvery_ == 0;
+    if (byStep || asked || (checkpointAtEnd_ && finished())) {
+      historyPosition_ = 0;
+      if (comm_->getRank() == 0) historyPosition_ = history.position();
+      checkpointStage(step, t, finished() ? "end" : req == SignalRequest::Checkpoint && !byStep && !wallDue ? "SIGUSR1" : byStep ? "step interval" : "wall time", finished() || (asked && !wallDue));
+      lastCheckpoint = std::chrono::steady_clock::now();
+    }
   }
+  restoreSignalHandlers();
   if (meltPool_) writeMeltPoolSummary();
   if (step >= maxSteps_ && t < finalTime_)
     log_.line("stopped at Maximum Steps = " + std::to_string(maxSteps_) + " before Final Time");
@@ -1781,7 +1904,244 @@ RunSummary Simulation::runLoop() {
   for (const auto& o : outputs_)
     for (const auto& f : o.second->files()) files += ", " + f;
   log_.line("results in " + sum.runDirectory + ": " + files);
+  if (stopSignal != 0) {
+    sum.interrupted = true;
+    log_.line("interrupted at step " + std::to_string(step) + ", t = " + sci(t, 6) + " s (" + signalName(stopSignal) +
+              "): snapshot and checkpoint written; restart with: hotm --restart " + sum.runDirectory +
+              (comm_->getSize() > 1 ? " (under mpirun as before)" : ""));
+  }
   return sum;
+}
+
+}  // namespace hotm
+
+namespace hotm {
+
+namespace {
+
+// The first place where two validated inputs differ in something a restart may not change ("" if none).
+// path: the list path below HOTM; mayDiffer says which paths a restart may change.
+std::string firstDifference(const Teuchos::ParameterList& was, const Teuchos::ParameterList& now,
+                            std::vector<std::string>& path,
+                            const std::function<bool(const std::vector<std::string>&)>& mayDiffer) {
+  const auto where = [&](const std::string& name) {
+    std::string s = "HOTM";
+    for (const auto& p : path) s += " -> " + p;
+    return s + " -> " + name;
+  };
+  for (auto it = now.begin(); it != now.end(); ++it) {
+    const std::string& name = now.name(it);
+    path.push_back(name);
+    const bool free = mayDiffer(path);
+    std::string d;
+    if (!was.isParameter(name)) {
+      if (!free || now.entry(it).isList()) d = where(name) + " is new (the checkpoint's input has no such entry)";
+    } else if (now.entry(it).isList() && was.getEntry(name).isList()) {
+      d = firstDifference(was.sublist(name), now.sublist(name), path, mayDiffer);
+    } else if (!free && !(now.entry(it) == was.getEntry(name))) {
+      std::ostringstream a, b;
+      a << was.getEntry(name).getAny(false);
+      b << now.entry(it).getAny(false);
+      d = where(name) + " is " + b.str() + ", the checkpoint's run had " + a.str();
+    }
+    path.pop_back();
+    if (!d.empty()) return d;
+  }
+  for (auto it = was.begin(); it != was.end(); ++it) {
+    path.push_back(was.name(it));
+    const bool free = mayDiffer(path) && !was.entry(it).isList();
+    path.pop_back();
+    if (!now.isParameter(was.name(it)) && !free)
+      return where(was.name(it)) + " is missing (the checkpoint's input has it)";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string Simulation::validatedInputXml() const {
+  std::ostringstream os;
+  Teuchos::writeParameterListToXmlOStream(*input_, os);
+  return os.str();
+}
+
+void Simulation::checkRestartInput(const CheckpointInfo& info) const {
+  // Both sides through the same XML round trip, so that equal inputs compare equal.
+  Teuchos::RCP<Teuchos::ParameterList> was, now = Teuchos::getParametersFromXmlString(validatedInputXml());
+  try {
+    was = Teuchos::getParametersFromXmlString(info.input);
+  } catch (const std::exception&) {
+    throw Error(ExitCode::Input, formatFileError("restart", restartFrom_, "the checkpoint's input cannot be read"));
+  }
+  // What a restart may change: the end of the run, output and checkpoint settings, the loads' parameters (a laser
+  // path, a power) but not which loads there are (they are time-history columns) nor their Types.
+  const auto mayDiffer = [](const std::vector<std::string>& p) {
+    if (p.empty()) return false;
+    if (p[0] == "Checkpoint") return true;
+    if (p[0] == "Time") return p.size() == 2 && (p[1] == "Final Time" || p[1] == "Maximum Steps");
+    if (p[0] == "Output") return p.size() == 2 || p[2] != "Type";
+    if (p[0] == "Heat Fluxes" || p[0] == "Tractions") return p.size() >= 3 && p[2] != "Type";
+    return false;
+  };
+  std::vector<std::string> path;
+  const std::string d = firstDifference(*was, *now, path, mayDiffer);
+  if (!d.empty())
+    throw Error(ExitCode::Input,
+                formatFileError("restart", inputPath_, "the input differs from the run being continued: " + d,
+                                "a restart may change Time/Final Time, Time/Maximum Steps, the Output settings and "
+                                "writers' intervals, the parameters of Heat Fluxes and Tractions (a laser path), and "
+                                "Checkpoint; not the geometry, mesh, materials, regions, stress models, solvers, "
+                                "time stepping, nor which loads and writers there are (docs/restart.md)"));
+}
+
+std::uint64_t Simulation::meshFingerprint() const {
+  std::uint64_t h = 0, g = 0;
+  for (LO i = 0; i < disc_.numOwnedNodes; ++i) h += hashEntity(disc_.nodeGid[i], &disc_.nodeX0[3 * i], 3);
+  for (LO p = 0; p < disc_.numPoints(); ++p) h += hashEntity(~disc_.mpGid[p], &disc_.mpVolume0[p], 1);
+  MPI_Allreduce(&h, &g, 1, MPI_UINT64_T, MPI_SUM, *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm());
+  return g;
+}
+
+void Simulation::registerRestartState() {
+  // The clock and step control, the integrals and counters of the summary, the writers' and the time history's
+  // positions. Fields live in the registries (NodalFields, PointFields) and are not listed here.
+  RestartState& r = restart_;
+  r.addCount("step", &stepNow_);
+  r.addDouble("time", &tNow_);
+  r.addDouble("next_adaptive_step", &nextDt_);
+  r.addDouble("next_mechanical_step", &nextMechDt_);
+  r.addDouble("last_thermal_time", &tThermal_);
+  r.addCount("steps_since_thermal", &sinceThermal_);
+  r.addCount("planned_steps", &plannedSteps_);
+  r.addDouble("dissipated_energy", &dissipated_);
+  r.addDouble("traction_work", &tractionWork_);
+  r.addDouble("mechanical_heat_integral", &mechHeatIntegral_);
+  r.addDouble("heat_input_integral", &heatInputIntegral_);
+  r.addDouble("constraint_heat_integral", &constraintHeatIntegral_);
+  r.addDoubles("module_heat_integrals", &moduleHeatIntegral_);
+  r.addDouble("last_heat_input", &lastHeatInput_);
+  r.addDouble("initial_enthalpy", &initialEnthalpy_);
+  r.addDouble("initial_mechanical_balance", &initialMechBalance_);
+  r.addDouble("last_max_temperature", &lastMaxTemperature_);
+  r.addDouble("ghost_radius", &ghostRadius_);
+  const std::pair<const char*, long long*> counters[] = {
+      {"thermal_newton", &thermalNewton_}, {"thermal_krylov", &thermalKrylov_}, {"thermal_substeps", &thermalSubsteps_},
+      {"thermal_rejected", &thermalRejected_}, {"ghost_rebuilds", &ghostRebuilds_},
+      {"support_enlargements", &totalEnlarged_}, {"lme_not_converged", &totalNotConverged_},
+      {"correction_iterations", &correctionIterations_}, {"correction_solves", &correctionSolves_},
+      {"correction_unconverged", &correctionUnconverged_}};
+  for (const auto& c : counters) r.addCount(c.first, c.second);
+  r.addDouble("melt_pool_length", &meltNow_.length);
+  r.addDouble("melt_pool_width", &meltNow_.width);
+  r.addDouble("melt_pool_depth", &meltNow_.depth);
+  r.addDouble("melt_pool_volume", &meltNow_.volume);
+  r.addDoubles("writer_last_output_time", &lastOutputTime_);
+  r.addCounts("writer_last_output_step", &lastOutputStep_);
+  r.addCount("time_history_bytes", &historyPosition_);
+  writerStates_.assign(outputs_.size(), "");
+  for (std::size_t k = 0; k < outputs_.size(); ++k)
+    r.addText("writer:" + outputs_[k].first, [this, k] { return outputs_[k].second->restartState(); },
+              [this, k](const std::string& s) { writerStates_[k] = s; });
+}
+
+std::vector<CheckpointSet> Simulation::checkpointSets() {
+  std::vector<CheckpointSet> sets(3);
+  CheckpointSet& nodes = sets[0];
+  nodes.name = "nodes";
+  nodes.count = static_cast<std::size_t>(disc_.numOwnedNodes);
+  nodes.globalIds = disc_.nodeGid.data();
+  for (const std::string& n : fields_->restartNames())
+    nodes.columns.push_back({n, fields_->components(n), [this, n](std::vector<double>& out) { out = fields_->ownedInterleaved(n); },
+                             [this, n](const std::vector<double>& in) { fields_->setOwnedInterleaved(n, in); }});
+  for (const NodalFields::State& st : fields_->states()) nodes.columns.push_back({st.name, st.components, st.save, st.load});
+  CheckpointSet& points = sets[1];
+  points.name = "material_points";
+  points.count = static_cast<std::size_t>(disc_.numPoints());
+  points.globalIds = disc_.mpGid.data();
+  for (const std::string& n : points_.names(kPointRestart)) {
+    const int c = points_.components(n);
+    const std::size_t len = points.count * static_cast<std::size_t>(c);
+    points.columns.push_back({n, c, [this, n, len](std::vector<double>& out) { out.assign(points_.data(n), points_.data(n) + len); },
+                              [this, n](const std::vector<double>& in) { std::copy(in.begin(), in.end(), points_.data(n)); }});
+    if (points_.spec(n).flags & kPointKeepOld)
+      points.columns.push_back({n + ":old", c,
+                                [this, n, len](std::vector<double>& out) { out.assign(points_.old(n), points_.old(n) + len); },
+                                [this, n](const std::vector<double>& in) { std::copy(in.begin(), in.end(), points_.old(n)); }});
+  }
+  // The surface's moved geometry (mechanics moves the area vectors by Nanson's formula).
+  CheckpointSet& surf = sets[2];
+  surf.name = "surface_nodes";
+  surf.count = surfaceNodeGid_.size();
+  surf.globalIds = surfaceNodeGid_.data();
+  for (auto* a : {&disc_.surfaceAreaVector, &disc_.surfaceArea, &disc_.surfaceNormal}) {
+    const int c = a == &disc_.surfaceArea ? 1 : 3;
+    surf.columns.push_back({a == &disc_.surfaceArea ? "area" : a == &disc_.surfaceNormal ? "normal" : "area_vector", c,
+                            [a](std::vector<double>& out) { out = *a; }, [a](const std::vector<double>& in) { *a = in; }});
+  }
+  return sets;
+}
+
+void Simulation::checkpointStage(long long step, double t, const std::string& why, bool toScreen) {
+  PhaseTimer::Scope scope(timer_, "checkpoint");
+  const auto t0 = std::chrono::steady_clock::now();
+  stepNow_ = step;
+  tNow_ = t;
+  CheckpointInfo info;
+  info.step = step;
+  info.time = t;
+  info.ranks = comm_->getSize();
+  info.version = version();
+  info.input = validatedInputXml();
+  info.meshFingerprint = meshFingerprint();
+  info.nodes = static_cast<long long>(disc_.numGlobalNodes);
+  info.points = static_cast<long long>(disc_.numGlobalPoints);
+  std::uintmax_t bytes = 0;
+  const std::string path = writeCheckpoint(runDir_ + "/checkpoints", *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm(),
+                                           info, restart_, checkpointSets(), static_cast<int>(checkpointKeep_), &bytes);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string line = "checkpoint (" + why + ") at step " + std::to_string(step) + ", t = " + sci(t) + " s: " +
+                           std::filesystem::path(path).filename().string() + ", " + fixed(double(bytes) / 1048576.0, 2) +
+                           " MiB in " + fixed(secs, 3) + " s";
+  if (toScreen) log_.line(line);
+  else log_.fileOnly(line);
+}
+
+void Simulation::restoreCheckpoint() {
+  MPI_Comm raw = *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_)->getRawMpiComm();
+  CheckpointInfo info;
+  runOnRoot(*comm_, [&] { info = readCheckpointInfo(restartFrom_); });
+  long long counts[2] = {info.nodes, info.points};
+  MPI_Bcast(counts, 2, MPI_LONG_LONG, 0, raw);
+  std::uint64_t fp = info.meshFingerprint;
+  MPI_Bcast(&fp, 1, MPI_UINT64_T, 0, raw);
+  const std::uint64_t mine = meshFingerprint();
+  if (counts[0] != static_cast<long long>(disc_.numGlobalNodes) || counts[1] != static_cast<long long>(disc_.numGlobalPoints) ||
+      fp != mine)
+    throw Error(ExitCode::Input, formatFileError("restart", restartFrom_,
+                                                 "the mesh differs from the checkpoint's (" + std::to_string(counts[0]) + " nodes, " +
+                                                     std::to_string(counts[1]) + " material points there; " +
+                                                     std::to_string(disc_.numGlobalNodes) + " and " +
+                                                     std::to_string(disc_.numGlobalPoints) + " now" +
+                                                     (fp != mine ? ", or other positions or volumes" : "") + ")",
+                                                 "the mesh of the run being continued: a restart may not change it"));
+  readCheckpoint(restartFrom_, raw, restart_, checkpointSets());
+  // What the step derived from that state and does not save: the connectivity (from the saved LME warm start),
+  // the mechanics' corrected gradients (from the saved correction warm start), the loads' view of the surface.
+  // The same inputs give the same values bit for bit.
+  replaying_ = true;
+  reconnect(stepNow_, true);
+  if (mech_) correctGradients();
+  replaying_ = false;
+  updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
+  // The replay moved counters and the ghost layer's reference: those come back as saved.
+  std::vector<CheckpointSet> sets = checkpointSets();
+  sets.resize(1);
+  auto& cols = sets[0].columns;
+  cols.erase(std::remove_if(cols.begin(), cols.end(), [](const CheckpointColumn& c) { return c.name != "ghost_reference"; }),
+             cols.end());
+  readCheckpoint(restartFrom_, raw, restart_, sets);
+  log_.line("restarted from " + restartFrom_ + ": step " + std::to_string(stepNow_) + ", t = " + sci(tNow_) + " s (written on " +
+            std::to_string(info.ranks) + " rank(s), continued on " + std::to_string(comm_->getSize()) + ")");
 }
 
 }  // namespace hotm

@@ -16,6 +16,7 @@
 #include "core/Hotm_PointFields.hpp"
 #include "boundary/Hotm_SurfaceState.hpp"
 #include "core/Hotm_PluginLoader.hpp"
+#include "io/Hotm_Checkpoint.hpp"
 #include "io/Hotm_RunLog.hpp"
 #include "analysis/Hotm_MeltPool.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
@@ -40,6 +41,7 @@ struct RunSummary {
   double finalTime = 0;
   std::string runDirectory;
   double wallSeconds = 0;
+  bool interrupted = false;  // stopped by SIGTERM/SIGINT after writing a checkpoint (the driver exits 7)
 };
 
 class Simulation {
@@ -47,8 +49,10 @@ class Simulation {
   // The top-level schema (fixed sublists; the named sublists are validated by their registries).
   static std::shared_ptr<const ParameterSchema> schema();
 
+  // restartDirectory: continue the run in that directory from its newest checkpoint (docs/restart.md); the input
+  // may differ from the checkpoint's only where a restart allows it (checked here, before anything is written).
   Simulation(Teuchos::RCP<Teuchos::ParameterList> input, const std::string& inputPath, const std::string& inputText,
-             Teuchos::RCP<const Teuchos::Comm<int>> comm);
+             Teuchos::RCP<const Teuchos::Comm<int>> comm, const std::string& restartDirectory = "");
   ~Simulation();
 
   void setup();
@@ -93,6 +97,14 @@ class Simulation {
   void writeSnapshot(long long step, double t, const std::vector<bool>& due);
   RunSummary runLoop();
   InputContext ctx(const std::string& list) const;
+  // Restart (io/Hotm_Checkpoint, docs/restart.md).
+  void registerRestartState();                        // the global values, at the end of setup
+  std::vector<CheckpointSet> checkpointSets();        // the registries' restart fields as the file's sets
+  void checkpointStage(long long step, double t, const std::string& why, bool toScreen);
+  void restoreCheckpoint();                           // state of the checkpoint, then what the step derived from it
+  void checkRestartInput(const CheckpointInfo& info) const;
+  std::uint64_t meshFingerprint() const;              // collective
+  std::string validatedInputXml() const;
 
   Teuchos::RCP<Teuchos::ParameterList> input_;
   std::string inputPath_, inputText_;
@@ -158,6 +170,17 @@ class Simulation {
   bool overwrite_ = false;
   int statusInterval_ = 0;
   bool setupDone_ = false;
+  // Restart state and checkpoints.
+  RestartState restart_;
+  std::string restartFrom_;                       // checkpoint being restarted from ("" for a new run)
+  long long checkpointEvery_ = 0, checkpointKeep_ = 2, historyPosition_ = 0, stepNow_ = 0;
+  double checkpointWall_ = 0;                     // s of wall time between checkpoints (0: none by time)
+  bool checkpointAtEnd_ = true, replaying_ = false;
+  std::vector<double> lastOutputTime_;            // per writer: time and step of its last snapshot
+  std::vector<long long> lastOutputStep_;
+  std::vector<std::string> writerStates_;         // restart: each writer's state from the checkpoint
+  std::vector<double> mechWarmIn_;                // the mechanics correction's warm start before its last solve
+  std::vector<GO> surfaceNodeGid_;                // global id of each owned surface node (checkpoint set)
 };
 
 }  // namespace hotm

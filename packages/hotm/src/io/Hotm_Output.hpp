@@ -45,6 +45,11 @@ class Output {
   // Points (3 per point, m, fixed in space) at which the writer wants the fields sampled: the run loop then adds
   // a set "probes" (all entries on rank 0) with the LME-interpolated fields to the writer's snapshots.
   virtual std::vector<double> probePoints() const { return {}; }
+  // Restart (io/Hotm_Checkpoint): what the writer has written so far, as text kept in each checkpoint (rank 0's
+  // is kept); reopen() continues into the same files after a restart from that state, dropping whatever was
+  // written after it. A writer without restart support refuses the restart.
+  virtual std::string restartState() const { return ""; }
+  virtual void reopen(const std::string& runDirectory, const std::string& name, MPI_Comm comm, const std::string& state);
 };
 
 template <>

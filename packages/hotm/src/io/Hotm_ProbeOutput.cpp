@@ -2,6 +2,7 @@
 // uniformly sampled line), written by rank 0 to <name>.csv, one row per probe and output time. Values come from
 // the LME interpolant (analysis/Hotm_Probes), not from the nearest node: nodal values are LME coefficients.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -90,6 +91,28 @@ class ProbeOutput : public Output {
 
   void close() override {
     if (out_.is_open()) out_.close();
+  }
+
+  // The CSV's length in bytes (rank 0): a restart cuts the file there and appends.
+  std::string restartState() const override {
+    return rank_ == 0 && out_.is_open() ? std::to_string(static_cast<long long>(const_cast<std::ofstream&>(out_).tellp())) : "0";
+  }
+
+  void reopen(const std::string& runDirectory, const std::string& name, MPI_Comm comm, const std::string& state) override {
+    MPI_Comm_rank(comm, &rank_);
+    file_ = name + ".csv";
+    path_ = runDirectory + "/" + file_;
+    std::string err;
+    if (rank_ == 0) {
+      std::error_code ec;
+      std::filesystem::resize_file(path_, std::stoull(state.empty() ? "0" : state), ec);
+      if (ec) err = "output error: cannot continue " + path_ + ": " + ec.message();
+      out_.open(path_, std::ios::app);
+      if (!out_) err = "output error: cannot write " + path_;
+    }
+    int bad = err.empty() ? 0 : 1, any = 0;
+    MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
+    if (any) throw Error(ExitCode::Output, err.empty() ? "output error: cannot write " + path_ + " (on rank 0)" : err);
   }
   std::vector<std::string> files() const override { return {file_}; }
 

@@ -12,7 +12,7 @@ class RunLog {
   explicit RunLog(bool active) : active_(active) {}
   void line(const std::string& s);
   void fileOnly(const std::string& s);  // into run.log only (if attached)
-  void attach(const std::string& path);  // start mirroring into the file
+  void attach(const std::string& path, bool append = false);  // start mirroring into the file
   void setQuiet(bool q) { quiet_ = q; }
 
  private:
@@ -26,6 +26,9 @@ class TimeHistory {
  public:
   void open(const std::string& path, const std::vector<std::string>& columns);
   void row(const std::vector<double>& values);
+  // Restart: the file's length now, and continuing a file cut back to such a length (header kept).
+  long long position();
+  void reopen(const std::string& path, long long position);
 
  private:
   std::ofstream out_;

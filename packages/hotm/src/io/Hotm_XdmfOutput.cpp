@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -142,6 +143,73 @@ class XdmfOutput : public Output {
   }
 
   void close() override {}
+
+  // One line per snapshot ("E group step time"), per set ("S name topology count") and per field ("F name comps").
+  std::string restartState() const override {
+    std::ostringstream os;
+    os << std::hexfloat;
+    for (const Entry& e : entries_) {
+      os << "E " << e.group << ' ' << e.step << ' ' << e.time << '\n';
+      for (const SetEntry& se : e.sets) {
+        os << "S " << se.name << ' ' << se.topology << ' ' << se.count << '\n';
+        for (const auto& f : se.fields) os << "F " << f.first << ' ' << f.second << '\n';
+      }
+    }
+    return os.str();
+  }
+
+  void reopen(const std::string& runDirectory, const std::string& name, MPI_Comm comm, const std::string& state) override {
+    comm_ = comm;
+    MPI_Comm_rank(comm_, &rank_);
+    dir_ = runDirectory;
+    stem_ = name;
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    entries_.clear();
+    std::istringstream in(state);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string tag, a, b;
+      ls >> tag;
+      if (tag == "E") {
+        Entry e;
+        ls >> e.group >> e.step >> a;
+        e.time = std::strtod(a.c_str(), nullptr);
+        entries_.push_back(e);
+      } else if (tag == "S" && !entries_.empty()) {
+        SetEntry se;
+        ls >> se.name >> se.topology >> se.count;
+        entries_.back().sets.push_back(se);
+      } else if (tag == "F" && !entries_.empty() && !entries_.back().sets.empty()) {
+        int c = 1;
+        ls >> a >> c;
+        entries_.back().sets.back().fields.push_back({a, c});
+      }
+    }
+    // Snapshots written after the checkpoint go: their groups are unlinked (the space is not reclaimed).
+    const std::string path = dir_ + "/" + h5Name();
+    {
+      H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+      H5Pset_fapl_mpio(fapl.get(), comm_, MPI_INFO_NULL);
+      H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose);
+      check(f.ok(), "cannot open the HDF5 file " + path + " to continue it");
+      for (std::size_t k = entries_.size();; ++k) {
+        const std::string g = "/step_" + std::to_string(k);
+        if (H5Lexists(f.get(), g.c_str(), H5P_DEFAULT) <= 0) break;
+        check(H5Ldelete(f.get(), g.c_str(), H5P_DEFAULT) >= 0, "cannot remove " + g + " from " + path);
+      }
+      check(f.release() >= 0, "cannot close (flush) the HDF5 file " + path);
+    }
+    std::string err;
+    if (rank_ == 0) {
+      try {
+        writeXmf();
+      } catch (const std::exception& e) {
+        err = e.what();
+      }
+    }
+    agree(comm_, err);
+  }
 
   std::vector<std::string> files() const override { return {h5Name(), stem_ + ".xmf"}; }
 

@@ -7,11 +7,14 @@ namespace hotm {
 
 NodalFields::NodalFields(const LocalDiscretization& d) : d_(d) {}
 
-void NodalFields::add(const std::string& name, int components, bool output) {
+void NodalFields::add(const std::string& name, int components, bool output, bool restart) {
   if (fields_.count(name)) throw Error(ExitCode::Internal, "nodal field '" + name + "' registered twice");
+  for (const State& s : states_)
+    if (s.name == name) throw Error(ExitCode::Internal, "nodal field '" + name + "' is also a registered state");
   Field f;
   f.components = components;
   f.output = output;
+  f.restart = restart;
   f.owned = Teuchos::rcp(new mv_t(d_.ownedNodeMap, components, true));
   f.overlap = Teuchos::rcp(new mv_t(d_.overlapNodeMap, components, true));
   fields_[name] = f;
@@ -67,6 +70,34 @@ std::vector<std::string> NodalFields::outputNames() const {
   for (const auto& n : order_)
     if (fields_.at(n).output) v.push_back(n);
   return v;
+}
+
+std::vector<std::string> NodalFields::restartNames() const {
+  std::vector<std::string> v;
+  for (const auto& n : order_)
+    if (fields_.at(n).restart) v.push_back(n);
+  return v;
+}
+
+void NodalFields::setOwnedInterleaved(const std::string& name, const std::vector<double>& values) {
+  Field& f = get(name);
+  const std::size_t n = f.owned->getLocalLength();
+  if (values.size() != n * static_cast<std::size_t>(f.components))
+    throw Error(ExitCode::Internal, "nodal field '" + name + "': " + std::to_string(values.size()) + " values for " +
+                                        std::to_string(n) + " owned nodes");
+  {
+    auto v = f.owned->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < f.components; ++c) v(i, c) = values[i * f.components + c];
+  }
+  f.overlap->doImport(*f.owned, *d_.nodeImporter, Tpetra::INSERT);
+}
+
+void NodalFields::addState(State s) {
+  if (fields_.count(s.name)) throw Error(ExitCode::Internal, "nodal state '" + s.name + "' is also a field");
+  for (const State& o : states_)
+    if (o.name == s.name) throw Error(ExitCode::Internal, "nodal state '" + s.name + "' registered twice");
+  states_.push_back(std::move(s));
 }
 
 }  // namespace hotm

@@ -52,6 +52,8 @@ class IntegrationCorrection {
   // 3 per material point: xibar_p = sum_b N_b(x_p) xi_b (m^-1).
   const std::vector<double>& xibar() const { return xibar_; }
   const IntegrationCorrectionStats& stats() const { return stats_; }
+  // The next solve's start (restart saves and restores it).
+  WarmStart& warmStart() { return warm_; }
 
  private:
   double tolerance_;

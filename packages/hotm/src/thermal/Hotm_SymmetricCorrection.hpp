@@ -54,6 +54,8 @@ class SymmetricCorrection {
   SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c);
   // G^, 3 per support entry of the connectivity last computed.
   const std::vector<double>& gradients() const { return gradients_; }
+  // The next solve's start (restart saves and restores it).
+  WarmStart& warmStart() { return warm_; }
 
  private:
   double tolerance_;

@@ -28,6 +28,8 @@
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_ConductionKernels.hpp"
 #include "thermal/Hotm_IntegrationCorrection.hpp"
+#include "io/Hotm_Checkpoint.hpp"
+#include "parallel/Hotm_NodalFields.hpp"
 
 namespace hotm {
 
@@ -481,6 +483,44 @@ void ThermalSolver::validatePassThrough(const Teuchos::ParameterList& ls) const 
 
 ThermalSolver::~ThermalSolver() = default;
 
+void ThermalSolver::registerRestart(NodalFields& fields, RestartState& state, const LocalDiscretization& d,
+                                    const MeshfreeConnectivity& c) {
+  state.addDouble("thermal_previous_dt", &previousDt_);
+  const std::size_t no = static_cast<std::size_t>(d.numOwnedNodes);
+  fields.addState({"thermal_previous_temperature", 1,
+                   [this, no](std::vector<double>& out) {
+                     out.assign(no, 0.0);
+                     if (previous_.is_null()) return;
+                     auto v = previous_->getLocalViewHost(Tpetra::Access::ReadOnly);
+                     for (std::size_t i = 0; i < no; ++i) out[i] = v(i, 0);
+                   },
+                   [this, &d, no](const std::vector<double>& in) {
+                     previous_ = Teuchos::rcp(new mv_t(d.ownedNodeMap, 1));
+                     auto v = previous_->getLocalViewHost(Tpetra::Access::OverwriteAll);
+                     for (std::size_t i = 0; i < no; ++i) v(i, 0) = in[i];
+                   }});
+  state.addText("thermal_correction_current",
+                [this, &d, &c] { return vci_ && vciGeneration_ == c.generation() && vciDisc_ == &d ? "1" : "0"; },
+                [this](const std::string& s) { vciCurrentLoaded_ = s == "1"; });
+  for (int k = 0; k < 2; ++k)
+    fields.addState({k == 0 ? "thermal_correction_warm_start_before" : "thermal_correction_warm_start_after", 3,
+                     [this, k, no](std::vector<double>& out) {
+                       const std::vector<double>* src = k == 0 ? &vciWarmIn_ : (vci_ ? &vci_->warmStart().x : nullptr);
+                       if (src && src->size() == 3 * no) out = *src;
+                       else out.assign(3 * no, 0.0);
+                     },
+                     [this, k, &d, no](const std::vector<double>& in) {
+                       vciWarmLoaded_[k] = in;
+                       if (k == 0) return;
+                       // Both copies are in: the new correction starts from the one that reproduces the run.
+                       if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
+                       WarmStart& w = vci_->warmStart();
+                       w.gid.assign(d.nodeGid.begin(), d.nodeGid.begin() + static_cast<std::ptrdiff_t>(no));
+                       w.x = vciWarmLoaded_[vciCurrentLoaded_ ? 0 : 1];
+                       vciGeneration_ = 0;  // recomputed at the next step
+                     }});
+}
+
 void ThermalSolver::accept(const mv_t& Tn, double dt) {
   if (integrator_ != "BDF2") return;
   if (previous_.is_null() || !previous_->getMap()->isSameAs(*Tn.getMap()))
@@ -905,6 +945,7 @@ ThermalStepResult ThermalSolver::step(double dt, const LocalDiscretization& d, c
     const double cpu0 = cpuNow();
     if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
     if (vciGeneration_ != c.generation() || vciDisc_ != &d) {
+      vciWarmIn_ = vci_->warmStart().x;  // for a checkpoint: this solve can be redone exactly
       const auto st = vci_->compute(d, c);
       res.correctionIterations = st.iterations;
       res.correctionResidual = st.finalResidual;

@@ -36,6 +36,8 @@ class Preconditioner;
 namespace hotm {
 
 class MatrixFreeJacobian;
+class NodalFields;
+class RestartState;
 class IntegrationCorrection;
 // What the matrix-free operator reads ("Matrix-Free Gradients").
 enum class MatrixFreeGradients { Compressed, Double };
@@ -96,6 +98,12 @@ class ThermalSolver {
   // The next step() uses the BDF2 formula (BDF2 chosen and a step accepted since the start or the last rejection).
   bool nextStepIsBdf2() const { return integrator_ == "BDF2" && !previous_.is_null() && previousDt_ > 0; }
   const std::string& integrator() const { return integrator_; }
+  // Restart (io/Hotm_Checkpoint): registers the solver's state with the run's registries: BDF2's T^n-1 and its
+  // step, and the integration correction's warm start. That warm start is saved twice, as it was before and after
+  // the last correction solve: a restart recomputes the correction (it is not saved), from the "before" copy when
+  // the connectivity has not changed since (the same solve again, the same xi), else from the "after" copy (what
+  // the next solve starts from). c: the run's connectivity (its generation tells whether the correction is current).
+  void registerRestart(NodalFields& fields, RestartState& state, const LocalDiscretization& d, const MeshfreeConnectivity& c);
 
 
  private:
@@ -119,6 +127,9 @@ class ThermalSolver {
   double correctionTolerance_ = 1e-4;
   bool correctionTwoLevel_ = true;     // the correction's CG with the coarse level (thermal/Hotm_CoarseSpace)
   std::unique_ptr<IntegrationCorrection> vci_;
+  std::vector<double> vciWarmIn_;  // the correction's warm start before its last solve (owned nodes, 3 each)
+  std::vector<double> vciWarmLoaded_[2];  // restart: the loaded "before" and "after" copies
+  bool vciCurrentLoaded_ = false;
   std::uint64_t vciGeneration_ = 0;
   const LocalDiscretization* vciDisc_ = nullptr;
   Teuchos::RCP<mv_t> previous_;  // T^n-1 (owned) for BDF2

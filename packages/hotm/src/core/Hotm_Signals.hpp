@@ -1,0 +1,25 @@
+#pragma once
+// SIGTERM, SIGINT and SIGUSR1 during a run. The handler only sets a flag; the run loop polls the flags once per
+// step on all ranks together (one reduction), so that every rank finishes the same step and then acts:
+//   SIGTERM, SIGINT: write a snapshot and a checkpoint, log "interrupted at step N ...", exit with
+//                    ExitCode::Interrupted (a second SIGINT/SIGTERM while that is under way kills at once);
+//   SIGUSR1:         write a checkpoint and go on.
+// mpirun forwards SIGTERM and SIGINT to the ranks; a signal sent to one rank only is seen by all at the next poll.
+#include <mpi.h>
+
+namespace hotm {
+
+enum class SignalRequest { None = 0, Checkpoint = 1, Stop = 2 };
+
+// Installs the handlers (idempotent). The previous dispositions come back with restoreSignalHandlers().
+void installSignalHandlers();
+void restoreSignalHandlers();
+
+// Collective: what any rank was asked since the last poll (Stop wins over Checkpoint); `signal` gets the number
+// of the stopping signal. wallDue: this rank's wish for a checkpoint (wall-time interval), combined too.
+SignalRequest pollSignals(MPI_Comm comm, bool wallDue, int* signal, bool* checkpointWanted);
+
+// "SIGTERM", "SIGINT", ...
+const char* signalName(int sig);
+
+}  // namespace hotm
