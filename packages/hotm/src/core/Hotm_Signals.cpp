@@ -9,8 +9,10 @@ namespace {
 volatile std::sig_atomic_t gStop = 0;        // the stopping signal's number, 0 if none
 volatile std::sig_atomic_t gCheckpoint = 0;  // SIGUSR1 seen
 bool gInstalled = false;
-struct sigaction gOld[3];
-const int kSignals[3] = {SIGTERM, SIGINT, SIGUSR1};
+struct sigaction gOld[4];
+// SIGUSR2 stops like SIGTERM: Open MPI's mpirun forwards it to the ranks at once (SIGTERM and SIGINT it delivers
+// only after odls_base_sigkill_timeout, then kills; docs/restart.md).
+const int kSignals[4] = {SIGTERM, SIGINT, SIGUSR1, SIGUSR2};
 
 extern "C" void onSignal(int sig) {
   if (sig == SIGUSR1) {
@@ -32,7 +34,7 @@ void installSignalHandlers() {
   if (gInstalled) return;
   gStop = 0;
   gCheckpoint = 0;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 4; ++k) {
     struct sigaction sa {};
     sa.sa_handler = onSignal;
     sigemptyset(&sa.sa_mask);
@@ -44,7 +46,7 @@ void installSignalHandlers() {
 
 void restoreSignalHandlers() {
   if (!gInstalled) return;
-  for (int k = 0; k < 3; ++k) sigaction(kSignals[k], &gOld[k], nullptr);
+  for (int k = 0; k < 4; ++k) sigaction(kSignals[k], &gOld[k], nullptr);
   gInstalled = false;
 }
 
@@ -63,6 +65,7 @@ const char* signalName(int sig) {
     case SIGTERM: return "SIGTERM";
     case SIGINT: return "SIGINT";
     case SIGUSR1: return "SIGUSR1";
+    case SIGUSR2: return "SIGUSR2";
     default: return "a signal";
   }
 }

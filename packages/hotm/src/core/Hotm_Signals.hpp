@@ -1,10 +1,12 @@
 #pragma once
 // SIGTERM, SIGINT and SIGUSR1 during a run. The handler only sets a flag; the run loop polls the flags once per
 // step on all ranks together (one reduction), so that every rank finishes the same step and then acts:
-//   SIGTERM, SIGINT: write a snapshot and a checkpoint, log "interrupted at step N ...", exit with
+//   SIGTERM, SIGINT, SIGUSR2: write a snapshot and a checkpoint, log "interrupted at step N ...", exit with
 //                    ExitCode::Interrupted (a second SIGINT/SIGTERM while that is under way kills at once);
 //   SIGUSR1:         write a checkpoint and go on.
-// mpirun forwards SIGTERM and SIGINT to the ranks; a signal sent to one rank only is seen by all at the next poll.
+// Open MPI's mpirun forwards SIGUSR1 and SIGUSR2 to the ranks at once; SIGTERM and SIGINT it passes on only after
+// odls_base_sigkill_timeout seconds and kills the ranks as long again later (docs/restart.md). A signal sent to
+// one rank only is seen by all at the next poll.
 #include <mpi.h>
 
 namespace hotm {
