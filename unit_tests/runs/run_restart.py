@@ -1,0 +1,223 @@
+#!/usr/bin/env python3
+"""Checkpoint/restart and signal tests (docs/restart.md). Each case compares a run that was stopped and continued
+with `hotm --restart` against the same run done in one go:
+  same     stopped by Maximum Steps (an allowed change), continued with the full input on the same ranks:
+           every restart field of the final checkpoint (nodes, material points, surface nodes), the final
+           snapshot and time_history.csv must be bit-identical;
+  sigkill  (np 1) checkpoints every 5 steps, SIGKILL once one exists: the restart from it is bit-identical too;
+  sigterm  SIGTERM to the hotm processes (what a batch system sends): exit 7, the "interrupted at step N" line in
+           run.log and on the screen, a checkpoint of step N, and a bit-identical continuation; with np 2 also
+           SIGTERM to mpirun (Open MPI passes it on after odls_base_sigkill_timeout and exits 1 itself) and SIGUSR2
+           to mpirun (forwarded at once: exit 7);
+  ranks    (np 2) stopped on 1 rank, continued on 2: every temperature within the tolerance of docs/restart.md of
+           the 2-rank run done in one go.
+usage: run_restart.py <thermal|mechanics> <np> <cases,...> <hotm> <source dir> [mpiexec and flags...]"""
+import csv, os, re, shutil, signal, subprocess, struct, sys, tempfile, time
+
+kind, np_, cases, hotm, src = sys.argv[1], int(sys.argv[2]), sys.argv[3].split(","), sys.argv[4], sys.argv[5]
+mpiexec = sys.argv[6:]
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def cmd(n, args):
+    return (mpiexec + ["-np", str(n)] if n > 1 else []) + [hotm] + args
+
+
+if kind == "thermal":
+    text = open(os.path.join(src, "unit_tests/runs/restart/laser_powder_coarse.xml")).read()
+    text = text.replace("MATERIAL_FILE", os.path.join(src, "xml_inputs/materials/Ti-6Al-4V.xml"))
+    stop_after = 15
+else:
+    # The gravity column of unit_tests/mechanics, coarser and 0.25 us long (about 150 explicit steps).
+    text = open(os.path.join(src, "unit_tests/mechanics/gravity_column.xml")).read()
+    text = text.replace('value="2e-6"', 'value="2.5e-7"').replace('value="5e-7"', 'value="1e-7"')
+    text = text.replace('name="Element Size" type="double" value="4e-5"', 'name="Element Size" type="double" value="5e-5"')
+    stop_after = 60
+
+
+def variant(path, run_dir, max_steps=None, checkpoint_every=None):
+    t = re.sub(r'(name="Run Directory" type="string" value=")[^"]*', r"\g<1>" + run_dir, text)
+    if max_steps:
+        t = t.replace('<Parameter name="Time Step"', f'<Parameter name="Maximum Steps" type="int" value="{max_steps}"/>'
+                      '<Parameter name="Time Step"', 1)
+    if checkpoint_every:
+        t = t.replace("</ParameterList>\n</ParameterList>", "</ParameterList>\n<ParameterList name=\"Checkpoint\">"
+                      f"<Parameter name=\"Step Interval\" type=\"int\" value=\"{checkpoint_every}\"/></ParameterList>\n</ParameterList>")
+    open(path, "w").write(t)
+    return path
+
+
+def run(n, args, cwd, what):
+    p = subprocess.run(cmd(n, args), cwd=cwd, capture_output=True, text=True, env=env)
+    check(p.returncode == 0, f"{what}: exit code {p.returncode}")
+    if p.returncode != 0:
+        print(p.stdout[-2000:], p.stderr[-2000:])
+    return p
+
+
+def last_checkpoint(d):
+    steps = [int(m.group(1)) for f in os.listdir(os.path.join(d, "checkpoints"))
+             for m in [re.fullmatch(r"checkpoint_(\d+)\.h5", f)] if m]
+    return max(steps) if steps else None
+
+
+def xmf_groups(d):
+    return re.findall(r'<Grid Name="(step_\d+)" GridType="Collection" CollectionType="Spatial">\s*<Time Value="([^"]+)"',
+                      open(os.path.join(d, "fields.xmf")).read())
+
+
+def identical(ref, d, what):
+    """Every restart field of the final checkpoints, the final snapshot and the time history, bit for bit."""
+    a, b = last_checkpoint(ref), last_checkpoint(d)
+    check(a == b and a is not None, f"{what}: final checkpoint at step {b} (uninterrupted: {a})")
+    if a != b or a is None:
+        return
+    for g in ("nodes", "material_points", "surface_nodes"):
+        r = subprocess.run(["h5diff", f"{ref}/checkpoints/checkpoint_{a}.h5", f"{d}/checkpoints/checkpoint_{b}.h5",
+                            "/" + g, "/" + g], capture_output=True, text=True)
+        check(r.returncode == 0, f"{what}: checkpoint /{g}: every field bit-identical" + ("" if r.returncode == 0 else ": " + r.stdout[-400:]))
+    ga, gb = xmf_groups(ref)[-1], xmf_groups(d)[-1]
+    check(ga[1] == gb[1], f"{what}: final snapshot at t = {gb[1]} (uninterrupted {ga[1]})")
+    r = subprocess.run(["h5diff", f"{ref}/fields.h5", f"{d}/fields.h5", "/" + ga[0], "/" + gb[0]], capture_output=True, text=True)
+    check(r.returncode == 0, f"{what}: final snapshot /{gb[0]} bit-identical to /{ga[0]}")
+    # Every snapshot of the uninterrupted run is there (the restarted run has the one written when it stopped too).
+    times_b = [t for _, t in xmf_groups(d)]
+    check(all(t in times_b for _, t in xmf_groups(ref)), f"{what}: every snapshot time of the uninterrupted run is in fields.xmf")
+    same = open(f"{ref}/time_history.csv").read() == open(f"{d}/time_history.csv").read()
+    check(same, f"{what}: time_history.csv identical")
+    if os.path.exists(f"{ref}/probes.csv"):
+        pa = [l for l in open(f"{ref}/probes.csv")]
+        pb = [l for l in open(f"{d}/probes.csv")]
+        check(all(l in pb for l in pa), f"{what}: every probe row of the uninterrupted run is in probes.csv")
+
+
+def dataset(path, name):
+    with tempfile.NamedTemporaryFile() as f:
+        subprocess.run(["h5dump", "-d", name, "-b", "LE", "-o", f.name, path], check=True, capture_output=True)
+        raw = open(f.name, "rb").read()
+    return raw
+
+
+def by_gid(path, group, field):
+    gid = struct.unpack(f"<{len(dataset(path, group + '/global_id')) // 8}q", dataset(path, group + "/global_id"))
+    raw = dataset(path, group + "/" + field)
+    vals = struct.unpack(f"<{len(raw) // 8}d", raw)
+    c = len(vals) // len(gid)
+    return {g: vals[c * i:c * i + c] for i, g in enumerate(gid)}
+
+
+def start(n, args, cwd, extra_env=None):
+    return subprocess.Popen(cmd(n, args), cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            env=dict(env, **(extra_env or {})))
+
+
+def wait_rows(d, rows, proc, limit=120):
+    t0 = time.time()
+    while time.time() - t0 < limit and proc.poll() is None:
+        try:
+            if sum(1 for _ in open(os.path.join(d, "time_history.csv"))) >= rows:
+                return True
+        except OSError:
+            pass
+        time.sleep(0.02)
+    return False
+
+
+def interrupted(d, out, what):
+    m = re.search(r"interrupted at step (\d+), t = \S+ s \((SIG\w+)\): snapshot and checkpoint written; restart with: "
+                  r"hotm --restart \S+", open(os.path.join(d, "run.log")).read())
+    check(m is not None, f"{what}: run.log has the 'interrupted at step N ... restart with' line")
+    check(m is not None and m.group(0) in out, f"{what}: the screen has it too")
+    if m:
+        check(last_checkpoint(d) == int(m.group(1)), f"{what}: checkpoint of step {m.group(1)} written")
+
+
+with tempfile.TemporaryDirectory() as work:
+    full = variant(os.path.join(work, "full.xml"), "ref")
+    run(np_, [full], work, f"np{np_} uninterrupted")
+    ref = os.path.join(work, "ref")
+    if "same" in cases:
+        run(np_, [variant(os.path.join(work, "part.xml"), "same", max_steps=stop_after)], work, f"np{np_} first part")
+        run(np_, ["--restart", "same", full], work, f"np{np_} restart")
+        identical(ref, os.path.join(work, "same"), f"np{np_} restart after Maximum Steps")
+    if "sigkill" in cases:
+        p = start(np_, [variant(os.path.join(work, "kill.xml"), "kill", checkpoint_every=5)], work)
+        t0 = time.time()
+        while p.poll() is None and (not os.path.isdir(f"{work}/kill/checkpoints") or (last_checkpoint(f"{work}/kill") or 0) < 10) \
+                and time.time() - t0 < 120:
+            time.sleep(0.01)
+        killed = p.poll() is None
+        p.kill()  # SIGKILL to the process this script started
+        p.wait()
+        check(killed, "SIGKILL: the run was still going when killed")
+        print(f"     killed after checkpoint {last_checkpoint(f'{work}/kill')}")
+        run(np_, ["--restart", "kill", full], work, f"np{np_} restart after SIGKILL")
+        identical(ref, os.path.join(work, "kill"), f"np{np_} restart after SIGKILL")
+    if "sigterm" in cases:
+        targets = ["ranks"] + (["mpirun-usr2", "mpirun-term"] if np_ > 1 else [])
+        for target in targets:
+            d = "term_" + target.replace("-", "_")
+            # mpirun passes SIGTERM on after odls_base_sigkill_timeout and kills as long after: time for a step
+            # and the checkpoint (docs/restart.md); that run is made long enough to be still going then.
+            extra = {"OMPI_MCA_odls_base_sigkill_timeout": "3"} if target == "mpirun-term" else None
+            xml = variant(os.path.join(work, d + ".xml"), d)
+            if target != "ranks":
+                t = open(xml).read()
+                open(xml, "w").write(re.sub(r'(name="Final Time" type="double" value=")([^"]*)',
+                                            lambda m: m.group(1) + repr(100 * float(m.group(2))), t))
+            p = start(np_, [xml], work, extra)
+            ok = wait_rows(os.path.join(work, d), 6, p)
+            check(ok, f"{target}: the run was going when signalled")
+            if np_ > 1 and target == "ranks":
+                # What a batch system does: SIGTERM to every rank (the children of mpirun).
+                for k in subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split():
+                    os.kill(int(k), signal.SIGTERM)
+            else:
+                p.send_signal(signal.SIGUSR2 if target == "mpirun-usr2" else signal.SIGTERM)
+            out = p.communicate()[0]
+            expect = 1 if target == "mpirun-term" else 7  # Open MPI's mpirun exits 1 after a SIGTERM of its own
+            check(p.returncode == expect, f"np{np_} {target}: exit code {p.returncode} (expected {expect})")
+            if p.returncode != expect:
+                print(out[-2000:])
+            interrupted(os.path.join(work, d), out, f"np{np_} {target}")
+            if target == "ranks":
+                run(np_, ["--restart", d, full], work, f"np{np_} restart after {target}")
+                identical(ref, os.path.join(work, d), f"np{np_} restart after {target}")
+            else:
+                # The checkpoint restarts: two more steps (Maximum Steps may change on a restart).
+                n = last_checkpoint(os.path.join(work, d)) or 0
+                t = open(xml).read()
+                open(xml, "w").write(t.replace('<Parameter name="Time Step"',
+                                     f'<Parameter name="Maximum Steps" type="int" value="{n + 2}"/><Parameter name="Time Step"', 1))
+                r = run(np_, ["--restart", d, xml], work, f"np{np_} restart after {target}")
+                check(f"restarted from" in r.stdout and last_checkpoint(os.path.join(work, d)) == n + 2,
+                      f"np{np_} restart after {target}: continued from step {n} to step {n + 2}")
+    if "ranks" in cases:
+        run(1, [variant(os.path.join(work, "r1.xml"), "ranks", max_steps=stop_after)], work, "np1 first part")
+        run(np_, ["--restart", "ranks", full], work, f"np{np_} restart of the np1 run")
+        a = last_checkpoint(ref)
+        b = last_checkpoint(os.path.join(work, "ranks"))
+        check(a == b, f"1 -> {np_} ranks: the same number of steps ({b}, uninterrupted {a})")
+        if a == b:
+            Ta = by_gid(f"{ref}/checkpoints/checkpoint_{a}.h5", "/nodes", "temperature")
+            Tb = by_gid(f"{work}/ranks/checkpoints/checkpoint_{b}.h5", "/nodes", "temperature")
+            diff = max(abs(Ta[g][0] - Tb[g][0]) for g in Ta)
+            # docs/restart.md: steps x Newton Tolerance x Maximum Temperature Change = 40 x 1e-8 x 500 K.
+            tol = 40 * 1e-8 * 500
+            check(diff <= tol, f"1 -> {np_} ranks: max |T - T_uninterrupted| = {diff:.3e} K <= {tol:.1e} K")
+    if failures:
+        keep = os.path.join(tempfile.gettempdir(), f"hotm_restart_{kind}_np{np_}_failed")
+        shutil.rmtree(keep, ignore_errors=True)
+        shutil.copytree(work, keep)
+        print("runs kept in", keep)
+
+if failures:
+    sys.exit(f"{len(failures)} check(s) failed")
+print("all restart checks passed")
