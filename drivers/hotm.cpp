@@ -4,6 +4,7 @@
 #include <Tpetra_Core.hpp>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -140,6 +141,9 @@ int main(int argc, char** argv) {
       }
       if (!restartDirectory.empty() && !runDirectory.empty())
         throw hotm::Error(hotm::ExitCode::Usage, "--restart continues the run in its own directory; --run-directory cannot be given with it");
+      if (!restartDirectory.empty() && !std::filesystem::is_directory(restartDirectory))
+        throw hotm::Error(hotm::ExitCode::Input, hotm::formatFileError("restart", restartDirectory,
+                                                                       "no such run directory to continue"));
       if (input.empty() && !restartDirectory.empty()) input = restartDirectory + "/input.xml";
       if (input.empty()) throw hotm::Error(hotm::ExitCode::Usage, "no input file given\n" + std::string(kUsage));
       if (!restartDirectory.empty()) runDirectory = restartDirectory;

@@ -105,3 +105,27 @@ set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROC
 add_test(NAME mechanics_gravity_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mechanics/check_column.py
          $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(mechanics_gravity_column PROPERTIES LABELS "runs;mpi;np2;mechanics" PROCESSORS 2 TIMEOUT 900)
+
+# Checkpoint/restart and signals (unit_tests/runs/run_restart.py, docs/restart.md): bit-identical continuation on the
+# same rank count (thermal: after SIGKILL and SIGTERM; mechanics: after Maximum Steps), 1 -> 2 ranks within the
+# stated tolerance, SIGTERM/SIGUSR2 through mpirun.
+add_test(NAME restart_thermal_np1
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 1 sigkill,sigterm
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_thermal_np1 PROPERTIES LABELS "runs;restart;np1" TIMEOUT 600)
+add_test(NAME restart_thermal_np2
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 2 sigterm,ranks
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_thermal_np2 PROPERTIES LABELS "runs;restart;mpi;np2" PROCESSORS 2 TIMEOUT 900)
+# Signals sent to mpirun itself (SIGUSR2: exit 7; SIGTERM: Open MPI's delayed forwarding, exit 1): long, not CI.
+add_test(NAME restart_signals_mpirun
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 2 mpirun
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_signals_mpirun PROPERTIES LABELS "runs;restart;mpi;np2;long" PROCESSORS 2 TIMEOUT 900)
+foreach(np 1 2)
+  add_test(NAME restart_mechanics_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py mechanics ${np} same
+            $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+endforeach()
+set_tests_properties(restart_mechanics_np1 PROPERTIES LABELS "runs;restart;mechanics;np1" TIMEOUT 600)
+set_tests_properties(restart_mechanics_np2 PROPERTIES LABELS "runs;restart;mechanics;mpi;np2" PROCESSORS 2 TIMEOUT 900)

@@ -5,10 +5,12 @@ with `hotm --restart` against the same run done in one go:
            every restart field of the final checkpoint (nodes, material points, surface nodes), the final
            snapshot and time_history.csv must be bit-identical;
   sigkill  (np 1) checkpoints every 5 steps, SIGKILL once one exists: the restart from it is bit-identical too;
-  sigterm  SIGTERM to the hotm processes (what a batch system sends): exit 7, the "interrupted at step N" line in
-           run.log and on the screen, a checkpoint of step N, and a bit-identical continuation; with np 2 also
-           SIGTERM to mpirun (Open MPI passes it on after odls_base_sigkill_timeout and exits 1 itself) and SIGUSR2
-           to mpirun (forwarded at once: exit 7);
+  sigterm  SIGTERM to the hotm processes (what a batch system sends; with np 2 the ranks of mpirun): exit 7 (of
+           mpirun too), the "interrupted at step N" line in run.log and on the screen, a checkpoint of step N, and
+           a bit-identical continuation;
+  mpirun   (np 2) SIGTERM to mpirun (Open MPI passes it on after odls_base_sigkill_timeout and exits 1 itself) and SIGUSR2
+           to mpirun (forwarded at once: exit 7), each with the log line and the checkpoint (the restart from a
+           checkpoint written on a signal is shown by the first);
   ranks    (np 2) stopped on 1 rank, continued on 2: every temperature within the tolerance of docs/restart.md of
            the 2-rank run done in one go.
 usage: run_restart.py <thermal|mechanics> <np> <cases,...> <hotm> <source dir> [mpiexec and flags...]"""
@@ -160,8 +162,8 @@ with tempfile.TemporaryDirectory() as work:
         print(f"     killed after checkpoint {last_checkpoint(f'{work}/kill')}")
         run(np_, ["--restart", "kill", full], work, f"np{np_} restart after SIGKILL")
         identical(ref, os.path.join(work, "kill"), f"np{np_} restart after SIGKILL")
-    if "sigterm" in cases:
-        targets = ["ranks"] + (["mpirun-usr2", "mpirun-term"] if np_ > 1 else [])
+    if "sigterm" in cases or "mpirun" in cases:
+        targets = (["ranks"] if "sigterm" in cases else []) + (["mpirun-usr2", "mpirun-term"] if "mpirun" in cases else [])
         for target in targets:
             d = "term_" + target.replace("-", "_")
             # mpirun passes SIGTERM on after odls_base_sigkill_timeout and kills as long after: time for a step
@@ -190,15 +192,6 @@ with tempfile.TemporaryDirectory() as work:
             if target == "ranks":
                 run(np_, ["--restart", d, full], work, f"np{np_} restart after {target}")
                 identical(ref, os.path.join(work, d), f"np{np_} restart after {target}")
-            else:
-                # The checkpoint restarts: two more steps (Maximum Steps may change on a restart).
-                n = last_checkpoint(os.path.join(work, d)) or 0
-                t = open(xml).read()
-                open(xml, "w").write(t.replace('<Parameter name="Time Step"',
-                                     f'<Parameter name="Maximum Steps" type="int" value="{n + 2}"/><Parameter name="Time Step"', 1))
-                r = run(np_, ["--restart", d, xml], work, f"np{np_} restart after {target}")
-                check(f"restarted from" in r.stdout and last_checkpoint(os.path.join(work, d)) == n + 2,
-                      f"np{np_} restart after {target}: continued from step {n} to step {n + 2}")
     if "ranks" in cases:
         run(1, [variant(os.path.join(work, "r1.xml"), "ranks", max_steps=stop_after)], work, "np1 first part")
         run(np_, ["--restart", "ranks", full], work, f"np{np_} restart of the np1 run")

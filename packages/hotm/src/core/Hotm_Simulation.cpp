@@ -1924,10 +1924,10 @@ namespace {
 std::string firstDifference(const Teuchos::ParameterList& was, const Teuchos::ParameterList& now,
                             std::vector<std::string>& path,
                             const std::function<bool(const std::vector<std::string>&)>& mayDiffer) {
-  const auto where = [&](const std::string& name) {
+  const auto where = [&](const std::string&) {  // path holds the entry's name already
     std::string s = "HOTM";
     for (const auto& p : path) s += " -> " + p;
-    return s + " -> " + name;
+    return s;
   };
   for (auto it = now.begin(); it != now.end(); ++it) {
     const std::string& name = now.name(it);
