@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checkpoint/restart and signal tests (docs/restart.md). Each case compares a run that was stopped and continued
 with `hotm --restart` against the same run done in one go:
-  same     stopped by Maximum Steps (an allowed change), continued with the full input on the same ranks:
+  same     stopped by Maximum Steps (an allowed change), continued with the full input on the same ranks
+           (mechanics: a coarse melting_block_slump, thermo-mechanical):
            every restart field of the final checkpoint (nodes, material points, surface nodes), the final
            snapshot and time_history.csv must be bit-identical;
   sigkill  (np 1) checkpoints every 5 steps, SIGKILL once one exists: the restart from it is bit-identical too;
@@ -37,11 +38,14 @@ if kind == "thermal":
     text = text.replace("MATERIAL_FILE", os.path.join(src, "xml_inputs/materials/Ti-6Al-4V.xml"))
     stop_after = 15
 else:
-    # The gravity column of unit_tests/mechanics, coarser and 0.25 us long (about 150 explicit steps).
-    text = open(os.path.join(src, "unit_tests/mechanics/gravity_column.xml")).read()
-    text = text.replace('value="2e-6"', 'value="2.5e-7"').replace('value="5e-7"', 'value="1e-7"')
-    text = text.replace('name="Element Size" type="double" value="4e-5"', 'name="Element Size" type="double" value="5e-5"')
-    stop_after = 60
+    # xml_inputs/examples/melting_block_slump.xml, coarse (4 x 4 x 4 elements) and 30 us long: 158 explicit steps
+    # with the phase-aware stress model (internal variables with t_n copies), the corrected gradients and a
+    # thermal step every 1 us; stopped at step 77, between two thermal steps.
+    text = open(os.path.join(src, "xml_inputs/examples/melting_block_slump.xml")).read()
+    text = text.replace('value="../materials/', 'value="' + os.path.join(src, "xml_inputs/materials") + "/")
+    text = text.replace('name="Element Size" type="double" value="2.5e-5"', 'name="Element Size" type="double" value="5e-5"')
+    text = text.replace('name="Final Time" type="double" value="8e-5"', 'name="Final Time" type="double" value="3e-5"')
+    stop_after = 77
 
 
 def variant(path, run_dir, max_steps=None, checkpoint_every=None):

@@ -2132,6 +2132,7 @@ void Simulation::restoreCheckpoint() {
   reconnect(stepNow_, true);
   if (mech_) correctGradients();
   replaying_ = false;
+  if (thermal_) thermal_->finishRestart(disc_, *connectivity_);
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
   // The replay moved counters and the ghost layer's reference: those come back as saved.
   std::vector<CheckpointSet> sets = checkpointSets();

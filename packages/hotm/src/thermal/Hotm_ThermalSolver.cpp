@@ -509,16 +509,25 @@ void ThermalSolver::registerRestart(NodalFields& fields, RestartState& state, co
                        if (src && src->size() == 3 * no) out = *src;
                        else out.assign(3 * no, 0.0);
                      },
-                     [this, k, &d, no](const std::vector<double>& in) {
-                       vciWarmLoaded_[k] = in;
-                       if (k == 0) return;
-                       // Both copies are in: the new correction starts from the one that reproduces the run.
-                       if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
-                       WarmStart& w = vci_->warmStart();
-                       w.gid.assign(d.nodeGid.begin(), d.nodeGid.begin() + static_cast<std::ptrdiff_t>(no));
-                       w.x = vciWarmLoaded_[vciCurrentLoaded_ ? 0 : 1];
-                       vciGeneration_ = 0;  // recomputed at the next step
-                     }});
+                     [this, k](const std::vector<double>& in) { vciWarmLoaded_[k] = in; }});
+}
+
+void ThermalSolver::finishRestart(const LocalDiscretization& d, const MeshfreeConnectivity& c) {
+  if (!correction_ || vciWarmLoaded_[1].empty()) return;
+  if (!vci_) vci_ = std::make_unique<IntegrationCorrection>(correctionTolerance_, 5000, correctionTwoLevel_);
+  WarmStart& w = vci_->warmStart();
+  w.gid.assign(d.nodeGid.begin(), d.nodeGid.begin() + d.numOwnedNodes);
+  if (vciCurrentLoaded_) {
+    // The correction the interrupted run held, solved again from the same start on the same connectivity.
+    w.x = vciWarmLoaded_[0];
+    vciWarmIn_ = w.x;
+    vci_->compute(d, c);
+    vciGeneration_ = c.generation();
+    vciDisc_ = &d;
+  } else {
+    w.x = vciWarmLoaded_[1];  // what the next solve starts from
+    vciGeneration_ = 0;
+  }
 }
 
 void ThermalSolver::accept(const mv_t& Tn, double dt) {

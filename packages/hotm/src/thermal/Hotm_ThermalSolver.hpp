@@ -100,10 +100,13 @@ class ThermalSolver {
   const std::string& integrator() const { return integrator_; }
   // Restart (io/Hotm_Checkpoint): registers the solver's state with the run's registries: BDF2's T^n-1 and its
   // step, and the integration correction's warm start. That warm start is saved twice, as it was before and after
-  // the last correction solve: a restart recomputes the correction (it is not saved), from the "before" copy when
-  // the connectivity has not changed since (the same solve again, the same xi), else from the "after" copy (what
-  // the next solve starts from). c: the run's connectivity (its generation tells whether the correction is current).
+  // the last correction solve, with whether the correction was current for the connectivity: a restart solves
+  // a current correction again from the "before" copy (the same xi, bit for bit), else keeps the "after" copy as
+  // the next solve's start. c: the run's connectivity (its generation tells whether the correction is current).
   void registerRestart(NodalFields& fields, RestartState& state, const LocalDiscretization& d, const MeshfreeConnectivity& c);
+  // Collective, after the restart rebuilt the connectivity the checkpoint had: the correction as the interrupted
+  // run held it (solved again from the "before" copy if it was current), or the "after" copy as the next start.
+  void finishRestart(const LocalDiscretization& d, const MeshfreeConnectivity& c);
 
 
  private:
