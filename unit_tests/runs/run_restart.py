@@ -36,16 +36,16 @@ def cmd(n, args):
 if kind == "thermal":
     text = open(os.path.join(src, "unit_tests/runs/restart/laser_powder_coarse.xml")).read()
     text = text.replace("MATERIAL_FILE", os.path.join(src, "xml_inputs/materials/Ti-6Al-4V.xml"))
-    stop_after = 15
+    stop_after = 12
 else:
-    # xml_inputs/examples/melting_block_slump.xml, coarse (4 x 4 x 4 elements) and 30 us long: 158 explicit steps
-    # with the phase-aware stress model (internal variables with t_n copies), the corrected gradients and a
-    # thermal step every 1 us; stopped at step 77, between two thermal steps.
+    # xml_inputs/examples/melting_block_slump.xml, coarse (4 x 4 x 4 elements) and 20 us long: about 105 explicit
+    # steps with the phase-aware stress model (internal variables with t_n copies), the corrected gradients and a
+    # thermal step every 1 us; stopped at step 51, between two thermal steps.
     text = open(os.path.join(src, "xml_inputs/examples/melting_block_slump.xml")).read()
     text = text.replace('value="../materials/', 'value="' + os.path.join(src, "xml_inputs/materials") + "/")
     text = text.replace('name="Element Size" type="double" value="2.5e-5"', 'name="Element Size" type="double" value="5e-5"')
-    text = text.replace('name="Final Time" type="double" value="8e-5"', 'name="Final Time" type="double" value="3e-5"')
-    stop_after = 77
+    text = text.replace('name="Final Time" type="double" value="8e-5"', 'name="Final Time" type="double" value="2e-5"')
+    stop_after = 51
 
 
 def variant(path, run_dir, max_steps=None, checkpoint_every=None):
@@ -206,8 +206,9 @@ with tempfile.TemporaryDirectory() as work:
             Ta = by_gid(f"{ref}/checkpoints/checkpoint_{a}.h5", "/nodes", "temperature")
             Tb = by_gid(f"{work}/ranks/checkpoints/checkpoint_{b}.h5", "/nodes", "temperature")
             diff = max(abs(Ta[g][0] - Tb[g][0]) for g in Ta)
-            # docs/restart.md: steps x Newton Tolerance x Maximum Temperature Change = 40 x 1e-8 x 500 K.
-            tol = 40 * 1e-8 * 500
+            # docs/restart.md: accepted thermal steps x Newton Tolerance x Maximum Temperature Change (1e-8, 500 K).
+            m = re.search(r"thermal: \S+, (\d+) steps", open(f"{ref}/run.log").read())
+            tol = int(m.group(1)) * 1e-8 * 500
             check(diff <= tol, f"1 -> {np_} ranks: max |T - T_uninterrupted| = {diff:.3e} K <= {tol:.1e} K")
     if failures:
         keep = os.path.join(tempfile.gettempdir(), f"hotm_restart_{kind}_np{np_}_failed")

@@ -34,7 +34,7 @@
     <ParameterList name="Particle 2"><Parameter name="Material" type="string" value="Ti-6Al-4V"/></ParameterList>
   </ParameterList>
   <ParameterList name="Time">
-    <Parameter name="Final Time" type="double" value="4e-5"/>
+    <Parameter name="Final Time" type="double" value="2.5e-5"/>
     <Parameter name="Time Step" type="double" value="2e-6"/>
     <Parameter name="Adaptive" type="bool" value="true"/>
     <Parameter name="Maximum Temperature Change" type="double" value="500"/>

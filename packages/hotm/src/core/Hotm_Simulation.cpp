@@ -2134,13 +2134,9 @@ void Simulation::restoreCheckpoint() {
   replaying_ = false;
   if (thermal_) thermal_->finishRestart(disc_, *connectivity_);
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
-  // The replay moved counters and the ghost layer's reference: those come back as saved.
-  std::vector<CheckpointSet> sets = checkpointSets();
-  sets.resize(1);
-  auto& cols = sets[0].columns;
-  cols.erase(std::remove_if(cols.begin(), cols.end(), [](const CheckpointColumn& c) { return c.name != "ghost_reference"; }),
-             cols.end());
-  readCheckpoint(restartFrom_, raw, restart_, sets);
+  // The replay moved counters and the ghost layer's reference (and may move state a module registers later):
+  // everything registered comes back as saved.
+  readCheckpoint(restartFrom_, raw, restart_, checkpointSets());
   log_.line("restarted from " + restartFrom_ + ": step " + std::to_string(stepNow_) + ", t = " + sci(tNow_) + " s (written on " +
             std::to_string(info.ranks) + " rank(s), continued on " + std::to_string(comm_->getSize()) + ")");
 }
