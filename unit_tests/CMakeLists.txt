@@ -110,7 +110,7 @@ set_tests_properties(mechanics_gravity_column PROPERTIES LABELS "runs;mpi;np2;me
 # same rank count (thermal: after SIGKILL and SIGTERM; mechanics: after Maximum Steps), 1 -> 2 ranks within the
 # stated tolerance, SIGTERM/SIGUSR2 through mpirun.
 add_test(NAME restart_thermal_np1
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 1 sigkill,sigterm
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 1 sigkill,sigterm,refuse
           $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(restart_thermal_np1 PROPERTIES LABELS "runs;restart;np1" TIMEOUT 600)
 add_test(NAME restart_thermal_np2

@@ -12,6 +12,7 @@ with `hotm --restart` against the same run done in one go:
   mpirun   (np 2) SIGTERM to mpirun (Open MPI passes it on after odls_base_sigkill_timeout and exits 1 itself) and SIGUSR2
            to mpirun (forwarded at once: exit 7), each with the log line and the checkpoint (the restart from a
            checkpoint written on a signal is shown by the first);
+  refuse   a changed solver tolerance and a directory without checkpoints: exit 2, the entry named, nothing written;
   ranks    (np 2) stopped on 1 rank, continued on 2: every temperature within the tolerance of docs/restart.md of
            the 2-rank run done in one go.
 usage: run_restart.py <thermal|mechanics> <np> <cases,...> <hotm> <source dir> [mpiexec and flags...]"""
@@ -196,6 +197,19 @@ with tempfile.TemporaryDirectory() as work:
             if target == "ranks":
                 run(np_, ["--restart", d, full], work, f"np{np_} restart after {target}")
                 identical(ref, os.path.join(work, d), f"np{np_} restart after {target}")
+    if "refuse" in cases:
+        # What a restart may not change is refused before anything is written (exit 2, the entry named).
+        before = {f: open(os.path.join(ref, f), "rb").read() for f in ("time_history.csv", "run.log", "fields.xmf")}
+        bad = os.path.join(work, "bad.xml")
+        open(bad, "w").write(open(full).read().replace('<ParameterList name="Thermal Solver">',
+                             '<ParameterList name="Thermal Solver"><Parameter name="Newton Tolerance" type="double" value="1e-9"/>', 1))
+        p = subprocess.run(cmd(1, ["--restart", "ref", bad]), cwd=work, capture_output=True, text=True, env=env)
+        check(p.returncode == 2 and "differs from the run being continued: HOTM -> Thermal Solver -> Newton Tolerance is 1e-09"
+              in p.stderr, f"a changed Newton Tolerance is refused (exit {p.returncode}): {p.stderr.strip()[:160]}")
+        os.makedirs(os.path.join(work, "empty"))
+        p = subprocess.run(cmd(1, ["--restart", "empty", full]), cwd=work, capture_output=True, text=True, env=env)
+        check(p.returncode == 2 and "no checkpoint in" in p.stderr, f"a directory without checkpoints is refused (exit {p.returncode})")
+        check(all(open(os.path.join(ref, f), "rb").read() == b for f, b in before.items()), "the refused restarts wrote nothing")
     if "ranks" in cases:
         run(1, [variant(os.path.join(work, "r1.xml"), "ranks", max_steps=stop_after)], work, "np1 first part")
         run(np_, ["--restart", "ranks", full], work, f"np{np_} restart of the np1 run")
