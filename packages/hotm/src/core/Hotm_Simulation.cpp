@@ -1840,7 +1840,8 @@ RunSummary Simulation::runLoop() {
     if (byStep || asked || (checkpointAtEnd_ && finished())) {
       historyPosition_ = 0;
       if (comm_->getRank() == 0) historyPosition_ = history.position();
-      checkpointStage(step, t, finished() ? "end" : req == SignalRequest::Checkpoint && !byStep && !wallDue ? "SIGUSR1" : byStep ? "step interval" : "wall time", finished() || (asked && !wallDue));
+      const char* why = finished() ? "end" : byStep ? "step interval" : wallDue ? "wall time" : "SIGUSR1";
+      checkpointStage(step, t, why, finished() || std::string(why) == "SIGUSR1");
       lastCheckpoint = std::chrono::steady_clock::now();
     }
   }

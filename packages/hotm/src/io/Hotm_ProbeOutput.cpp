@@ -95,7 +95,7 @@ class ProbeOutput : public Output {
 
   // The CSV's length in bytes (rank 0): a restart cuts the file there and appends.
   std::string restartState() const override {
-    return rank_ == 0 && out_.is_open() ? std::to_string(static_cast<long long>(const_cast<std::ofstream&>(out_).tellp())) : "0";
+    return rank_ == 0 && out_.is_open() ? std::to_string(static_cast<long long>(out_.tellp())) : "0";
   }
 
   void reopen(const std::string& runDirectory, const std::string& name, MPI_Comm comm, const std::string& state) override {
@@ -122,7 +122,7 @@ class ProbeOutput : public Output {
   std::vector<double> points_;
   int rank_ = 0;
   std::string file_, path_;
-  std::ofstream out_;
+  mutable std::ofstream out_;  // mutable: restartState() asks it for its position
 };
 
 }  // namespace
