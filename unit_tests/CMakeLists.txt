@@ -136,3 +136,26 @@ add_test(NAME bad_inputs_powder
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_powder_bad_inputs.py $<TARGET_FILE:hotm_powder>
           ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/powder)
 set_tests_properties(bad_inputs_powder PROPERTIES LABELS "input;np1;powder")
+# Checkpoint/restart and signals (unit_tests/runs/run_restart.py, docs/restart.md): bit-identical continuation on the
+# same rank count (thermal: after SIGKILL and SIGTERM; mechanics: after Maximum Steps), 1 -> 2 ranks within the
+# stated tolerance, SIGTERM/SIGUSR2 through mpirun.
+add_test(NAME restart_thermal_np1
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 1 sigkill,sigterm,refuse
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_thermal_np1 PROPERTIES LABELS "runs;restart;np1" TIMEOUT 600)
+add_test(NAME restart_thermal_np2
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 2 sigterm,ranks
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_thermal_np2 PROPERTIES LABELS "runs;restart;mpi;np2" PROCESSORS 2 TIMEOUT 900)
+# Signals sent to mpirun itself (SIGUSR2: exit 7; SIGTERM: Open MPI's delayed forwarding, exit 1): long, not CI.
+add_test(NAME restart_signals_mpirun
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py thermal 2 mpirun
+          $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(restart_signals_mpirun PROPERTIES LABELS "runs;restart;mpi;np2;long" PROCESSORS 2 TIMEOUT 900)
+foreach(np 1 2)
+  add_test(NAME restart_mechanics_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py mechanics ${np} same
+            $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+endforeach()
+set_tests_properties(restart_mechanics_np1 PROPERTIES LABELS "runs;restart;mechanics;np1" TIMEOUT 600)
+set_tests_properties(restart_mechanics_np2 PROPERTIES LABELS "runs;restart;mechanics;mpi;np2" PROCESSORS 2 TIMEOUT 900)

@@ -36,6 +36,8 @@ class Preconditioner;
 namespace hotm {
 
 class MatrixFreeJacobian;
+class NodalFields;
+class RestartState;
 class IntegrationCorrection;
 // What the matrix-free operator reads ("Matrix-Free Gradients").
 enum class MatrixFreeGradients { Compressed, Double };
@@ -103,6 +105,15 @@ class ThermalSolver {
   const std::string& integrator() const { return integrator_; }
   // BDF2's T^n-1 (owned), or null: a reconnection carries it over as it does T^n.
   mv_t* history() { return previous_.is_null() ? nullptr : previous_.get(); }
+  // Restart (io/Hotm_Checkpoint): registers the solver's state with the run's registries: BDF2's T^n-1 and its
+  // step, and the integration correction's warm start. That warm start is saved twice, as it was before and after
+  // the last correction solve, with whether the correction was current for the connectivity: a restart solves
+  // a current correction again from the "before" copy (the same xi, bit for bit), else keeps the "after" copy as
+  // the next solve's start. c: the run's connectivity (its generation tells whether the correction is current).
+  void registerRestart(NodalFields& fields, RestartState& state, const LocalDiscretization& d, const MeshfreeConnectivity& c);
+  // Collective, after the restart rebuilt the connectivity the checkpoint had: the correction as the interrupted
+  // run held it (solved again from the "before" copy if it was current), or the "after" copy as the next start.
+  void finishRestart(const LocalDiscretization& d, const MeshfreeConnectivity& c);
 
 
  private:
@@ -126,6 +137,9 @@ class ThermalSolver {
   double correctionTolerance_ = 1e-4;
   bool correctionTwoLevel_ = true;     // the correction's CG with the coarse level (thermal/Hotm_CoarseSpace)
   std::unique_ptr<IntegrationCorrection> vci_;
+  std::vector<double> vciWarmIn_;  // the correction's warm start before its last solve (owned nodes, 3 each)
+  std::vector<double> vciWarmLoaded_[2];  // restart: the loaded "before" and "after" copies
+  bool vciCurrentLoaded_ = false;
   std::uint64_t vciGeneration_ = 0;
   const LocalDiscretization* vciDisc_ = nullptr;
   Teuchos::RCP<mv_t> previous_;  // T^n-1 (owned) for BDF2
