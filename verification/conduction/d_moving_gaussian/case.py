@@ -26,6 +26,9 @@ STEPS_COARSE = 100
 DX_LINE, DX_GRID, DY_GRID = 1.0e-6, 2.5e-6, 2.0e-6    # probe spacings (m)
 X_LINE = (150.0e-6, 315.0e-6)
 X_GRID, Y_GRID = (200.0e-6, 315.0e-6), 60.0e-6
+POOL_TOLERANCE = 0.005                     # the melt-pool measures at the finest h (see the justification)
+POOL_ORDER = {}
+SECTION = 10.0e-6                          # m: the track's sections (melt_pool_track.csv)
 
 DESCRIPTION = f"""\
 A Gaussian beam (absorbed power P = {P:g} W, sigma = {SIGMA * 1e6:g} um, i.e. w = {W * 1e6:g} um) starts at x = {X_START * 1e6:g} um
@@ -72,6 +75,108 @@ are interpolated crossings of an isotherm whose errors change by mesh-to-mesh sc
 for the width, 4.3/1.5 for the tail)."""
 
 
+# ---- the exact isotherm T0 + DT_ISO at T_END, for the melt-pool measures ("Melt Pool", mirrored in y = 0) ----
+_POOL = None
+
+
+def _rise(x, y, z):
+    x, y, z = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float), np.asarray(z, float))
+    r = A.moving_gaussian_box(x.ravel(), y.ravel(), z.ravel(), T_END, P, SIGMA, V, X_START, K, RHO, C, BOX)
+    return np.asarray(r, float).reshape(x.shape)
+
+
+def _roots(f, a, b, level):
+    """Vectorised Illinois on f(a) >= level > f(b) (elementwise) to round-off."""
+    a, b = np.array(a, float), np.array(b, float)
+    fa, fb = f(a) - level, f(b) - level
+    if not (np.all(fa >= 0) and np.all(fb < 0)):
+        raise RuntimeError("isotherm root not bracketed")
+    side = np.zeros(a.shape)
+    m = a
+    for _ in range(80):
+        m = a + fa * (b - a) / (fa - fb)
+        fm = f(m) - level
+        up = fm >= 0
+        a, fa, b, fb = np.where(up, m, a), np.where(up, fm, fa), np.where(up, b, m), np.where(up, fb, fm)
+        fb = np.where(up & (side == 1), 0.5 * fb, fb)
+        fa = np.where(~up & (side == -1), 0.5 * fa, fa)
+        side = np.where(up, 1, -1)
+        if np.all(np.abs(fm) < 1e-11 * level) or np.all(np.abs(b - a) < 1e-13):
+            break
+    return m
+
+
+def _golden_max(g, lo, hi, tol=1e-9):
+    r = (math.sqrt(5.0) - 1.0) / 2.0
+    a, b = lo, hi
+    x1, x2 = b - r * (b - a), a + r * (b - a)
+    f1, f2 = g(x1), g(x2)
+    while b - a > tol:
+        if f1 < f2:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + r * (b - a)
+            f2 = g(x2)
+        else:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - r * (b - a)
+            f1 = g(x1)
+    return max(f1, f2)
+
+
+def exact_pool():
+    """(length, width, depth, volume) of the whole pool {T - T0 >= DT_ISO} at T_END (the half box mirrored in
+    y = 0), from the exact field by root-finding: length from the rear to the front crossing of the surface
+    centreline (the extremes lie there: 1 and 3 um below it the crossings are inside), width twice the largest y
+    of the surface isotherm, depth the deepest crossing in the plane y = 0, volume twice the integral of the depth
+    over the surface pool (Gauss-Legendre 12 x 8 in x and in u, y = y*(x)(1 - u^2), which removes the square-root
+    edge; 20 x 12 changes it by 4e-6 relative)."""
+    global _POOL
+    if _POOL is not None:
+        return _POOL
+    lvl = DT_ISO
+    beam = X_START + V * T_END
+    f = lambda x: _rise(x, 0.0, 0.0)  # noqa: E731
+    xr = float(_roots(f, [beam], [BOX[0] + 1e-6], lvl)[0])
+    xf = float(_roots(f, [beam], [BOX[1] - 1e-6], lvl)[0])
+    ystar = lambda x: _roots(lambda y: _rise(x, y, 0.0 * y), np.zeros(np.shape(x)),  # noqa: E731
+                             np.full(np.shape(x), 0.99 * BOX[2]), lvl)
+    zstar = lambda x, y: _roots(lambda z: _rise(x, y, z), np.zeros(np.shape(x)),  # noqa: E731
+                                np.full(np.shape(x), -0.99 * BOX[3]), lvl)
+    half = _golden_max(lambda x: float(ystar(np.array([x]))[0]), xr + 1e-6, xf - 1e-6)
+    depth = _golden_max(lambda x: -float(zstar(np.array([x]), np.array([0.0]))[0]), xr + 1e-6, xf - 1e-6)
+    gx, wx = np.polynomial.legendre.leggauss(12)
+    gu, wu = np.polynomial.legendre.leggauss(8)
+    X = 0.5 * (xf + xr) + 0.5 * (xf - xr) * gx
+    Y = ystar(X)
+    U, WU = 0.5 * (gu + 1.0), 0.5 * wu
+    Z = -zstar(np.repeat(X, len(U)), (Y[:, None] * (1.0 - U[None, :] ** 2)).ravel()).reshape(len(X), len(U))
+    area = np.sum(Z * (2.0 * Y[:, None] * U[None, :]) * WU[None, :], axis=1)
+    volume = 2.0 * 0.5 * (xf - xr) * float(np.sum(wx * area))
+    _POOL = (xf - xr, 2.0 * half, depth, volume)
+    return _POOL
+
+
+def _melt_pool_rows(run_dir):
+    rows = list(csv.DictReader(open(os.path.join(run_dir, "time_history.csv"))))
+    last = rows[-1]
+    if abs(float(last["time_s"]) - T_END) > 1e-9 * T_END:
+        raise RuntimeError(f"last time_history row at {last['time_s']} s, expected {T_END} s")
+    length, width, depth, volume = exact_pool()
+    out = []
+    for name, col, ref in (("pool_length", "melt_pool_length_m", length), ("pool_width", "melt_pool_width_m", width),
+                           ("pool_depth", "melt_pool_depth_m", depth), ("molten_volume", "molten_volume_m3", volume)):
+        out.append(dict(quantity=name, value=float(last[col]), reference=ref, tolerance=POOL_TOLERANCE,
+                        min_order=POOL_ORDER.get(name)))
+    # The track (the union of the pools): its widest and deepest sections. The pool grows all along (its exact
+    # width and depth 50 us earlier are smaller), so the union's largest width and depth are the final pool's.
+    track = list(csv.DictReader(open(os.path.join(run_dir, "melt_pool_track.csv"))))
+    out.append(dict(quantity="track_max_width", value=max(float(r["width_m"]) for r in track), reference=width,
+                    tolerance=POOL_TOLERANCE, min_order=POOL_ORDER.get("track_max_width")))
+    out.append(dict(quantity="track_max_depth", value=max(float(r["depth_m"]) for r in track), reference=depth,
+                    tolerance=POOL_TOLERANCE, min_order=POOL_ORDER.get("track_max_depth")))
+    return out
+
+
 def resolutions(level):
     return refinement_series(H_COARSE, level)
 
@@ -91,7 +196,7 @@ def write_input(h, run_dir, path):
                     LOWER=[BOX[0], 0.0, -BOX[3]], UPPER=[BOX[1], BOX[2], 0.0], H=h, RHO=RHO, C=C, K=K, T0=T0,
                     POWER=P, W=W, PATH=[X_START, 0.0, 0.0, X_START + V * 1.0, 0.0, 0.0], SPEED=[V],
                     FINAL_TIME=T_END, DT=T_END / int(round(STEPS_COARSE * H_COARSE / h)), RUN_DIR=run_dir,
-                    PROBES=pts, GAMMA=GAMMA)
+                    PROBES=pts, GAMMA=GAMMA, T_ISO=T0 + DT_ISO, SECTION=SECTION)
 
 
 def _crossing(x, f, level, rear=True):
@@ -158,6 +263,7 @@ def evaluate(run_dir, h):
                  profile=profile),
             dict(quantity="tail_length", value=tail_s, reference=tail_r, tolerance=0.01, min_order=None),
             # The field itself: RMS over every probe (centreline and surface grid) of the rise.
+            *_melt_pool_rows(run_dir),
             dict(quantity="surface_rise_rms", value=float(np.sqrt(np.mean(sim ** 2))),
                  reference=float(np.sqrt(np.mean(ref ** 2))),
                  rel_error=float(np.sqrt(np.mean((sim - ref) ** 2) / np.mean(ref ** 2))), tolerance=0.01,

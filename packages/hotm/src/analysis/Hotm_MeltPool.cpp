@@ -3,28 +3,36 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
+#include "analysis/Hotm_CellFraction.hpp"
+#include "materials/Hotm_Material.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 
 namespace hotm {
-
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Half the edge of the cube of a point's volume: the extent a liquid point adds beyond its centre.
-double halfCell(double volume) { return 0.5 * std::cbrt(volume); }
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A line is searched up to this many spacings h beyond its liquid point (the isotherm is within about one point
+// spacing, h / 2, of the outermost liquid point); lines whose linear estimate is more than kMargin h short of the
+// best estimate are not searched. Crossings are found to kRootTol h, the body's edge to kEdgeTol h.
+constexpr double kRootTol = 1e-10, kEdgeTol = 1e-8;
+constexpr double kReach = 1.5, kMargin = 0.25;
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
   static std::shared_ptr<const ParameterSchema> s = [] {
     auto m = std::make_shared<ParameterSchema>(
-        "Melt-pool metrics of a laser track (present = on; needs the Thermal Solver). A material point is liquid "
-        "when its temperature is at or above its material's Melting Temperature. Every step: the pool's length "
-        "along the scan, width across it, depth below the substrate top and molten volume (time_history.csv). At "
-        "the end: the track of every point that has been liquid, its width and depth per cross-section "
+        "Melt-pool metrics of a laser track (present = on; needs the Thermal Solver), measured on the isotherm T_m "
+        "(each material's Melting Temperature, or Isotherm Temperature) of the LME temperature field, located "
+        "between the points by root-finding on the interpolant. Every step: the pool's length along the scan, width "
+        "across it, depth below the substrate top and molten volume (the liquid fraction integrated over the cells; "
+        "time_history.csv). At the end: the track (the union of the pools), its width and depth per cross-section "
         "(melt_pool_track.csv) with their mean and maximum, and the melted-particle ratio (volume fraction of the "
-        "powder particles that melted entirely; the paper's sec. 5). z is up.");
+        "powder particles whose points all have been liquid; the paper's sec. 5). z is up. Accuracy: "
+        "docs/analysis.md.");
     m->addDoubleArray("Scan Direction", {1, 0, 0},
                       "Direction of the track {x, y, z}; only its horizontal part counts (normalised here): length "
                       "is measured along it, width across it in the horizontal plane.", "-")
@@ -36,8 +44,21 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
                  "Height z of the substrate's top surface, from which the depth is measured. Default: the highest "
                  "node of the substrate regions in the reference configuration.", "m");
     m->addDouble("Section Length", 5e-6,
-                 "Length along the scan of the track's cross-sections (melt_pool_track.csv).", "m")
+                 "Length along the scan of the track's cross-sections (melt_pool_track.csv); section k covers "
+                 "k L <= x . e < (k + 1) L.", "m")
         .positive();
+    m->addDouble("Isotherm Temperature",
+                 "Temperature of the isotherm measured, the same for every material (e.g. to measure a pool in a "
+                 "material without latent heat, or another isotherm); the molten volume is then the volume at or "
+                 "above it. Default: each material's Melting Temperature (points of a material without one never "
+                 "count), and the molten volume integrates the material's liquid fraction.", "K")
+        .positive();
+    m->addStringArray("Symmetry Planes", std::vector<std::string>{},
+                      "Planes of symmetry of the domain, each 'x = <value in m>' or 'y = <value in m>' (e.g. {y = 0} "
+                      "for a half domain cut along the scan): the pool is mirrored in them, so that length, width and "
+                      "molten volume are those of the whole pool. A plane must contain the scan direction (it "
+                      "mirrors widths) or be perpendicular to it (it mirrors the length; the track's sections are not "
+                      "mirrored in it).");
     m->addDouble("Track Start",
                  "Sections whose centre lies before this coordinate along the scan direction (x . e) are left out "
                  "of the track's mean width and depth (the start transient). Default: none left out.", "m");
@@ -55,6 +76,7 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
   }();
   return s;
 }
+
 
 MeltPoolAnalysis::MeltPoolAnalysis(const Teuchos::ParameterList& p, const InputContext& ctx) : ctx_(ctx) {
   const auto& dir = p.get<Teuchos::Array<double>>("Scan Direction");
@@ -88,9 +110,58 @@ MeltPoolAnalysis::MeltPoolAnalysis(const Teuchos::ParameterList& p, const InputC
       if (boxUpper_[c] < boxLower_[c])
         throw InputError(ctx, "Particle Box Upper", "is below Particle Box Lower in component " + std::to_string(c),
                          "an upper corner not below the lower corner");
+  if (p.isParameter("Isotherm Temperature")) isotherm_ = p.get<double>("Isotherm Temperature");
+  const std::string planeAllowed =
+      "'x = <value>' or 'y = <value>' (m), a vertical plane that contains the scan direction or is perpendicular to it";
+  for (const auto& text : p.get<Teuchos::Array<std::string>>("Symmetry Planes")) {
+    std::string t;
+    for (char ch : text)
+      if (!std::isspace(static_cast<unsigned char>(ch))) t += ch;
+    const bool axisOk = t.size() > 2 && (t[0] == 'x' || t[0] == 'y') && t[1] == '=';
+    double v = 0;
+    std::size_t used = 0;
+    bool numOk = false;
+    if (axisOk) {
+      try {
+        v = std::stod(t.substr(2), &used);
+        numOk = used == t.size() - 2 && std::isfinite(v);
+      } catch (const std::exception&) {
+        numOk = false;
+      }
+    }
+    if (!axisOk || !numOk) throw InputError(ctx, "Symmetry Planes", "entry '" + text + "' is not a plane", planeAllowed);
+    // The plane's normal is the axis a: it mirrors c if the normal is across the scan, s if along it.
+    const double na[2] = {t[0] == 'x' ? 1.0 : 0.0, t[0] == 'y' ? 1.0 : 0.0};
+    const double along = na[0] * e_[0] + na[1] * e_[1];         // normal . e
+    const double across = -na[0] * e_[1] + na[1] * e_[0];       // normal . (e_z x e)
+    Mirror m;
+    if (std::abs(std::abs(along) - 1) < 1e-9) {
+      m.along = true;
+      m.value = along * v;
+    } else if (std::abs(std::abs(across) - 1) < 1e-9) {
+      m.value = across * v;
+    } else {
+      throw InputError(ctx, "Symmetry Planes", "plane '" + text + "' is neither along nor across the Scan Direction",
+                       planeAllowed);
+    }
+    mirrors_.push_back(m);
+  }
 }
 
-void MeltPoolAnalysis::setup(const LocalDiscretization& d, const Teuchos::Comm<int>& comm) {
+void MeltPoolAnalysis::direction(int k, double* dir) const {
+  const double n[2] = {-e_[1], e_[0]};
+  dir[2] = 0;
+  switch (k) {
+    case 0: dir[0] = e_[0]; dir[1] = e_[1]; break;
+    case 1: dir[0] = -e_[0]; dir[1] = -e_[1]; break;
+    case 2: dir[0] = n[0]; dir[1] = n[1]; break;
+    case 3: dir[0] = -n[0]; dir[1] = -n[1]; break;
+    default: dir[0] = 0; dir[1] = 0; dir[2] = -1; break;
+  }
+}
+
+void MeltPoolAnalysis::setup(const LocalDiscretization& d, const double* nodeX,
+                             const std::vector<const Material*>& materials, const Teuchos::Comm<int>& comm) {
   regionIsSubstrate_.assign(d.regionNames.size(), 0);
   for (const auto& name : substrateNames_) {
     const auto it = std::find(d.regionNames.begin(), d.regionNames.end(), name);
@@ -110,12 +181,69 @@ void MeltPoolAnalysis::setup(const LocalDiscretization& d, const Teuchos::Comm<i
       if (regionIsSubstrate_[static_cast<std::size_t>(d.nodeRegion[i])]) local = std::max(local, d.nodeX0[3 * i + 2]);
     Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(top_));
   }
-  melted_.assign(static_cast<std::size_t>(d.numPoints()), 0);
+  const LO np = d.numPoints();
+  melted_.assign(static_cast<std::size_t>(np), 0);
+  materials_ = materials;
+  pointIso_.assign(static_cast<std::size_t>(np), 0.0);
+  for (LO p = 0; p < np; ++p) {
+    const int m = d.mpMaterial.empty() ? -1 : d.mpMaterial[p];
+    pointIso_[p] = isotherm_ > 0 ? isotherm_
+                   : (m >= 0 && static_cast<std::size_t>(m) < materials_.size() && materials_[m]) ? materials_[m]->meltingTemperature()
+                                                                                                   : 0.0;
+  }
+  // Per region the isotherm (for surface nodes), per owned node the largest spacing of the points of its tets.
+  regionIso_.assign(d.regionNames.size(), 0.0);
+  for (LO p = 0; p < np; ++p) regionIso_[static_cast<std::size_t>(d.mpRegion[p])] = pointIso_[p];
+  {
+    std::vector<double> g(regionIso_.size(), 0.0);
+    if (!g.empty()) Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(g.size()), regionIso_.data(), g.data());
+    regionIso_ = g;
+  }
+  nodeH_.assign(static_cast<std::size_t>(d.numOwnedNodes), 0.0);
+  if (d.mpNodes.size() == 4 * static_cast<std::size_t>(np))
+    for (LO p = 0; p < np; ++p)
+      for (int v = 0; v < 4; ++v) {
+        const LO a = d.mpNodes[4 * p + v];
+        if (a < d.numOwnedNodes) nodeH_[a] = std::max(nodeH_[a], d.mpSpacing[p]);
+      }
+  // Symmetry planes: the domain must lie on one side; the side towards the plane needs no search (its extreme is
+  // the mirror image of the other side's).
+  for (auto& mr : mirrors_) {
+    double lo = kInf, hi = -kInf, glo, ghi;
+    for (LO p = 0; p < np; ++p) {
+      double s, c;
+      frame(&d.mpX[3 * p], s, c);
+      const double u = mr.along ? s : c;
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+    }
+    hi = -hi;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, lo, Teuchos::outArg(glo));
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, hi, Teuchos::outArg(ghi));
+    ghi = -ghi;
+    if (glo >= mr.value) mr.side = 1;
+    else if (ghi <= mr.value) mr.side = -1;
+    else
+      throw InputError(ctx_, "Symmetry Planes",
+                       "a plane passes through the domain (material points on both sides of " +
+                           std::string(mr.along ? "s" : "c") + " = " + std::to_string(mr.value) + " m along/across the scan)",
+                       "planes on a face of the domain, the domain on one side");
+    skip_[(mr.along ? 0 : 2) + (mr.side > 0 ? 1 : 0)] = true;
+  }
+  // Each point's cell: its tetrahedron, whose barycentre it is, relative to the point.
+  cell_.clear();
+  if (nodeX && d.mpNodes.size() == 4 * static_cast<std::size_t>(np)) {
+    cell_.resize(12 * static_cast<std::size_t>(np));
+    for (LO p = 0; p < np; ++p)
+      for (int v = 0; v < 4; ++v)
+        for (int c = 0; c < 3; ++c)
+          cell_[12 * p + 3 * v + c] = nodeX[3 * static_cast<std::size_t>(d.mpNodes[4 * p + v]) + c] - d.mpX[3 * p + c];
+  }
 
   // Bodies: a particle has no point in a substrate region; its centroid decides whether it is in the box.
   const int nb = d.numBodies;
   std::vector<double> local(5 * static_cast<std::size_t>(nb), 0.0), global(local.size());
-  for (LO p = 0; p < d.numPoints(); ++p) {
+  for (LO p = 0; p < np; ++p) {
     double* b = &local[5 * static_cast<std::size_t>(d.mpBody[p])];
     const double v = d.mpVolume0[p];
     b[0] += v;
@@ -138,85 +266,315 @@ void MeltPoolAnalysis::setup(const LocalDiscretization& d, const Teuchos::Comm<i
   }
 }
 
-MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const double* phase, const Teuchos::Comm<int>& comm) {
-  // Minima of: -s_max, s_min, -c_max, c_min, z_min (substrate); and the molten volume.
-  double mins[5] = {kInf, kInf, kInf, kInf, kInf}, gmins[5], vol = 0, gvol = 0;
-  for (LO p = 0; p < d.numPoints(); ++p) {
-    if (!(phase[p] >= 0.5)) continue;
+// Distance along direction k from a liquid start to the isotherm (or to the body's boundary, where the LME has no
+// weights), at most kReach h. guess: the linear estimate of that distance.
+double MeltPoolAnalysis::crossing(const MeltPoolField& f, const Start& st, int k, double guess) {
+  double dir[3];
+  direction(k, dir);
+  const double h = st.h, reach = kReach * h, iso = st.iso;
+  const double* x0 = st.x;
+  const auto value = [&](double t, double& T) {
+    const double x[3] = {x0[0] + t * dir[0], x0[1] + t * dir[1], x0[2] + t * dir[2]};
+    return sampler_.sample(x, h, f.nodeT, &T);
+  };
+  sampler_.resetWarmStart();  // the samples of one line warm-start each other
+  double ta = 0, fa = st.T - iso, T = 0;
+  if (value(0, T)) fa = T - iso;
+  // First try just beyond the linear estimate, then march on in steps of h / 4.
+  const double step = 0.25 * h;
+  double tb = std::clamp(1.05 * guess + 0.01 * h, 0.01 * h, reach), fb = 0;
+  bool boundary = false, found = false;
+  for (;;) {
+    if (!value(tb, T)) {
+      boundary = true;
+      break;
+    }
+    fb = T - iso;
+    if (fb < 0) {
+      found = true;
+      break;
+    }
+    ta = tb;
+    fa = fb;
+    if (tb >= reach) break;
+    tb = std::min(tb + step, reach);
+  }
+  double t = ta;
+  if (found && fa >= 0) {
+    // Illinois (regula falsi with halving): fa >= 0 > fb; the interval shrinks to round-off.
+    int side = 0;
+    for (int it = 0; it < 100 && tb - ta > kRootTol * h; ++it) {
+      const double tm = fa == fb ? 0.5 * (ta + tb) : std::clamp(ta + fa * (tb - ta) / (fa - fb), ta, tb);
+      double fm;
+      if (!value(tm, T)) {  // the body ends inside the bracket: the boundary is the limit
+        tb = tm;
+        boundary = true;
+        found = false;
+        break;
+      }
+      fm = T - iso;
+      if (std::abs(fm) <= 1e-14 * iso) {  // on the isotherm to round-off
+        ta = tb = tm;
+        fa = fb = 0;
+        break;
+      }
+      if (fm >= 0) {
+        ta = tm;
+        fa = fm;
+        if (side == 1) fb *= 0.5;
+        side = 1;
+      } else {
+        tb = tm;
+        fb = fm;
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      }
+    }
+    t = found ? (ta == tb || fa == fb ? 0.5 * (ta + tb) : std::clamp(ta + fa * (tb - ta) / (fa - fb), ta, tb)) : ta;
+  }
+  if (boundary) {
+    // Bisection on "has LME weights" between ta (inside) and tb (outside): the edge of the body.
+    for (int it = 0; it < 60 && tb - ta > kEdgeTol * h; ++it) {
+      const double tm = 0.5 * (ta + tb);
+      double Tm;
+      if (value(tm, Tm) && Tm >= iso) ta = tm;
+      else tb = tm;
+    }
+    t = ta;
+  }
+  return t;
+}
+
+double MeltPoolAnalysis::cellVolume(const LocalDiscretization& d, const MeltPoolField& f, LO p, const double* g) const {
+  const double iso = pointIso_[p], V = d.mpVolume[p];
+  double lo = iso, hi = iso;
+  const Material* mat = nullptr;
+  if (isotherm_ <= 0) {
+    mat = materials_[static_cast<std::size_t>(d.mpMaterial[p])];
+    lo = std::min(iso, mat->solidusTemperature());
+    hi = 2 * iso - lo;
+  }
+  const double Tp = f.pointT[p];
+  if (cell_.empty()) {  // no cell: the point's own value
+    return V * (mat ? mat->liquidFraction(Tp) : (Tp >= iso ? 1.0 : 0.0));
+  }
+  // The cell's vertices in the current configuration, x_v - x_p = F (X_v - X_p); T linear over it.
+  const double* F = &d.mpF[9 * p];
+  double t[4];
+  for (int v = 0; v < 4; ++v) {
+    const double* r = &cell_[12 * p + 3 * v];
+    double dT = 0;
+    for (int i = 0; i < 3; ++i) dT += g[i] * (F[3 * i] * r[0] + F[3 * i + 1] * r[1] + F[3 * i + 2] * r[2]);
+    t[v] = Tp + dT;
+  }
+  if (!mat) return V * tetMeanOf(t, nullptr, iso, iso);
+  return V * tetMeanOf(t, [mat](double T) { return mat->liquidFraction(T); }, lo, hi);
+}
+
+MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPoolField& f, const Teuchos::Comm<int>& comm) {
+  const LO np = d.numPoints();
+  const std::size_t nn = static_cast<std::size_t>(d.numOverlapNodes());
+  double rcMax = 0;
+  for (LO p = 0; p < np; ++p) rcMax = std::max(rcMax, cutoffRadius(d.mpSpacing[p], f.lme));
+  sampler_.build(f.nodeX, d.nodeGid.data(), nn, rcMax, f.lme);
+
+  // 1. The liquid points, their temperature gradients and the molten volume; per direction the linear estimate
+  //    of the isotherm beyond each liquid point.
+  std::vector<Start> starts;
+  double vol = 0;
+  const bool useGrad = f.gradient && f.offsets && f.nodes;
+  for (LO p = 0; p < np; ++p) {
+    const double iso = pointIso_[p];
+    if (!(iso > 0)) continue;
+    double g[3] = {0, 0, 0};
+    if (useGrad)
+      for (std::int64_t j = f.offsets[p]; j < f.offsets[p + 1]; ++j)
+        for (int c = 0; c < 3; ++c) g[c] += f.gradient[3 * j + c] * f.nodeT[f.nodes[j]];
+    vol += cellVolume(d, f, p, g);
+    if (!(f.pointT[p] >= iso)) continue;
     melted_[p] = 1;
-    const double* x = &d.mpX[3 * p];
-    const double r = halfCell(d.mpVolume[p]);
+    Start st;
+    for (int c = 0; c < 3; ++c) st.x[c] = d.mpX[3 * p + c];
+    st.h = d.mpSpacing[p];
+    st.T = f.pointT[p];
+    st.iso = iso;
+    st.substrate = regionIsSubstrate_[static_cast<std::size_t>(d.mpRegion[p])];
+    for (int k = 0; k < 5; ++k) {
+      double dir[3];
+      direction(k, dir);
+      const double slope = g[0] * dir[0] + g[1] * dir[1] + g[2] * dir[2];
+      const double reach = kReach * st.h;
+      st.est[k] = st.coordinate(dir) + (slope < 0 ? std::min(reach, (st.T - iso) / -slope) : reach);
+    }
+    starts.push_back(st);
+  }
+
+  // 2. Liquid surface nodes near the pool: the extremes of a surface-heated pool lie on the surface, which no
+  //    material point reaches. Their estimate is the upper bound, a full reach.
+  double box[4] = {-kInf, -kInf, -kInf, -kInf}, gbox[4];
+  for (const auto& st : starts)
+    for (int k = 0; k < 4; ++k) {
+      double dir[3];
+      direction(k, dir);
+      box[k] = std::max(box[k], st.coordinate(dir) + 2 * kReach * st.h);
+    }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 4, box, gbox);
+  if (gbox[0] > -kInf)
+    for (std::size_t q = 0; q < d.surfaceNode.size(); ++q) {
+      const LO a = d.surfaceNode[q];
+      const double iso = regionIso_[static_cast<std::size_t>(d.nodeRegion[a])];
+      const double h = nodeH_.empty() ? 0.0 : nodeH_[a];
+      if (!(iso > 0) || !(h > 0)) continue;
+      Start st;
+      for (int c = 0; c < 3; ++c) st.x[c] = f.nodeX[3 * a + c];
+      bool inBox = true;
+      for (int k = 0; k < 4 && inBox; ++k) {
+        double dir[3];
+        direction(k, dir);
+        inBox = st.coordinate(dir) <= gbox[k];
+      }
+      if (!inBox) continue;
+      sampler_.resetWarmStart();
+      if (!sampler_.sample(st.x, h, f.nodeT, &st.T) || !(st.T >= iso)) continue;
+      st.h = h;
+      st.iso = iso;
+      st.substrate = regionIsSubstrate_[static_cast<std::size_t>(d.nodeRegion[a])];
+      for (int k = 0; k < 5; ++k) {
+        double dir[3];
+        direction(k, dir);
+        st.est[k] = st.coordinate(dir) + kReach * h;
+      }
+      starts.push_back(st);
+    }
+  const std::size_t nl = starts.size();
+  for (auto& st : starts)
+    if (!st.substrate) st.est[4] = -kInf;  // the depth is the substrate's
+
+  // 3. The sections the pool touches now (the same window on every rank).
+  long long kw[2] = {std::numeric_limits<long long>::max(), std::numeric_limits<long long>::max()}, gkw[2];
+  std::vector<long long> secOf(nl);
+  for (std::size_t i = 0; i < nl; ++i) {
     double s, c;
-    frame(x, s, c);
-    mins[0] = std::min(mins[0], -(s + r));
-    mins[1] = std::min(mins[1], s - r);
-    mins[2] = std::min(mins[2], -(c + r));
-    mins[3] = std::min(mins[3], c - r);
-    if (regionIsSubstrate_[static_cast<std::size_t>(d.mpRegion[p])]) mins[4] = std::min(mins[4], x[2] - r);
-    vol += d.mpVolume[p];
+    frame(starts[i].x, s, c);
+    secOf[i] = static_cast<long long>(std::floor(s / section_));
+    kw[0] = std::min(kw[0], secOf[i]);
+    kw[1] = std::min(kw[1], -secOf[i]);
   }
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, 5, mins, gmins);
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, 2, kw, gkw);
+  const bool any = gkw[0] != std::numeric_limits<long long>::max();
+  const long long k0 = any ? gkw[0] : 0, k1 = any ? -gkw[1] : -1;
+  const std::size_t ns = any ? static_cast<std::size_t>(std::min<long long>(k1 - k0 + 1, 1000000)) : 0;
+  const auto sectionIndex = [&](std::size_t i) {
+    return static_cast<std::size_t>(std::clamp<long long>(secOf[i] - k0, 0, static_cast<long long>(ns) - 1));
+  };
+
+  // 4. Best estimates: for the pool (5 directions) and per section (c, -c, -z: directions 2, 3, 4).
+  std::vector<double> best(5 + 3 * ns, -kInf), gbest(best.size());
+  for (std::size_t i = 0; i < nl; ++i) {
+    const std::size_t sk = sectionIndex(i);
+    for (int k = 0; k < 5; ++k) best[k] = std::max(best[k], starts[i].est[k]);
+    for (int k = 0; k < 3; ++k) best[5 + 3 * sk + k] = std::max(best[5 + 3 * sk + k], starts[i].est[2 + k]);
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(best.size()), best.data(), gbest.data());
+
+  // 5. Root-finding along the lines whose estimate comes close to the best one (or to the section's record).
+  std::vector<double> ext(5 + 3 * ns, -kInf), gext(ext.size());
+  for (std::size_t i = 0; i < nl; ++i) {
+    const Start& st = starts[i];
+    const double h = st.h;
+    const std::size_t sk = sectionIndex(i);
+    const auto rec = sections_.find(k0 + static_cast<long long>(sk));
+    for (int k = 0; k < 5; ++k) {
+      const double e = st.est[k];
+      if (e == -kInf || skip_[k]) continue;
+      const bool forPool = e >= gbest[k] - kMargin * h;
+      bool forSection = false;
+      if (k >= 2) {
+        const double record = rec == sections_.end() ? -kInf : rec->second.m[k - 2];
+        forSection = e >= gbest[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h;
+      }
+      if (!forPool && !forSection) continue;
+      double dir[3];
+      direction(k, dir);
+      const double u = st.coordinate(dir);
+      const double x = u + crossing(f, st, k, e - u);
+      if (forPool) ext[k] = std::max(ext[k], x);
+      if (forSection) ext[5 + 3 * sk + (k - 2)] = std::max(ext[5 + 3 * sk + (k - 2)], x);
+    }
+  }
+  // A liquid start is itself inside the pool: the extents are at least its coordinates.
+  for (std::size_t i = 0; i < nl; ++i) {
+    const std::size_t sk = sectionIndex(i);
+    for (int k = 0; k < 5; ++k) {
+      if (k == 4 && !starts[i].substrate) continue;
+      double dir[3];
+      direction(k, dir);
+      const double u = starts[i].coordinate(dir);
+      ext[k] = std::max(ext[k], u);
+      if (k >= 2) ext[5 + 3 * sk + (k - 2)] = std::max(ext[5 + 3 * sk + (k - 2)], u);
+    }
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(ext.size()), ext.data(), gext.data());
+  double gvol = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, vol, Teuchos::outArg(gvol));
-  MeltPoolSize m;
-  m.volume = gvol;
-  if (gmins[1] < kInf) {
-    m.length = -gmins[0] - gmins[1];
-    m.width = -gmins[2] - gmins[3];
+
+  // 5. The track's records.
+  for (std::size_t sk = 0; sk < ns; ++sk) {
+    const double* g = &gext[5 + 3 * sk];
+    if (g[0] == -kInf && g[1] == -kInf && g[2] == -kInf) continue;
+    auto it = sections_.find(k0 + static_cast<long long>(sk));
+    if (it == sections_.end()) it = sections_.emplace(k0 + static_cast<long long>(sk), Section{{-kInf, -kInf, -kInf}}).first;
+    for (int k = 0; k < 3; ++k) it->second.m[k] = std::max(it->second.m[k], g[k]);
   }
-  if (gmins[4] < kInf) m.depth = std::max(0.0, top_ - gmins[4]);
+
+  // 6. The pool now, mirrored in the symmetry planes.
+  MeltPoolSize m;
+  double factor = 1;
+  for (std::size_t i = 0; i < mirrors_.size(); ++i) factor *= 2;
+  m.volume = factor * gvol;
+  if (gext[0] > -kInf) {
+    double smax = gext[0], smin = -gext[1], cmax = gext[2], cmin = -gext[3];
+    for (const auto& mr : mirrors_) {
+      double& hi = mr.along ? smax : cmax;
+      double& lo = mr.along ? smin : cmin;
+      const double h2 = std::max(hi, 2 * mr.value - lo), l2 = std::min(lo, 2 * mr.value - hi);
+      hi = h2;
+      lo = l2;
+    }
+    m.length = smax - smin;
+    m.width = cmax - cmin;
+  }
+  if (gext[4] > -kInf) m.depth = std::max(0.0, top_ + gext[4]);
   return m;
 }
 
 TrackSummary MeltPoolAnalysis::track(const LocalDiscretization& d, const Teuchos::Comm<int>& comm) const {
   TrackSummary t;
-  // The track's extent along the scan, then per section: -c_max, c_min, z_min of the substrate.
-  double lo[2] = {kInf, kInf}, glo[2];
-  for (LO p = 0; p < d.numPoints(); ++p) {
-    if (!melted_[p]) continue;
-    double s, c;
-    frame(&d.mpX[3 * p], s, c);
-    lo[0] = std::min(lo[0], s);
-    lo[1] = std::min(lo[1], -s);
+  double sumW = 0, sumD = 0;
+  for (const auto& [k, sec] : sections_) {
+    if (sec.m[0] == -kInf) continue;
+    double cmax = sec.m[0], cmin = -sec.m[1];
+    for (const auto& mr : mirrors_) {
+      if (mr.along) continue;
+      const double h2 = std::max(cmax, 2 * mr.value - cmin), l2 = std::min(cmin, 2 * mr.value - cmax);
+      cmax = h2;
+      cmin = l2;
+    }
+    TrackSection s;
+    s.s = (static_cast<double>(k) + 0.5) * section_;
+    s.width = cmax - cmin;
+    s.depth = sec.m[2] > -kInf ? std::max(0.0, top_ + sec.m[2]) : 0.0;
+    t.sections.push_back(s);
+    if ((startGiven_ && s.s < start_) || (endGiven_ && s.s > end_)) continue;
+    ++t.sectionsCounted;
+    sumW += s.width;
+    sumD += s.depth;
+    t.maxWidth = std::max(t.maxWidth, s.width);
+    t.maxDepth = std::max(t.maxDepth, s.depth);
   }
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, 2, lo, glo);
-  if (glo[0] < kInf) {
-    const double s0 = glo[0], s1 = -glo[1];
-    const long long ns = std::min<long long>(1000000, static_cast<long long>(std::floor((s1 - s0) / section_)) + 1);
-    const std::size_t n = static_cast<std::size_t>(ns);
-    std::vector<double> local(3 * n, kInf), global(3 * n);
-    for (LO p = 0; p < d.numPoints(); ++p) {
-      if (!melted_[p]) continue;
-      const double* x = &d.mpX[3 * p];
-      const double r = halfCell(d.mpVolume[p]);
-      double s, c;
-      frame(x, s, c);
-      const std::size_t k = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((s - s0) / section_))));
-      double* b = &local[3 * k];
-      b[0] = std::min(b[0], -(c + r));
-      b[1] = std::min(b[1], c - r);
-      if (regionIsSubstrate_[static_cast<std::size_t>(d.mpRegion[p])]) b[2] = std::min(b[2], x[2] - r);
-    }
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, static_cast<int>(local.size()), local.data(), global.data());
-    double sumW = 0, sumD = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double* b = &global[3 * k];
-      if (!(b[1] < kInf)) continue;
-      TrackSection sec;
-      sec.s = s0 + (static_cast<double>(k) + 0.5) * section_;
-      sec.width = -b[0] - b[1];
-      sec.depth = b[2] < kInf ? std::max(0.0, top_ - b[2]) : 0.0;
-      t.sections.push_back(sec);
-      if ((startGiven_ && sec.s < start_) || (endGiven_ && sec.s > end_)) continue;
-      ++t.sectionsCounted;
-      sumW += sec.width;
-      sumD += sec.depth;
-      t.maxWidth = std::max(t.maxWidth, sec.width);
-      t.maxDepth = std::max(t.maxDepth, sec.depth);
-    }
-    if (t.sectionsCounted > 0) {
-      t.meanWidth = sumW / t.sectionsCounted;
-      t.meanDepth = sumD / t.sectionsCounted;
-    }
+  if (t.sectionsCounted > 0) {
+    t.meanWidth = sumW / t.sectionsCounted;
+    t.meanDepth = sumD / t.sectionsCounted;
   }
 
   // Particles: volume, melted volume and unmelted point count per body.

@@ -518,13 +518,18 @@ void Simulation::setup() {
   points_.addView({"deformation_gradient", 9, {}, outRestart, "-", "F, row-major"}, &disc_.mpF);
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
+  if (meltPool_) {  // before the first ghost rebuild: the tets' nodes are still overlap-local
+    gatherOverlapPositions();
+    std::vector<const Material*> mats;
+    for (const auto& m : materials_) mats.push_back(m.get());
+    meltPool_->setup(disc_, overlapX_.data(), mats, *comm_);
+  }
   reconnect(0, true);
   if (mech_) {
     correctGradients();
     setupMechanics();
   }
   updateLoadGeometry(0);
-  if (meltPool_) meltPool_->setup(disc_, *comm_);
 
   const DistributionStats st = distributionStats(disc_);
   log_.line("HOTM " + version() + " on " + std::to_string(comm_->getSize()) + " MPI rank(s); input '" + inputPath_ + "'");
@@ -1511,6 +1516,19 @@ double Simulation::moltenVolume() const {
   return g;
 }
 
+MeltPoolSize Simulation::updateMeltPool() {
+  MeltPoolField f;
+  f.pointT = points_.data("temperature");
+  auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+  f.nodeT = T.data();
+  f.nodeX = connectivity_->nodePositions().data();
+  f.offsets = connectivity_->offsets().data();
+  f.nodes = connectivity_->nodes().data();
+  f.gradient = connectivity_->gradient().data();
+  f.lme = connectivity_->parameters().lme;
+  return meltPool_->update(disc_, f, *comm_);
+}
+
 void Simulation::writeMeltPoolSummary() {
   const TrackSummary tr = meltPool_->track(disc_, *comm_);
   const auto um = [](double m) { return fixed(1e6 * m, 1); };
@@ -1631,7 +1649,7 @@ RunSummary Simulation::runLoop() {
   writeSnapshot(0, 0, all);
   std::vector<double> lastOutputTime(outputs_.size(), 0.0);
   std::vector<long long> lastOutputStep(outputs_.size(), 0);
-  if (meltPool_) meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
+  if (meltPool_) meltNow_ = updateMeltPool();
   {
     auto g = globalQuantities(0, 0, 0);
     initialEnthalpy_ = g[14];
@@ -1689,7 +1707,7 @@ RunSummary Simulation::runLoop() {
     }
     if (meltPool_) {
       PhaseTimer::Scope scope(timer_, "melt pool");
-      meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
+      meltNow_ = updateMeltPool();
     }
     {
       PhaseTimer::Scope scope(timer_, "history");
