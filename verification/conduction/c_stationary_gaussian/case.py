@@ -33,7 +33,8 @@ so the symmetry planes x = 0 and y = 0 are adiabatic faces and the box receives 
 constant properties, T0 = {T0:g} K. The exact solution for this box (the point-source Green's function integrated
 over the Gaussian and over time, with image sources for the faces x = Lx, y = Ly, z = -Lz) is
 `hotm_analytic.gaussian_stationary_box`. Compared: the temperature rise at the beam centre (a probe 0.02 h
-inside the corner: the LME field there, from HOTM's "Probes" output) at t = {", ".join(f"{t * 1e3:g}" for t in TIMES)} ms.
+inside the corner: the LME field there, from HOTM's "Probes" output) at t = {", ".join(f"{t * 1e3:g}" for t in TIMES)} ms,
+and the surface value at the beam centre (a probe exactly at the corner, clamped onto the body) at {T_END * 1e3:g} ms.
 For scale, the centre rise of the unbounded half-space is P / (pi^1.5 k a) arctan(2 sqrt(alpha t) / a)
 (C&J sec. 10.5). LME locality gamma = {GAMMA:g} (see the justification)."""
 
@@ -80,12 +81,16 @@ def write_input(h, run_dir, path):
     e = _eps(h)
     render_template(os.path.join(os.path.dirname(__file__), "input.xml.in"), path,
                     LOWER=[0.0, 0.0, -BOX[2]], UPPER=[BOX[0], BOX[1], 0.0], H=h, RHO=RHO, C=C, K=K, T0=T0,
-                    POWER=P, W=W, FINAL_TIME=T_END, DT=T_END / steps, RUN_DIR=run_dir, PROBES=[e, e, -e],
+                    POWER=P, W=W, FINAL_TIME=T_END, DT=T_END / steps, RUN_DIR=run_dir, PROBES=[e, e, -e, 0.0, 0.0, 0.0],
                     GAMMA=GAMMA)
 
 
 def evaluate(run_dir, h):
-    rows = list(csv.DictReader(open(os.path.join(run_dir, "centre.csv"))))
+    every = list(csv.DictReader(open(os.path.join(run_dir, "centre.csv"))))
+    rows = [r for r in every if r["probe"] == "0"]
+    # Probe 1 sits exactly on the beam axis at the surface, the corner x = y = z = 0 of the box: clamped onto the
+    # body, it reads the surface value (no offset inside).
+    surface = [r for r in every if r["probe"] == "1"]
     ts = np.array([float(r["time_s"]) for r in rows])
     rise = np.array([float(r["temperature_K"]) for r in rows]) - T0
     if not np.all(np.isfinite(rise)):
@@ -107,6 +112,12 @@ def evaluate(run_dir, h):
         if k == len(TIMES) - 1:
             q["profile"] = profile
         out.append(q)
+    last = surface[-1]
+    if abs(float(last["time_s"]) - T_END) > 1e-9 * T_END:
+        raise RuntimeError(f"last surface probe output at {last['time_s']} s, expected {T_END} s")
+    out.append(dict(quantity=f"surface_centre_rise_{T_END * 1e3:g}ms", value=float(last["temperature_K"]) - T0,
+                    reference=float(A.gaussian_stationary_box(0.0, 0.0, 0.0, T_END, P, A_1E, K, RHO, C, BOX)),
+                    tolerance=0.01, min_order=None))
     # The field at the end: volume-weighted L2 norm of the rise over all material points.
     mp = read_material_points(run_dir, -1, fields=["temperature", "volume"])
     if abs(mp["time"] - T_END) > 1e-9 * T_END:

@@ -530,6 +530,7 @@ void Simulation::setup() {
     setupMechanics();
   }
   updateLoadGeometry(0);
+  checkProbes();
 
   const DistributionStats st = distributionStats(disc_);
   log_.line("HOTM " + version() + " on " + std::to_string(comm_->getSize()) + " MPI rank(s); input '" + inputPath_ + "'");
@@ -1545,6 +1546,28 @@ void Simulation::writeMeltPoolSummary() {
     for (const auto& s : tr.sections) f << s.s << "," << s.width << "," << s.depth << "\n";
     if (!f.flush()) throw Error(ExitCode::Output, "output error: cannot write " + runDir_ + "/melt_pool_track.csv");
   });
+}
+
+void Simulation::checkProbes() {
+  // Before any output: a probe outside every body (farther than kProbeOutsideTolerance h) is an input error.
+  for (const auto& o : outputs_) {
+    const std::vector<double> probes = o.second->probePoints();
+    if (probes.empty()) continue;
+    gatherOverlapPositions();
+    const ProbeValues pv = evaluateProbes(*comm_, disc_, connectivity_->parameters().lme, probes, overlapX_, {});
+    for (std::size_t k = 0; k < pv.offset.size(); ++k) {
+      if (pv.offset[k] <= kProbeOutsideTolerance * pv.spacing[k]) continue;
+      std::ostringstream os;
+      os << std::setprecision(6) << "probe " << k << " at (" << probes[3 * k] << ", " << probes[3 * k + 1] << ", "
+         << probes[3 * k + 2] << ") m is outside every body";
+      if (std::isfinite(pv.offset[k])) os << " (the body ends " << pv.offset[k] << " m before it, on the line to its nearest material point)";
+      const bool listed = input_->sublist("Output").sublist(o.first).isParameter("Points");
+      const std::size_t nListed = listed ? input_->sublist("Output").sublist(o.first).get<Teuchos::Array<double>>("Points").size() / 3 : 0;
+      throw InputError(ctx("Output").child(o.first), k < nListed ? "Points" : "Line Start",
+                       os.str(), "points inside or on a body (up to " + fixed(kProbeOutsideTolerance, 2) +
+                                     " h outside, h the local point spacing, e.g. a curved surface's facets)");
+    }
+  }
 }
 
 void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>& due) {

@@ -118,7 +118,8 @@ class Simulation {
   double maxTemperature() const;  // collective: the largest nodal temperature (K)
   double moltenVolume() const;    // collective: volume of the liquid material points (m^3)
   void writeMeltPoolSummary();    // collective: log lines and melt_pool_track.csv
-  MeltPoolSize updateMeltPool();  // collective: the melt pool's measures on the current temperature field
+  MeltPoolSize updateMeltPool();
+  void checkProbes();             // collective: every probe in or on a body, else an InputError  // collective: the melt pool's measures on the current temperature field
   long long thermalNewton_ = 0, thermalKrylov_ = 0, thermalSubsteps_ = 0, thermalRejected_ = 0;
   double thermalTimes_[4] = {0, 0, 0, 0};  // pattern, assembly, solve, residual (s, rank 0)
   bool probeWarned_ = false, adaptive_ = false, prescribedT_ = false, pointSources_ = false;

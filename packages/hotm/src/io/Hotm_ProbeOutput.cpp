@@ -1,6 +1,7 @@
 // Output Type "Probes": the temperature field sampled at points fixed in space (a list of points and/or a
 // uniformly sampled line), written by rank 0 to <name>.csv, one row per probe and output time. Values come from
-// the LME interpolant (analysis/Hotm_Probes), not from the nearest node: nodal values are LME coefficients.
+// the LME interpolant (analysis/Hotm_Probes), not from the nearest node: nodal values are LME coefficients. Probes
+// on a surface are clamped onto the body; the simulation rejects probes outside every body before any output.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -16,8 +17,10 @@ class ProbeOutput : public Output {
  public:
   static ParameterSchema schema() {
     ParameterSchema s("Field values at probe points fixed in space, in <name>.csv (columns step, time_s, probe, "
-                      "x_m, y_m, z_m, temperature_K). Probes must lie inside a body (a point on or outside its "
-                      "surface has no LME weights and gets NaN, with a warning in run.log).");
+                      "x_m, y_m, z_m, temperature_K). A probe inside a body gets the LME field there; one on its "
+                      "surface, or up to 0.25 h outside it (h: the local point spacing; a curved surface is meshed by "
+                      "facets inside it), is clamped onto the body and gets the surface value; a probe farther "
+                      "outside every body is an input error.");
     s.addInt("Step Interval", 0, "Write every this many steps (0: not by steps). The initial and final states are "
              "always written.").atLeast(0);
     s.addDouble("Time Interval", 0.0, "Write whenever simulated time has advanced by this much since the last "
