@@ -3,13 +3,17 @@
 #include <mpi.h>
 #include <Tpetra_Core.hpp>
 
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "core/Hotm_Error.hpp"
 #include "core/Hotm_Initialize.hpp"
+#include "core/Hotm_ParameterSchema.hpp"
+#include "core/Hotm_PluginLoader.hpp"
 #include "core/Hotm_Registry.hpp"
 #include "core/Hotm_Simulation.hpp"
 #include "io/Hotm_InputReader.hpp"
@@ -26,8 +30,11 @@ const char* kUsage =
     "options:\n"
     "  --help                 print this help and exit\n"
     "  --version              print the version and exit\n"
-    "  --list-types [KIND]    print every registered module (Geometry, Material, Traction, Heat Flux, Output)\n"
+    "  --list-types [KIND] [input.xml]\n"
+    "                         print every registered module (Geometry, Material, Traction, Heat Flux, Output, ...)\n"
     "                         with its parameters, types, units, defaults and documentation; with KIND only that kind\n"
+    "                         (its name or its XML list, e.g. Material or Materials); with an input, its \"Plugins\"\n"
+    "                         are loaded first, so their modules are listed too\n"
     "  --list-types-markdown  the same as a Markdown input reference (docs/input_reference.md is made from it)\n"
     "  --plugin LIB           load a plugin library first (repeatable; with --list-types, or for a run\n"
     "                         in addition to the input's \"Plugins\")\n"
@@ -49,7 +56,7 @@ std::string listTypes(const std::string& only, bool markdown) {
   }
   bool found = false;
   for (const hotm::RegistryBase* r : hotm::RegistryBase::all()) {
-    if (!only.empty() && r->kind() != only) continue;
+    if (!only.empty() && r->kind() != only && r->xmlList() != only) continue;
     found = true;
     if (markdown) os << "## " << r->kind() << " Types (sublists of `" << r->xmlList() << "`)\n\n";
     else os << "== " << r->kind() << " Types (sublists of \"" << r->xmlList() << "\") ==\n";
@@ -65,13 +72,60 @@ std::string listTypes(const std::string& only, bool markdown) {
     }
     os << "\n";
   }
-  if (!found) throw hotm::Error(hotm::ExitCode::Usage, "unknown module kind '" + only + "' for --list-types");
+  if (!found) {
+    std::vector<std::string> names;
+    std::string kinds;
+    for (const hotm::RegistryBase* r : hotm::RegistryBase::all()) {
+      names.push_back(r->kind());
+      names.push_back(r->xmlList());
+      kinds += (kinds.empty() ? "'" : ", '") + r->kind() + "' (list \"" + r->xmlList() + "\")";
+    }
+    const std::string hint = hotm::closestMatch(only, names);
+    throw hotm::Error(hotm::ExitCode::Usage, "unknown module kind '" + only + "' for --list-types" +
+                                                 (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                                 "; the kinds are " + kinds);
+  }
   return os.str();
+}
+
+// The input's "Plugins" (for --list-types with an input): loaded as a run would load them, on every rank.
+void loadInputPlugins(const std::string& input, const Teuchos::Comm<int>& comm) {
+  std::string text;
+  auto params = hotm::readInputFile(input, comm, &text);
+  if (!params->isSublist("Plugins")) return;
+  Teuchos::ParameterList& pl = params->sublist("Plugins");
+  const hotm::InputContext ctx{input, {"HOTM", "Plugins"}};
+  hotm::Simulation::schema()->sublistSchema("Plugins")->validate(pl, ctx);
+  const std::string base = std::filesystem::path(input).parent_path().string();
+  for (const std::string& lib : pl.get<Teuchos::Array<std::string>>("Libraries")) {
+    std::string err;
+    hotm::ExitCode code = hotm::ExitCode::Success;
+    try {
+      hotm::loadPlugin(lib, base.empty() ? "." : base, ctx, "Libraries");
+    } catch (const hotm::Error& e) {
+      err = e.what();
+      code = e.code();
+    }
+    hotm::agreeOnError(comm, code, err);
+  }
+}
+
+// --help before MPI and Kokkos start (Kokkos would print its own help first); rank 0 of an mpirun prints it.
+bool helpOnly(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) return true;
+  return false;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (helpOnly(argc, argv)) {
+    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (!rank) rank = std::getenv("PMI_RANK");
+    if (!rank || std::strcmp(rank, "0") == 0) std::cout << kUsage;
+    return 0;
+  }
   Tpetra::ScopeGuard scope(&argc, &argv);
   int exitCode = 0;
   {
@@ -92,7 +146,8 @@ int main(int argc, char** argv) {
           return 0;
         } else if (a == "--list-types") {
           list = true;
-          if (i + 1 < argc && argv[i + 1][0] != '-') listKind = argv[++i];
+          const auto isInput = [](const std::string& w) { return w.size() > 4 && w.compare(w.size() - 4, 4, ".xml") == 0; };
+          if (i + 1 < argc && argv[i + 1][0] != '-' && !isInput(argv[i + 1])) listKind = argv[++i];
         } else if (a == "--list-types-markdown") {
           list = markdown = true;
         } else if (a == "--plugin") {
@@ -126,6 +181,7 @@ int main(int argc, char** argv) {
         hotm::agreeOnError(*comm, code, err);
       }
       if (list) {
+        if (!input.empty()) loadInputPlugins(input, *comm);
         if (root) std::cout << listTypes(listKind, markdown);
         return 0;
       }

@@ -12,10 +12,11 @@
   </ParameterList>
   <ParameterList name="Materials">
     <ParameterList name="Steel">
-      <Parameter name="Type" type="string" value="Constant Properties"/>
+      <Parameter name="Type" type="string" value="Linear Conductivity"/>
       <Parameter name="Density" type="double" value="8000"/>
       <Parameter name="Specific Heat" type="double" value="500"/>
-      <Parameter name="Thermal Conductivity" type="double" value="20"/>
+      <Parameter name="Conductivity" type="double" value="20"/>
+      <Parameter name="Conductivity Slope" type="double" value="2e-4"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">
@@ -27,6 +28,14 @@
       <Parameter name="Type" type="string" value="Linear Ramp Flux"/>
       <Parameter name="Initial Flux" type="double" value="1e6"/>
       <Parameter name="Flux Rate" type="double" value="1e12"/>
+    </ParameterList>
+    <ParameterList name="Ring">
+      <Parameter name="Type" type="string" value="Ring Laser"/>
+      <Parameter name="Power" type="double" value="50"/>
+      <Parameter name="Absorptivity" type="double" value="0.3"/>
+      <Parameter name="Beam Radius" type="double" value="4e-5"/>
+      <Parameter name="Path Type" type="string" value="Stationary"/>
+      <Parameter name="Path Points" type="Array(double)" value="{5e-5, 5e-5, 1e-4}"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Time">

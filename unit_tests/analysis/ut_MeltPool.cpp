@@ -1,160 +1,170 @@
-// Melt-pool metrics on hand-made point sets whose answers are exact: unit cubes of edge a at their centres, so
-// that a liquid block of cells is measured as the block itself. The points are dealt out round-robin over the
-// ranks, so the 2-rank run checks the reductions.
+// Melt-pool measures on fields whose isotherm is known exactly: nodal values of a linear temperature, which the LME
+// interpolant reproduces exactly (Arroyo & Ortiz 2006), on a jittered Kuhn cube of 6 x 6 x 6 cells of 10 um. The
+// isotherm is then a plane, and the pool's extents and volume are those of the cube cut by it: the sub-cell
+// measures must find them to the root-finding tolerance (the cell-count estimates they replace were off by up to a
+// point spacing). Serial (each rank alone): the partition independence is checked by the 2-rank verification runs.
 #include <gtest/gtest.h>
 
 #include <Teuchos_Array.hpp>
-#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_DefaultSerialComm.hpp>
 
 #include <functional>
 
+#include "analysis/Hotm_CellFraction.hpp"
 #include "analysis/Hotm_MeltPool.hpp"
 #include "parallel/Hotm_Distribution.hpp"
+#include "../support/Hotm_TestDiscretizations.hpp"
 
 namespace {
 
-using hotm::LocalDiscretization;
 using hotm::MeltPoolAnalysis;
 
-constexpr double a = 1e-6;  // cell edge (m)
+constexpr double L = 60e-6;  // cube edge (m)
+const hotm::InputContext kCtx{"test.xml", {"HOTM", "Melt Pool"}};
 
-// Substrate: cells [-20, 20) x [-10, 10) x [-6, 0) (region 0, body 0). Particles: body 1 a 2x2x2 block at
-// x in [0, 2), body 2 a 2x2x2 block at x in [4, 6), body 3 at x in [14, 16) but y in [30, 32) (outside the box);
-// all at y in [-1, 1) except body 3, z in [1, 3), region 1.
-struct Bed {
-  LocalDiscretization d;
-  std::vector<double> cellX;  // 3 per point, the cell's lower corner in units of a (for choosing the liquid)
-  Bed(int rank, int size) {
-    d.regionNames = {"Substrate", "Powder"};
-    d.numBodies = 4;
-    long long k = 0;
-    const auto add = [&](int i, int j, int l, int region, int body) {
-      if (k++ % size != rank) return;
-      for (double c : {(i + 0.5) * a, (j + 0.5) * a, (l + 0.5) * a}) d.mpX.push_back(c);
-      for (double c : {double(i), double(j), double(l)}) cellX.push_back(c);
-      d.mpVolume.push_back(a * a * a);
-      d.mpVolume0.push_back(a * a * a);
-      d.mpRegion.push_back(region);
-      d.mpBody.push_back(body);
-      d.mpGid.push_back(k);
-    };
-    for (int i = -20; i < 20; ++i)
-      for (int j = -10; j < 10; ++j)
-        for (int l = -6; l < 0; ++l) add(i, j, l, 0, 0);
-    const int x0[3] = {0, 4, 14}, y0[3] = {-1, -1, 30};
-    for (int b = 0; b < 3; ++b)
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j)
-          for (int l = 1; l < 3; ++l) add(x0[b] + i, y0[b] + j, l, 1, b + 1);
-    // One owned substrate node at the top (z = 0) on rank 0: the default substrate top.
-    if (rank == 0) {
-      d.numOwnedNodes = 1;
-      d.nodeX0 = {0, 0, 0};
-      d.nodeRegion = {0};
-    }
+struct Cube {
+  hotm::test::KuhnCubeConnectivity k{6};
+  Teuchos::SerialComm<int> comm;
+  std::vector<double> nodeT, pointT;
+  Cube() {
+    k.d.regionNames = {"Substrate"};
+    k.d.nodeRegion.assign(static_cast<std::size_t>(k.d.numOwnedNodes), 0);
   }
-  std::vector<double> phase(const std::function<bool(double, double, double, int)>& liquid) const {
-    std::vector<double> p(d.mpVolume.size());
-    for (std::size_t q = 0; q < p.size(); ++q)
-      p[q] = liquid(cellX[3 * q], cellX[3 * q + 1], cellX[3 * q + 2], d.mpBody[q]) ? 1.0 : 0.0;
-    return p;
+  // Nodal coefficients of T(x) (linear: the interpolant is T itself) and the points' values.
+  hotm::MeltPoolField field(const std::function<double(const double*)>& T) {
+    const std::size_t nn = static_cast<std::size_t>(k.d.numOverlapNodes()), np = static_cast<std::size_t>(k.d.numPoints());
+    nodeT.resize(nn);
+    for (std::size_t a = 0; a < nn; ++a) nodeT[a] = T(&k.d.nodeX0[3 * a]);
+    pointT.assign(np, 0.0);
+    for (std::size_t p = 0; p < np; ++p)
+      for (std::int64_t j = k.c.offsets()[p]; j < k.c.offsets()[p + 1]; ++j) pointT[p] += k.c.shape()[j] * nodeT[k.c.nodes()[j]];
+    hotm::MeltPoolField f;
+    f.pointT = pointT.data();
+    f.nodeT = nodeT.data();
+    f.nodeX = k.d.nodeX0.data();
+    f.offsets = k.c.offsets().data();
+    f.nodes = k.c.nodes().data();
+    f.gradient = k.c.gradient().data();
+    f.lme = k.mp.lme;
+    return f;
+  }
+  std::unique_ptr<MeltPoolAnalysis> analysis(Teuchos::ParameterList p) {
+    MeltPoolAnalysis::schema()->validate(p, kCtx);
+    auto m = std::make_unique<MeltPoolAnalysis>(p, kCtx);
+    m->setup(k.d, k.d.nodeX0.data(), {}, comm);
+    return m;
   }
 };
 
-Teuchos::ParameterList meltPoolList() {
+Teuchos::ParameterList isothermList(double Tm) {
   Teuchos::ParameterList p;
-  MeltPoolAnalysis::schema()->validate(p, {"test.xml", {"HOTM", "Melt Pool"}});
+  p.set("Isotherm Temperature", Tm);
   return p;
 }
 
-TEST(MeltPool, PoolSizeOfABlock) {
-  const auto comm = Teuchos::DefaultComm<int>::getComm();
-  Bed bed(comm->getRank(), comm->getSize());
-  Teuchos::ParameterList p = meltPoolList();
-  MeltPoolAnalysis m(p, {"test.xml", {"HOTM", "Melt Pool"}});
-  m.setup(bed.d, *comm);
-  EXPECT_DOUBLE_EQ(m.substrateTop(), 0.0);
-  // Liquid: substrate cells x in [-5, 7), y in [-3, 2), z in [-4, 0): 12 x 5 x 4 cells.
-  const auto ph = bed.phase([](double x, double y, double z, int b) {
-    return b == 0 && x >= -5 && x < 7 && y >= -3 && y < 2 && z >= -4;
-  });
-  const auto s = m.update(bed.d, ph.data(), *comm);
-  EXPECT_NEAR(s.length, 12 * a, 1e-12 * a);
-  EXPECT_NEAR(s.width, 5 * a, 1e-12 * a);
-  EXPECT_NEAR(s.depth, 4 * a, 1e-12 * a);
-  EXPECT_NEAR(s.volume, 240 * a * a * a, 1e-9 * a * a * a);
-  // Scanning along y: length and width swap.
-  p.set("Scan Direction", Teuchos::Array<double>({0, 2, 0}));
-  MeltPoolAnalysis my(p, {"test.xml", {"HOTM", "Melt Pool"}});
-  my.setup(bed.d, *comm);
-  const auto sy = my.update(bed.d, ph.data(), *comm);
-  EXPECT_NEAR(sy.length, 5 * a, 1e-12 * a);
-  EXPECT_NEAR(sy.width, 12 * a, 1e-12 * a);
-  // Nothing liquid: all zero.
-  const auto none = m.update(bed.d, bed.phase([](double, double, double, int) { return false; }).data(), *comm);
-  EXPECT_EQ(none.length, 0.0);
-  EXPECT_EQ(none.depth, 0.0);
-  EXPECT_EQ(none.volume, 0.0);
+TEST(MeltPool, PlaneIsothermAcrossTheScan) {
+  Cube c;
+  auto m = c.analysis(isothermList(750.0));
+  // T = 1000 K - 1e7 K/m x: T_m = 750 K at x = 25 um (between the nodes at 20 and 30 um).
+  const auto s = m->update(c.k.d, c.field([](const double* x) { return 1000.0 - 1e7 * x[0]; }), c.comm);
+  EXPECT_NEAR(s.length, 25e-6, 1e-9 * L);
+  EXPECT_NEAR(s.width, L, 1e-6 * L);  // the pool reaches the faces y = 0 and y = L
+  EXPECT_NEAR(s.depth, L, 1e-6 * L);
+  EXPECT_NEAR(s.volume, 25e-6 * L * L, 1e-9 * L * L * L);  // T is linear in every tet: the clipped volumes are exact
 }
 
-TEST(MeltPool, TrackSectionsAndParticles) {
-  const auto comm = Teuchos::DefaultComm<int>::getComm();
-  Bed bed(comm->getRank(), comm->getSize());
-  Teuchos::ParameterList p = meltPoolList();
-  p.set("Section Length", 2 * a);
-  p.set("Track Start", 0.0);
-  p.set("Track End", 8 * a);
-  p.set("Particle Box Upper", Teuchos::Array<double>({1, 10 * a, 1}));
-  MeltPoolAnalysis m(p, {"test.xml", {"HOTM", "Melt Pool"}});
-  m.setup(bed.d, *comm);
-  // Step 1: x in [-4, 4), y in [-2, 2) (4 cells wide), 2 cells deep, and all of particle 1.
-  m.update(bed.d, bed.phase([](double x, double y, double z, int b) {
-    return (b == 0 && x >= -4 && x < 4 && y >= -2 && y < 2 && z >= -2) || b == 1;
-  }).data(), *comm);
-  // Step 2: x in [4, 10), y in [-3, 3) (6 wide), 3 deep, and half of particle 2; the first block has solidified.
-  m.update(bed.d, bed.phase([](double x, double y, double z, int b) {
-    return (b == 0 && x >= 4 && x < 10 && y >= -3 && y < 3 && z >= -3) || (b == 2 && z < 2);
-  }).data(), *comm);
-  const auto t = m.track(bed.d, *comm);
-  // The track spans cell centres -3.5 a .. 9.5 a: sections of 2 a from -3.5 a, 7 in all.
-  ASSERT_EQ(t.sections.size(), 7u);
-  for (const auto& s : t.sections) {
-    const double x = s.s / a;  // section centre
-    const bool second = x > 4;
-    // Particle 1 (x in [0, 2)) and particle 2 (x in [4, 6)) add no width (y in [-1, 1)) and no depth.
-    EXPECT_NEAR(s.width, (second ? 6 : 4) * a, 1e-12 * a) << "section at " << x;
-    EXPECT_NEAR(s.depth, (second ? 3 : 2) * a, 1e-12 * a) << "section at " << x;
+TEST(MeltPool, PlaneIsothermBelowTheTop) {
+  Cube c;
+  auto m = c.analysis(isothermList(750.0));
+  // Hot at the top z = L: T_m at z = L - 17 um; depth 17 um below the substrate top (the highest node, z = L).
+  const auto s = m->update(c.k.d, c.field([](const double* x) { return 750.0 + 1e7 * (x[2] - (L - 17e-6)); }), c.comm);
+  EXPECT_NEAR(m->substrateTop(), L, 1e-15);
+  EXPECT_NEAR(s.depth, 17e-6, 1e-9 * L);
+  EXPECT_NEAR(s.length, L, 1e-6 * L);
+  EXPECT_NEAR(s.volume, 17e-6 * L * L, 1e-9 * L * L * L);
+  const auto t = m->track(c.k.d, c.comm);
+  // 5 um sections k L_s <= x < (k + 1) L_s; the nodes of the face x = L may open a thirteenth.
+  ASSERT_GE(t.sections.size(), 12u);
+  ASSERT_LE(t.sections.size(), 13u);
+  for (const auto& sec : t.sections) {
+    EXPECT_NEAR(sec.depth, 17e-6, 1e-9 * L) << "section at " << sec.s;
+    EXPECT_NEAR(sec.width, L, 1e-6 * L) << "section at " << sec.s;
   }
-  // Centres -2.5, -0.5, 1.5, 3.5, 5.5, 7.5, 9.5 (a): those in [0, 8] are 1.5, 3.5 (first block), 5.5, 7.5.
-  EXPECT_EQ(t.sectionsCounted, 4);
-  EXPECT_NEAR(t.meanWidth, 5 * a, 1e-12 * a);
-  EXPECT_NEAR(t.maxWidth, 6 * a, 1e-12 * a);
-  EXPECT_NEAR(t.meanDepth, 2.5 * a, 1e-12 * a);
-  EXPECT_NEAR(t.maxDepth, 3 * a, 1e-12 * a);
-  // Particles 1 and 2 are in the box (3 is not): 1 melted entirely, 2 in part.
-  EXPECT_EQ(t.particles, 2);
-  EXPECT_EQ(t.meltedParticles, 1);
-  EXPECT_EQ(t.touchedParticles, 2);
-  EXPECT_NEAR(t.meltedParticleRatio, 0.5, 1e-14);
+}
+
+TEST(MeltPool, SymmetryPlaneGivesTheWholePool) {
+  Cube c;
+  Teuchos::ParameterList p = isothermList(750.0);
+  // The cube as the half y >= 0 of a pool mirrored in y = 0: the isotherm y = 22 um is the half width.
+  p.set("Symmetry Planes", Teuchos::Array<std::string>({"y = 0"}));
+  auto m = c.analysis(p);
+  const auto s = m->update(c.k.d, c.field([](const double* x) { return 750.0 - 1e7 * (x[1] - 22e-6); }), c.comm);
+  EXPECT_NEAR(s.width, 44e-6, 1e-9 * L);
+  EXPECT_NEAR(s.volume, 2 * 22e-6 * L * L, 1e-9 * L * L * L);
+  EXPECT_NEAR(s.length, L, 1e-6 * L);
+  // A plane through the domain, or an oblique one, is an input error.
+  Teuchos::ParameterList q = isothermList(750.0);
+  q.set("Symmetry Planes", Teuchos::Array<std::string>({"x = 30e-6"}));
+  EXPECT_THROW(c.analysis(q), hotm::InputError);
+  Teuchos::ParameterList r = isothermList(750.0);
+  r.set("Scan Direction", Teuchos::Array<double>({1, 1, 0}));
+  r.set("Symmetry Planes", Teuchos::Array<std::string>({"y = 0"}));
+  EXPECT_THROW(c.analysis(r), hotm::InputError);
+  Teuchos::ParameterList bad = isothermList(750.0);
+  bad.set("Symmetry Planes", Teuchos::Array<std::string>({"z = 0"}));
+  EXPECT_THROW(c.analysis(bad), hotm::InputError);
+}
+
+TEST(MeltPool, TrackIsTheUnionOfThePools) {
+  Cube c;
+  auto m = c.analysis(isothermList(750.0));
+  // Step 1: the isotherm x = 25 um; step 2: x = 45 um (the pool moved on); the track is the union, x <= 45 um.
+  m->update(c.k.d, c.field([](const double* x) { return 1000.0 - 1e7 * x[0]; }), c.comm);
+  const auto s2 = m->update(c.k.d, c.field([](const double* x) { return 750.0 - 1e7 * (x[0] - 45e-6); }), c.comm);
+  EXPECT_NEAR(s2.length, 45e-6, 1e-9 * L);
+  const auto t = m->track(c.k.d, c.comm);
+  ASSERT_EQ(t.sections.size(), 9u);  // sections up to x = 45 um
+  EXPECT_NEAR(t.maxWidth, L, 1e-6 * L);
+  EXPECT_NEAR(t.meanWidth, L, 1e-6 * L);
 }
 
 TEST(MeltPool, BadInput) {
-  const auto comm = Teuchos::DefaultComm<int>::getComm();
-  Bed bed(comm->getRank(), comm->getSize());
-  Teuchos::ParameterList p = meltPoolList();
+  Cube c;
+  Teuchos::ParameterList p = isothermList(750.0);
   p.set("Substrate Regions", Teuchos::Array<std::string>({"Substrat"}));
-  MeltPoolAnalysis m(p, {"test.xml", {"HOTM", "Melt Pool"}});
   try {
-    m.setup(bed.d, *comm);
+    c.analysis(p);
     FAIL() << "an unknown region was accepted";
   } catch (const hotm::InputError& e) {
     const std::string w = e.what();
     EXPECT_NE(w.find("Substrate Regions"), std::string::npos) << w;
     EXPECT_NE(w.find("did you mean 'Substrate'"), std::string::npos) << w;
   }
-  Teuchos::ParameterList q = meltPoolList();
+  Teuchos::ParameterList q;
   q.set("Scan Direction", Teuchos::Array<double>({0, 0, 1}));
-  EXPECT_THROW(MeltPoolAnalysis(q, {"test.xml", {"HOTM", "Melt Pool"}}), hotm::InputError);
+  MeltPoolAnalysis::schema()->validate(q, kCtx);
+  EXPECT_THROW(MeltPoolAnalysis(q, kCtx), hotm::InputError);
+  Teuchos::ParameterList r;
+  r.set("Symmetry Planes", Teuchos::Array<std::string>({"y = zero"}));
+  MeltPoolAnalysis::schema()->validate(r, kCtx);
+  EXPECT_THROW(MeltPoolAnalysis(r, kCtx), hotm::InputError);
+}
+
+// The fraction of a tetrahedron below a level of a linear field: the B-spline of its vertex values.
+TEST(CellFraction, TetFractions) {
+  const double t[4] = {0, 1, 2, 3};
+  EXPECT_DOUBLE_EQ(hotm::tetFractionBelow(t, 0.0), 0.0);
+  EXPECT_NEAR(hotm::tetFractionBelow(t, 1.0), 1.0 / 6.0, 1e-15);      // (1)^3 / (1 * 2 * 3)
+  EXPECT_NEAR(hotm::tetFractionBelow(t, 1.5), 0.5, 1e-15);            // symmetric values
+  EXPECT_NEAR(hotm::tetFractionBelow(t, 2.0), 1.0 - 1.0 / 6.0, 1e-15);
+  // Coincident values (a face parallel to the levels) are no special case.
+  const double u[4] = {0, 0, 1, 1};
+  EXPECT_NEAR(hotm::tetFractionBelow(u, 0.5), 0.5, 1e-12);
+  const double v[4] = {0, 0, 0, 1};
+  EXPECT_NEAR(hotm::tetFractionBelow(v, 0.5), 1.0 - 0.125, 1e-12);  // the cap above is (1/2)^3 of the tet
+  // The mean of a smooth step against its sharp limit: a narrow step gives the clipped fraction.
+  const auto narrow = [](double T) { return 0.5 * std::erfc(-(T - 1.5) / (1e-3 * std::sqrt(2.0))); };
+  EXPECT_NEAR(hotm::tetMeanOf(t, narrow, 1.5 - 4e-3, 1.5 + 4e-3), 0.5, 1e-6);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ DX_LINE, DX_GRID, DY_GRID = 1.0e-6, 2.5e-6, 2.0e-6    # probe spacings (m)
 X_LINE = (150.0e-6, 315.0e-6)
 X_GRID, Y_GRID = (200.0e-6, 315.0e-6), 60.0e-6
 POOL_TOLERANCE = 0.005                     # the melt-pool measures at the finest h (see the justification)
-POOL_ORDER = {}
+POOL_ORDER = {"pool_depth": 1.0}           # the one measure that converges monotonically
 SECTION = 10.0e-6                          # m: the track's sections (melt_pool_track.csv)
 
 DESCRIPTION = f"""\
@@ -72,7 +72,20 @@ now average over [t_n+1 - dt/2, t_n+1 + dt/2] (docs/thermal.md). Now (the variat
 default): surface RMS 3.2%, 1.26%, 0.69% at 10, 7.1, 5 um, least-squares order 2.23, asserted at 1% and order
 >= 1.8; width 0.48%, 0.18%, 0.13%; tail 1.8%, 0.41%, 0.24%. The width and tail are still not order-asserted: they
 are interpolated crossings of an isotherm whose errors change by mesh-to-mesh scatter (pairwise orders 2.9/0.75
-for the width, 4.3/1.5 for the tail)."""
+for the width, 4.3/1.5 for the tail).
+Melt-pool measures (the "Melt Pool" list with Isotherm Temperature T0 + 500 K and Symmetry Planes {y = 0}, read
+from time_history.csv and melt_pool_track.csv at 0.5 ms): pool length, width, depth, molten volume, and the
+track's widest and deepest sections, against the exact isotherm (`exact_pool`: root-finding on the exact field;
+the pool grows all along, its exact width and depth 50 us earlier are 0.2% and 0.7% smaller, so the track's widest
+and deepest sections are the final pool's). Tolerance 0.5% at h = 5 um for each, the accuracy HOTM states for them
+(docs/analysis.md): the measures locate the isotherm of the LME field to round-off (unit_tests/analysis), so their
+error is the field's, which at 5 um is 0.1-0.3% here (the probe-interpolated width above: 0.13%, the surface
+field 0.69% RMS of the rise, whose gradient at the isotherm is steep), plus the sampling of the isotherm's extreme
+between lines, second order. Measured (2026-12-22, 1 rank) at 10 / 7.1 / 5 um: length 0.87% / 0.031% / 0.35%,
+width 0.11% / 0.11% / 0.15%, depth 0.84% / 0.51% / 0.33%, volume 0.67% / 0.22% / 0.19%, track width 0.11% / 0.037%
+/ 0.017%, track depth 0.20% / 0.13% / 0.23%. Only the depth converges monotonically (least squares 1.36): its order
+is asserted >= 1 (the line sampling is second order, the field's point values first order at worst); the others
+scatter from mesh to mesh at the level of the field's own error, so their orders are reported, not asserted."""
 
 
 # ---- the exact isotherm T0 + DT_ISO at T_END, for the melt-pool measures ("Melt Pool", mirrored in y = 0) ----

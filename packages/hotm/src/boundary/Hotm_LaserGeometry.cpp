@@ -10,21 +10,23 @@
 namespace hotm {
 
 void LaserBeam::addSchema(ParameterSchema& s) {
+  addSchema(s, "1/e^2 radius w of the beam: the flux falls to exp(-2) = 13.5% of its peak at r = w "
+               "(w = D4sigma/2 = sqrt(2) times the 1/e radius; the r of the paper's eq. 60).", 3.0);
+}
+
+void LaserBeam::addSchema(ParameterSchema& s, const std::string& radiusDoc, double truncation) {
   s.addDouble("Power", "Laser power P emitted by the source.", "W").isRequired().nonNegative();
   s.addDouble("Absorptivity", "Fraction A of the laser power absorbed by the surface.", "-")
       .isRequired()
       .atLeast(0)
       .atMost(1);
-  s.addDouble("Beam Radius", "1/e^2 radius w of the beam: the flux falls to exp(-2) = 13.5% of its peak at r = w "
-              "(w = D4sigma/2 = sqrt(2) times the 1/e radius; the r of the paper's eq. 60).", "m")
-      .isRequired()
-      .positive();
+  s.addDouble("Beam Radius", radiusDoc, "m").isRequired().positive();
   exactlyThreeEntries(s.addDoubleArray("Beam Direction", {0.0, 0.0, -1.0}, "Direction in which the light travels "
                                        "{x, y, z} (normalised here); only nodes whose outward normal has a positive "
                                        "component along its opposite are heated.", "-"));
-  s.addDouble("Truncation Ratio", 3.0, "Truncation radius R_t over the Beam Radius: no flux beyond r = R_t w. The "
-              "profile is not renormalised: a plane absorbs the fraction of A P inside R_t (1 - 1.5e-8 at 3 for a "
-              "Gaussian).", "-")
+  s.addDouble("Truncation Ratio", truncation, "Truncation radius R_t over the Beam Radius: no flux beyond r = R_t w. "
+              "The Gaussian lasers do not renormalise: a plane absorbs the fraction of A P inside R_t (1 - 1.5e-8 at 3); "
+              "a profile normalised by LaserBeam::peakFor carries A P inside R_t.", "-")
       .positive();
   s.addBool("Shadowing", true, "Light only what the beam reaches first: a node behind another surface along the "
             "beam (the substrate under a particle, the far side of a particle) gets no heat. false: every node "

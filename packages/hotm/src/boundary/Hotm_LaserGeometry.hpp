@@ -25,10 +25,17 @@
 
 namespace hotm {
 
+// A beam of any axisymmetric profile q(r) = peak * shape(r^2 / w^2) uses it as the Gaussian lasers do: hold a
+// LaserBeam, take the peak from peakFor(shape) (the value that makes the profile carry A P), and call
+// addHeat(s, peak, shape, heat) from addNodalHeat. Nothing here assumes a Gaussian; only the Gaussian wording of
+// the schema's Beam Radius, which addSchema(s, radiusDoc, truncation) replaces.
 class LaserBeam {
  public:
-  // Adds Power, Absorptivity, Beam Radius, Beam Direction, Truncation Ratio and the scan path's parameters.
+  // Adds Power, Absorptivity, Beam Radius, Beam Direction, Truncation Ratio and the scan path's parameters, with
+  // the Gaussian meaning of the radius (the 1/e^2 radius) and truncation 3.
   static void addSchema(ParameterSchema& s);
+  // The same for another profile: radiusDoc says what w is for it, truncation is the default Truncation Ratio.
+  static void addSchema(ParameterSchema& s, const std::string& radiusDoc, double truncation);
   LaserBeam(const Teuchos::ParameterList& p, const std::string& baseDirectory);
 
   double absorbedPower() const { return absorptivity_ * power_; }  // A P (W)
@@ -40,11 +47,27 @@ class LaserBeam {
   // Per surface node of the last updateShadows; empty (all lit) with Shadowing false or before the first call.
   const std::vector<double>& litFraction() const { return lit_; }
 
+  // The peak (W/m^2) for which q(r) = peak * shape(r^2 / w^2) carries the absorbed power A P through a plane
+  // normal to the beam inside the truncation radius R_t w: A P / (pi w^2 int_0^{R_t^2} shape(u) du), the integral
+  // by Simpson's rule on 4096 intervals of u = r^2 / w^2 (exact to ~1e-12 for smooth profiles; put a jump of the
+  // profile at R_t, not inside). shape must be non-negative, not zero everywhere.
+  template <class Shape>
+  double peakFor(Shape shape) const {
+    const int n = 4096;
+    const double umax = truncation_ * truncation_, du = umax / n;
+    double sum = shape(0.0) + shape(umax);
+    for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * shape(k * du);
+    const double integral = sum * du / 3.0;
+    const double pi = std::acos(-1.0);
+    return integral > 0 ? absorbedPower() / (pi * radius_ * radius_ * integral) : 0.0;
+  }
+  double truncationRatio() const { return truncation_; }
+
   // heat[i] += peak * shape(r_i^2 / w^2) * A_i (n_i . -d) for the nodes facing the beam within the truncation
   // radius, averaged over the step [s.stepStart, s.time]: the step is cut into pieces along which the beam moves
   // at most a fifth of w, and each piece's profile is taken at the mean time of its laser-on part, weighted by
   // that part's share of the step. So the energy a step deposits is the beam's, also when the laser switches
-  // within the step (a right-end sample would drop or add a whole step of power). peak in W/m^2; shape(0) = 1.
+  // within the step (a right-end sample would drop or add a whole step of power). peak in W/m^2.
   template <class Shape>
   void addHeat(const SurfaceState& s, double peak, Shape shape, double* heat) const {
     if (peak == 0) return;

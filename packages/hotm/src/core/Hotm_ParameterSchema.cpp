@@ -268,6 +268,17 @@ void ParameterSchema::checkValue(const ParamSpec& spec, Teuchos::ParameterList& 
   }
 }
 
+namespace {
+// The "problem:" line of an InputError's message.
+std::string firstProblem(const std::string& message) {
+  const std::string key = "problem:   ";
+  const auto i = message.find(key);
+  if (i == std::string::npos) return message;
+  const auto j = message.find('\n', i);
+  return message.substr(i + key.size(), j == std::string::npos ? std::string::npos : j - i - key.size());
+}
+}  // namespace
+
 void ParameterSchema::validate(Teuchos::ParameterList& list, const InputContext& ctx) const {
   // 1. Every entry the user wrote must be known.
   for (auto it = list.begin(); it != list.end(); ++it) {
@@ -298,6 +309,7 @@ void ParameterSchema::validate(Teuchos::ParameterList& list, const InputContext&
     }
   }
   // 2. Each declared parameter: required present, type and range, defaults filled.
+  std::vector<const ParamSpec*> defaulted;
   for (const auto& spec : params_) {
     if (list.isParameter(spec.name)) {
       checkValue(spec, list, ctx);
@@ -317,6 +329,17 @@ void ParameterSchema::validate(Teuchos::ParameterList& list, const InputContext&
       case ParamType::StringArray:
         list.set(spec.name, Teuchos::Array<std::string>(spec.defStringArray.begin(), spec.defStringArray.end()), spec.doc);
         break;
+    }
+    defaulted.push_back(&spec);
+  }
+  // The defaults pass the same checks, once all are filled (an extra check may compare a default with another
+  // parameter).
+  for (const ParamSpec* spec : defaulted) {
+    try {
+      checkValue(*spec, list, ctx);
+    } catch (const InputError& e) {
+      throw InputError(ctx, spec->name, "its default " + spec->defaultText() + " does not fit the other parameters: " +
+                                            firstProblem(e.what()), spec->allowedText());
     }
   }
   // 3. Named sublists with a common schema, then fixed sublists.

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -94,7 +95,9 @@ class ParameterSchema {
     namedSchema_ = std::move(each);
   }
 
-  // Checks `list` against the schema; fills defaults. Throws InputError naming ctx, the parameter and the problem.
+  // Checks `list` against the schema; fills defaults, then checks every parameter, a default as a written value
+  // (ranges, allowed values and the extra checks, which may compare parameters). Throws InputError naming ctx,
+  // the parameter and the problem.
   void validate(Teuchos::ParameterList& list, const InputContext& ctx) const;
 
   // Human-readable description, one parameter per block, indented by `indent` spaces.
@@ -126,6 +129,21 @@ class ParameterSchema {
   bool namedSublists_ = false;
   std::string namedSublistsDoc_;
   std::shared_ptr<const ParameterSchema> namedSchema_;
+};
+
+// What a module's constructor throws for a bad parameter value (a check the schema cannot express): the registry
+// turns it into an InputError with the file, the list path, this parameter and what is allowed.
+class ParameterError : public std::invalid_argument {
+ public:
+  ParameterError(std::string parameter, const std::string& problem, std::string allowed = "")
+      : std::invalid_argument("'" + parameter + "' " + problem), parameter_(std::move(parameter)), problem_(problem),
+        allowed_(std::move(allowed)) {}
+  const std::string& parameter() const { return parameter_; }
+  const std::string& problem() const { return problem_; }
+  const std::string& allowed() const { return allowed_; }
+
+ private:
+  std::string parameter_, problem_, allowed_;
 };
 
 // Closest of `candidates` to `word` by edit distance, or "" if none is close: for "did you mean" hints.

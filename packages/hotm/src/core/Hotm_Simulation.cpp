@@ -1792,7 +1792,12 @@ RunSummary Simulation::runLoop() {
     log_.line("thermal: " + thermal_->integrator() + ", " + std::to_string(thermalSubsteps_) + " steps (" +
               std::to_string(thermalRejected_) + " rejected), " + std::to_string(thermalNewton_) + " Newton and " +
               std::to_string(thermalKrylov_) + " Krylov iterations; heat input " + sci(heatInputIntegral_, 6) +
-              " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J");
+              " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J" +
+              (thermal_->integrator() == "BDF2"
+                   ? " (they differ by " + sci(std::abs(g[14] - initialEnthalpy_ - heatInputIntegral_) /
+                                                  std::max(std::abs(heatInputIntegral_), 1e-300), 2) +
+                         " relative: BDF2 conserves energy only to its O(dt^2) truncation error, Backward Euler exactly)"
+                   : ""));
     // A heat flux that brought nothing over the run: its beam, box, normals or time window never met the surface.
     for (std::size_t m = 0; m < heatFluxes_.size(); ++m)
       if (!heatFluxes_[m]->prescribesTemperature() && moduleHeatIntegral_[m] == 0.0 && step > 0)
