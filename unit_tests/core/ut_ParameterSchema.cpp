@@ -128,4 +128,34 @@ TEST(ParameterSchema, DescribeListsEverything) {
     EXPECT_NE(d.find(k), std::string::npos) << k;
 }
 
+// The defaults pass the same checks as written values, once all are filled: an extra check that compares a
+// written value with a default catches a written value that does not fit the default.
+TEST(ParameterSchema, ChecksRunOnDefaults) {
+  hotm::ParameterSchema s("test");
+  s.addDouble("Start", 0.0, "Start.", "s");
+  s.addDouble("End", 1.0, "End.", "s").check = [](const Teuchos::ParameterList& l) {
+    return l.get<double>("End") > l.get<double>("Start") ? std::string() : std::string("is not after Start");
+  };
+  Teuchos::ParameterList p;
+  p.set("Start", 2.0);  // End defaults to 1: its check must run
+  try {
+    s.validate(p, {"in.xml", {"HOTM", "Test"}});
+    FAIL() << "a default that contradicts a written value was accepted";
+  } catch (const hotm::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("parameter: End"), std::string::npos) << m;
+    EXPECT_NE(m.find("its default 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("is not after Start"), std::string::npos) << m;
+  }
+  Teuchos::ParameterList q;
+  EXPECT_NO_THROW(s.validate(q, {"in.xml", {"HOTM", "Test"}}));
+}
+
+TEST(ParameterSchema, ParameterErrorCarriesTheParameter) {
+  const hotm::ParameterError e("Points", "has 4 entries", "3 per probe");
+  EXPECT_EQ(e.parameter(), "Points");
+  EXPECT_EQ(e.problem(), "has 4 entries");
+  EXPECT_EQ(std::string(e.what()), "'Points' has 4 entries");
+}
+
 }  // namespace

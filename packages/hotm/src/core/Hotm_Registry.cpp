@@ -101,4 +101,18 @@ void createRegistries() {
   });
 }
 
+void rethrowModuleError(const std::exception& ex, const ParameterSchema& schema, const InputContext& ctx,
+                        const std::string& kind, const std::string& type) {
+  if (const auto* pe = dynamic_cast<const ParameterError*>(&ex)) {
+    const ParamSpec* spec = schema.find(pe->parameter());
+    throw InputError(ctx, pe->parameter(), pe->problem(),
+                     !pe->allowed().empty() ? pe->allowed() : spec ? spec->allowedText() : std::string());
+  }
+  const std::string w = ex.what();
+  const auto close = w.size() > 1 && w[0] == '\'' ? w.find('\'', 1) : std::string::npos;
+  const ParamSpec* spec = close == std::string::npos ? nullptr : schema.find(w.substr(1, close - 1));
+  if (spec) throw InputError(ctx, spec->name, w, spec->allowedText());
+  throw InputError(ctx, "", "the " + kind + " '" + type + "' rejected its parameters: " + w, "");
+}
+
 }  // namespace hotm

@@ -24,6 +24,12 @@ struct RegistryEntry {
   std::string origin;                       // "built-in" or the plugin library's path
 };
 
+// What a module's constructor threw, as an InputError naming ctx: a ParameterError with its parameter, problem
+// and allowed values; another exception whose message starts with a quoted parameter of the schema ("'Points'
+// has 4 entries") with that parameter and the whole message; any other without a parameter line.
+[[noreturn]] void rethrowModuleError(const std::exception& ex, const ParameterSchema& schema, const InputContext& ctx,
+                                     const std::string& kind, const std::string& type);
+
 // Kind-independent view of a registry, for --list-types, docs and the plugin loader.
 class RegistryBase {
  public:
@@ -77,17 +83,8 @@ class Registry : public RegistryBase {
       return items_.at(e.type).make(list, ctx);
     } catch (const Error&) {
       throw;
-    } catch (const ParameterError& pe) {
-      const ParamSpec* spec = fullSchema(e).find(pe.parameter());
-      throw InputError(ctx, pe.parameter(), pe.problem(),
-                       !pe.allowed().empty() ? pe.allowed() : spec ? spec->allowedText() : std::string());
     } catch (const std::exception& ex) {
-      // A message that starts with a quoted parameter of the schema ("'Points' has 4 entries ...") names it.
-      const std::string w = ex.what();
-      const auto close = w.size() > 1 && w[0] == '\'' ? w.find('\'', 1) : std::string::npos;
-      const ParamSpec* spec = close == std::string::npos ? nullptr : fullSchema(e).find(w.substr(1, close - 1));
-      if (spec) throw InputError(ctx, spec->name, w.substr(std::min(w.size(), close + 2)), spec->allowedText());
-      throw InputError(ctx, "", std::string("the ") + kind_ + " '" + e.type + "' rejected its parameters: " + w, "");
+      rethrowModuleError(ex, fullSchema(e), ctx, kind_, e.type);
     }
   }
 
