@@ -131,7 +131,9 @@ def main():
              "  allowed:   the path of a readable XML input file"),
             ("unknown_option", ["--bogus"], 1, r"hotm: unknown option '--bogus' \(see hotm --help\)"),
             ("two_inputs", ["a.xml", "b.xml"], 1, r"hotm: more than one input file given \('a\.xml' and 'b\.xml'\)"),
-            ("unknown_list_kind", ["--list-types", "Solvers"], 1, "hotm: unknown module kind 'Solvers' for --list-types")]:
+            ("unknown_list_kind", ["--list-types", "Solvers"], 1,
+             r"hotm: unknown module kind 'Solvers' for --list-types; the kinds are 'Geometry' \(list \"Geometry\"\), "
+             r"'Material' \(list \"Materials\"\), .*, 'Output' \(list \"Output\"\)")]:
         work = tempfile.mkdtemp(prefix="hotm_bad_")
         try:
             good = run_case(hotm, launcher, args, work, code, pattern, label, {}, [])

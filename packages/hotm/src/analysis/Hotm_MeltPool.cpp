@@ -135,6 +135,7 @@ MeltPoolAnalysis::MeltPoolAnalysis(const Teuchos::ParameterList& p, const InputC
     const double along = na[0] * e_[0] + na[1] * e_[1];         // normal . e
     const double across = -na[0] * e_[1] + na[1] * e_[0];       // normal . (e_z x e)
     Mirror m;
+    m.text = text;
     if (std::abs(std::abs(along) - 1) < 1e-9) {
       m.along = true;
       m.value = along * v;
@@ -225,8 +226,7 @@ void MeltPoolAnalysis::setup(const LocalDiscretization& d, const double* nodeX,
     else if (ghi <= mr.value) mr.side = -1;
     else
       throw InputError(ctx_, "Symmetry Planes",
-                       "a plane passes through the domain (material points on both sides of " +
-                           std::string(mr.along ? "s" : "c") + " = " + std::to_string(mr.value) + " m along/across the scan)",
+                       "the plane '" + mr.text + "' passes through the domain (material points on both sides)",
                        "planes on a face of the domain, the domain on one side");
     skip_[(mr.along ? 0 : 2) + (mr.side > 0 ? 1 : 0)] = true;
   }

@@ -86,6 +86,7 @@ class MeltPoolAnalysis {
     bool along = false;  // true: a plane across the scan (s = value); false: one containing it (c = value)
     double value = 0;    // m
     int side = 1;        // the domain lies at coordinates >= value (+1) or <= value (-1)
+    std::string text;    // as written
   };
   struct Section {  // the track's extremes in one section, all maxima: c, -c, -z (substrate)
     double m[3];
