@@ -36,6 +36,7 @@
       <Parameter name="Beam Radius" type="double" value="4e-5"/>
       <Parameter name="Path Type" type="string" value="Stationary"/>
       <Parameter name="Path Points" type="Array(double)" value="{5e-5, 5e-5, 1e-4}"/>
+      <Parameter name="Dwell Time" type="double" value="1"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Time">

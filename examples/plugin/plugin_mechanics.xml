@@ -55,6 +55,7 @@
   </ParameterList>
   <ParameterList name="Time">
     <Parameter name="Final Time" type="double" value="4e-8"/>
+    <Parameter name="Time Step" type="double" value="1e-8"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Run Directory" type="string" value="plugin_mechanics_run"/>

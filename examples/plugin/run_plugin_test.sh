@@ -25,10 +25,11 @@ awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) { if ($i == "heat_integral_J:Ramp") c
          END { if (c == 0 || r == 0) { print "no heat columns"; exit 1 }
                if (($c - 9e-8)^2 > (1e-9 * 9e-8)^2) { print "ramp heat " $c " J, expected 9e-8"; exit 1 }
                if (!($r > 0)) { print "ring heat " $r " J, expected > 0"; exit 1 } }' plugin_run/time_history.csv
-# The traction: at the end of the ramp the force on the top face (1e-8 m^2) is -2e5 Pa * 1e-8 m^2 = -2e-3 N in z.
+# The traction: at the end of the ramp the force on the top face (1e-8 m^2) is -2e5 Pa * 1e-8 m^2 = -2e-3 N in z,
+# to the strain of the block (p / K ~ 1e-6: the face's area follows the deformation; 2.0e-6 measured): 1e-4.
 "$HOTM" mechanics.xml > mech.txt 2>&1 || { cat mech.txt; exit 1; }
 awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) if ($i == "traction_force_z_N") c = i }
-         END { if (c == 0 || ($c + 2e-3)^2 > (1e-9 * 2e-3)^2) { print "traction force " $c " N, expected -2e-3"; exit 1 } }' \
+         END { if (c == 0 || ($c + 2e-3)^2 > (1e-4 * 2e-3)^2) { print "traction force " $c " N, expected -2e-3"; exit 1 } }' \
   plugin_mechanics_run/time_history.csv
 # A wrong parameter of the plugin's Type is caught by the plugin's own schema.
 sed 's/name="Initial Flux"/name="Initial Fluxx"/' input.xml > bad.xml

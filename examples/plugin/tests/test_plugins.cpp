@@ -70,6 +70,7 @@ TEST(RingLaser, CarriesTheAbsorbedPower) {
   p.set("Beam Radius", 40e-6);
   p.set("Path Type", std::string("Stationary"));
   p.set("Path Points", Teuchos::Array<double>({0.0, 0.0, 0.0}));
+  p.set("Dwell Time", 1.0);
   auto flux = hotm::Registry<hotm::HeatFlux>::instance().create(p, kCtx);
   // On a plane, the flux integrates to A P: q0 = 4 A P / (pi w^2) (int_0^inf u exp(-2u) du = 1/4, truncation at
   // 3 w drops 19 exp(-18) = 3e-7). The nodal sum on a grid of w / 20 over +-3.2 w is a midpoint rule of a smooth
