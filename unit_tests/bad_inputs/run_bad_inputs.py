@@ -197,7 +197,9 @@ def main():
          "  allowed:   the path of a readable XML input file", {}, []),
         ("unknown_option", ["--bogus"], 1, r"hotm: unknown option '--bogus' \(see hotm --help\)", {}, []),
         ("two_inputs", ["a.xml", "b.xml"], 1, r"hotm: more than one input file given \('a\.xml' and 'b\.xml'\)", {}, []),
-        ("unknown_list_kind", ["--list-types", "Solvers"], 1, "hotm: unknown module kind 'Solvers' for --list-types", {}, []),
+        ("unknown_list_kind", ["--list-types", "Solvers"], 1,
+         r"hotm: unknown module kind 'Solvers' for --list-types; the kinds are 'Geometry' \(list \"Geometry\"\), "
+         r"'Material' \(list \"Materials\"\), .*, 'Output' \(list \"Output\"\)", {}, []),
         # Run directories named on the command line, with a valid input (valid/base.xml): the working directory,
         # one holding the input, an existing one spelt with a trailing '/', a previous run's symlink.
         ("cli_run_directory_dot", [valid, "--run-directory", "."], 5,

@@ -117,7 +117,9 @@ ScanPath::ScanPath(const Teuchos::ParameterList& p, const std::string& baseDirec
     h.count = required<int>(p, "Hatch Count", type);
     // A layer of a PBF part has hundreds of hatches; 1e6 is a generous bound (each takes ~256 bytes of moves).
     const std::string tooMany = allocationProblem("Hatch Count", h.count, 1e6, 256, "hatches");
-    if (!tooMany.empty()) throw std::invalid_argument(tooMany);
+    if (!tooMany.empty())
+      throw ParameterError("Hatch Count", tooMany.substr(tooMany.find("= ") + 2),
+                           "an int in [1, 1000000] whose hatches fit in the available memory");
     h.angleDegrees = p.get<double>("Hatch Angle");
     h.speed = required<double>(p, "Hatch Speed", type);
     h.jumpSpeed = required<double>(p, "Hatch Jump Speed", type);

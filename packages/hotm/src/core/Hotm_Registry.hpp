@@ -26,6 +26,12 @@ struct RegistryEntry {
   std::string origin;                       // "built-in" or the plugin library's path
 };
 
+// What a module's constructor threw, as an InputError naming ctx: a ParameterError with its parameter, problem
+// and allowed values; another exception whose message starts with a quoted parameter of the schema ("'Points'
+// has 4 entries") with that parameter and the whole message; any other without a parameter line.
+[[noreturn]] void rethrowModuleError(const std::exception& ex, const ParameterSchema& schema, const InputContext& ctx,
+                                     const std::string& kind, const std::string& type);
+
 // Kind-independent view of a registry, for --list-types, docs and the plugin loader.
 class RegistryBase {
  public:
@@ -90,7 +96,7 @@ class Registry : public RegistryBase {
     } catch (const Error&) {
       throw;
     } catch (const std::exception& ex) {
-      throw InputError(ctx, "", std::string("the ") + kind_ + " '" + e.type + "' rejected its parameters: " + ex.what(), "");
+      rethrowModuleError(ex, fullSchema(e), ctx, kind_, e.type);
     }
   }
 

@@ -596,6 +596,12 @@ void Simulation::setup() {
                      [this](const std::vector<double>& in) { ghostReference_ = in; }});
   // The material points start at the tetrahedron barycentres; from here on the tets are dropped and the LME
   // connectivity, rebuilt every step, ties points and nodes.
+  if (meltPool_) {  // before the first ghost rebuild: the tets' nodes are still overlap-local
+    gatherOverlapPositions();
+    std::vector<const Material*> mats;
+    for (const auto& m : materials_) mats.push_back(m.get());
+    meltPool_->setup(disc_, overlapX_.data(), mats, *comm_);
+  }
   reconnect(0, true);
   if (mech_) {
     correctGradients();
@@ -610,12 +616,12 @@ void Simulation::setup() {
   }
   updateLoadGeometry(0);
   if (meltPool_) {
-    meltPool_->setup(disc_, *comm_);
     points_.addView({"melted", 1, {}, kPointRestart, "-", "1 if the point has been liquid (melt-pool track)"},
                     &meltPool_->meltedState());
   }
   if (thermal_) thermal_->registerRestart(*fields_, restart_, disc_, *connectivity_);
   registerRestartState();
+  checkProbes();
 
   const DistributionStats st = distributionStats(disc_);
   log_.line("HOTM " + version() + " on " + std::to_string(comm_->getSize()) + " MPI rank(s); input '" + inputPath_ + "'");
@@ -1762,6 +1768,19 @@ double Simulation::moltenVolume() const {
   return g;
 }
 
+MeltPoolSize Simulation::updateMeltPool() {
+  MeltPoolField f;
+  f.pointT = points_.data("temperature");
+  auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+  f.nodeT = T.data();
+  f.nodeX = connectivity_->nodePositions().data();
+  f.offsets = connectivity_->offsets().data();
+  f.nodes = connectivity_->nodes().data();
+  f.gradient = connectivity_->gradient().data();
+  f.lme = connectivity_->parameters().lme;
+  return meltPool_->update(disc_, f, *comm_);
+}
+
 void Simulation::writeMeltPoolSummary() {
   const TrackSummary tr = meltPool_->track(disc_, *comm_);
   const auto um = [](double m) { return fixed(1e6 * m, 1); };
@@ -1778,6 +1797,28 @@ void Simulation::writeMeltPoolSummary() {
     for (const auto& s : tr.sections) f << s.s << "," << s.width << "," << s.depth << "\n";
     if (!f.flush()) throw Error(ExitCode::Output, "output error: cannot write " + runDir_ + "/melt_pool_track.csv");
   });
+}
+
+void Simulation::checkProbes() {
+  // Before any output: a probe outside every body (farther than kProbeOutsideTolerance h) is an input error.
+  for (const auto& o : outputs_) {
+    const std::vector<double> probes = o.second->probePoints();
+    if (probes.empty()) continue;
+    gatherOverlapPositions();
+    const ProbeValues pv = evaluateProbes(*comm_, disc_, connectivity_->parameters().lme, probes, overlapX_, {});
+    for (std::size_t k = 0; k < pv.offset.size(); ++k) {
+      if (pv.offset[k] <= kProbeOutsideTolerance * pv.spacing[k]) continue;
+      std::ostringstream os;
+      os << std::setprecision(6) << "probe " << k << " at (" << probes[3 * k] << ", " << probes[3 * k + 1] << ", "
+         << probes[3 * k + 2] << ") m is outside every body";
+      if (std::isfinite(pv.offset[k])) os << " (the body ends " << pv.offset[k] << " m before it, on the line to its nearest material point)";
+      const bool listed = input_->sublist("Output").sublist(o.first).isParameter("Points");
+      const std::size_t nListed = listed ? input_->sublist("Output").sublist(o.first).get<Teuchos::Array<double>>("Points").size() / 3 : 0;
+      throw InputError(ctx("Output").child(o.first), k < nListed ? "Points" : "Line Start",
+                       os.str(), "points inside or on a body (up to " + fixed(kProbeOutsideTolerance, 2) +
+                                     " h outside, h the local point spacing, e.g. a curved surface's facets)");
+    }
+  }
 }
 
 void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>& due) {
@@ -1924,7 +1965,7 @@ RunSummary Simulation::runLoop() {
     if (!mech_) advanceTo(0);
     const std::vector<bool> all(outputs_.size(), true);
     writeSnapshot(0, 0, all);
-    if (meltPool_) meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
+    if (meltPool_) meltNow_ = updateMeltPool();
     auto g = globalQuantities(0, 0, 0);
     initialEnthalpy_ = g[14];
     if (mech_) initialMechBalance_ = g[20];  // mechanical_energy_balance_J
@@ -1985,7 +2026,7 @@ RunSummary Simulation::runLoop() {
     }
     if (meltPool_) {
       PhaseTimer::Scope scope(timer_, "melt pool");
-      meltNow_ = meltPool_->update(disc_, points_.data("phase"), *comm_);
+      meltNow_ = updateMeltPool();
     }
     {
       PhaseTimer::Scope scope(timer_, "history");
@@ -2076,7 +2117,12 @@ RunSummary Simulation::runLoop() {
     log_.line("thermal: " + thermal_->integrator() + ", " + std::to_string(thermalSubsteps_) + " steps (" +
               std::to_string(thermalRejected_) + " rejected), " + std::to_string(thermalNewton_) + " Newton and " +
               std::to_string(thermalKrylov_) + " Krylov iterations; heat input " + sci(heatInputIntegral_, 6) +
-              " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J");
+              " J, enthalpy change " + sci(g[14] - initialEnthalpy_, 6) + " J" +
+              (thermal_->integrator() == "BDF2"
+                   ? " (they differ by " + sci(std::abs(g[14] - initialEnthalpy_ - heatInputIntegral_) /
+                                                  std::max(std::abs(heatInputIntegral_), 1e-300), 2) +
+                         " relative: BDF2 conserves energy only to its O(dt^2) truncation error, Backward Euler exactly)"
+                   : ""));
     long long massless = 0;
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, transferMassless_, Teuchos::outArg(massless));
     if (enthalpyTransfer_[0])
