@@ -30,6 +30,26 @@ struct SurfaceState {
   const int* nodeSetIds = nullptr;
   const double* nodeSetFractions = nullptr;
   const std::vector<std::string>* nodeSetNames = nullptr;
+
+  // For tractions on the moving liquid surface (at the end, as above). All may be null (then a traction that
+  // needs them throws). Per surface node: the liquid fraction of the node's material at its temperature (-) and
+  // its lumped mass (kg).
+  const double* liquidFraction = nullptr;
+  const double* nodeMass = nullptr;
+  // The surface cloud: every surface node this rank holds, owned or ghost (a ghost is another rank's surface
+  // node), so that a node's surface neighbourhood is complete across ranks. Cloud entry j: position (3, m), unit
+  // outward normal (3), temperature (K), body id; surface node i is cloud entry cloudIndex[i]. cloudRadius (m):
+  // the distance around an owned surface node within which the cloud holds every surface node of the body.
+  std::size_t cloudCount = 0;
+  const double* cloudPosition = nullptr;
+  const double* cloudNormal = nullptr;
+  const double* cloudTemperature = nullptr;
+  const int* cloudBody = nullptr;
+  const std::int64_t* cloudIndex = nullptr;
+  double cloudRadius = 0;
+  // Optional output, one per surface node: a traction that computes the curvature writes the sum of the
+  // principal curvatures kappa_1 + kappa_2 (1/m, positive where convex) there.
+  double* curvatureOut = nullptr;
 };
 
 }  // namespace hotm

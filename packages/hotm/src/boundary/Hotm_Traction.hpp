@@ -1,6 +1,8 @@
 #pragma once
 // Tractions: the "Tractions" list's sublists (surface tension, recoil pressure, pressure, ...). Each adds nodal
 // forces (N) on the surface nodes.
+#include <limits>
+
 #include "boundary/Hotm_SurfaceState.hpp"
 #include "core/Hotm_Registry.hpp"
 
@@ -11,6 +13,9 @@ class Traction {
   virtual ~Traction() = default;
   // Adds this traction's force on each surface node to force[3*i .. 3*i+2] (N).
   virtual void addNodalForces(const SurfaceState& s, double* force) const = 0;
+  // The largest stable explicit step (s) this traction allows on these surface nodes (the capillary step of
+  // surface tension); +infinity when it sets none. Local to the rank: the caller takes the minimum over ranks.
+  virtual double stableStep(const SurfaceState& s) const { return std::numeric_limits<double>::infinity(); }
 };
 
 template <>
