@@ -45,8 +45,13 @@ CurvatureResult surfaceCurvature(const SurfaceState& s, const SurfaceNeighbourho
           M += row * row.transpose();
           rhs += k * row;
         }
-        const Eigen::Vector3d c = M.ldlt().solve(rhs);
-        r.K[i] = std::isfinite(c(0) + c(2)) ? c(0) + c(2) : 0.0;
+        const auto f = M.ldlt();
+        if (!(f.rcond() > 1e-12)) {
+          ++r.tooFew;  // the neighbours' directions do not span the tangent plane
+        } else {
+          const Eigen::Vector3d c = f.solve(rhs);
+          r.K[i] = std::isfinite(c(0) + c(2)) ? c(0) + c(2) : 0.0;
+        }
       }
     } else {
       if (m < 5) {
@@ -69,7 +74,13 @@ CurvatureResult surfaceCurvature(const SurfaceState& s, const SurfaceNeighbourho
             M += row * row.transpose();
             rhs += w * row;
           }
-          const Eigen::Matrix<double, 5, 1> c = M.ldlt().solve(rhs);
+          const auto f = M.ldlt();
+          if (!(f.rcond() > 1e-12)) {
+            ++r.tooFew;  // the neighbours lie on a line or a conic: no unique quadric
+            K = 0;
+            break;
+          }
+          const Eigen::Matrix<double, 5, 1> c = f.solve(rhs);
           const double ca = c(0) / scale, cb = c(1) / scale, cc = c(2) / scale, cd = c(3), ce = c(4);
           // Mean curvature of the graph w(u, v) at the origin, times 2, sign flipped: convex (w < 0) positive.
           const double g = 1 + cd * cd + ce * ce;

@@ -483,6 +483,7 @@ void Simulation::setup() {
   fields_->add("phase", 1);
   fields_->add("body_id", 1);
   fields_->add("mass", 1);
+  if (!tractions_.empty()) fields_->add("surface_curvature", 1);  // K = kappa_1 + kappa_2 (1/m), from a traction
   {
     // Owned node state: position, temperature from the node's region, body id.
     auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -521,6 +522,8 @@ void Simulation::setup() {
   reconnect(0, true);
   if (mech_) {
     correctGradients();
+    std::vector<double> xs;
+    for (const auto& tr : tractions_) tr->checkGeometry(tractionState(xs), *comm_);
     setupMechanics();
   }
   updateLoadGeometry(0);
@@ -700,6 +703,85 @@ void Simulation::surfaceHeat(double t, double tStart, const double* ownedT, doub
     heat[disc_.surfaceNode[k]] += h[k];
     dHeatdT[disc_.surfaceNode[k]] += dh[k];
   }
+}
+
+SurfaceState Simulation::tractionState(std::vector<double>& positions) {
+  SurfaceState ss = surfaceState(tNow_, positions, tNow_);
+  const std::size_t ns = disc_.surfaceNode.size();
+  surf_.T.resize(ns);
+  surf_.fl.resize(ns);
+  surf_.mass.resize(ns);
+  {
+    auto T = fields_->owned("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t k = 0; k < ns; ++k) {
+      const LO i = disc_.surfaceNode[k];
+      surf_.T[k] = T(i, 0);
+      surf_.fl[k] = materials_[nodeMaterial_[i]]->liquidFraction(T(i, 0));
+      surf_.mass[k] = m(i, 0);
+    }
+  }
+  ss.temperature = surf_.T.data();
+  ss.liquidFraction = surf_.fl.data();
+  ss.nodeMass = surf_.mass.data();
+  // The cloud: the current area vectors go to the ghosts (a non-zero one marks a surface node).
+  if (!fields_->has("surface_area_vector")) fields_->add("surface_area_vector", 3, false);
+  {
+    auto b = fields_->owned("surface_area_vector").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < disc_.numOwnedNodes; ++i)
+      for (int c = 0; c < 3; ++c) b(i, c) = 0.0;
+    for (std::size_t k = 0; k < ns; ++k)
+      for (int c = 0; c < 3; ++c) b(disc_.surfaceNode[k], c) = disc_.surfaceAreaVector[3 * k + c];
+  }
+  fields_->updateGhosts("surface_area_vector");
+  fields_->updateGhosts("temperature");
+  fields_->updateGhosts("body_id");
+  auto b = fields_->overlap("surface_area_vector").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto x = fields_->overlap("position").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto T = fields_->overlap("temperature").getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto body = fields_->overlap("body_id").getLocalViewHost(Tpetra::Access::ReadOnly);
+  const LO nl = disc_.numOverlapNodes();
+  std::vector<std::int64_t> at(static_cast<std::size_t>(nl), -1);
+  surf_.cloudX.clear();
+  surf_.cloudN.clear();
+  surf_.cloudT.clear();
+  surf_.cloudBody.clear();
+  for (LO i = 0; i < nl; ++i) {
+    const double len = std::sqrt(b(i, 0) * b(i, 0) + b(i, 1) * b(i, 1) + b(i, 2) * b(i, 2));
+    if (!(len > 0)) continue;
+    at[i] = static_cast<std::int64_t>(surf_.cloudBody.size());
+    for (int c = 0; c < 3; ++c) {
+      surf_.cloudX.push_back(x(i, c));
+      surf_.cloudN.push_back(b(i, c) / len);
+    }
+    surf_.cloudT.push_back(T(i, 0));
+    surf_.cloudBody.push_back(static_cast<int>(body(i, 0)));
+  }
+  surf_.cloudIndex.resize(ns);
+  for (std::size_t k = 0; k < ns; ++k) surf_.cloudIndex[k] = at[disc_.surfaceNode[k]];
+  ss.cloudCount = surf_.cloudBody.size();
+  ss.cloudPosition = surf_.cloudX.data();
+  ss.cloudNormal = surf_.cloudN.data();
+  ss.cloudTemperature = surf_.cloudT.data();
+  ss.cloudBody = surf_.cloudBody.data();
+  ss.cloudIndex = surf_.cloudIndex.data();
+  // One rank holds every node; otherwise the ghost layer reaches ghostRadius_ past this rank's points, and an
+  // owned surface node lies within a support radius of them, which leaves about half the layer's radius.
+  ss.cloudRadius = comm_->getSize() == 1 ? std::numeric_limits<double>::infinity() : 0.5 * ghostRadius_;
+  return ss;
+}
+
+double Simulation::tractionStableStep() {
+  double dt = std::numeric_limits<double>::infinity();
+  if (tractions_.empty()) return dt;  // the same on every rank
+  {
+    std::vector<double> xs;
+    const SurfaceState ss = tractionState(xs);
+    for (const auto& tr : tractions_) dt = std::min(dt, tr->stableStep(ss));
+  }
+  double g = dt;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, dt, Teuchos::outArg(g));
+  return g;
 }
 
 double Simulation::totalEnthalpy(const std::vector<const Material*>& pm) {
@@ -1008,6 +1090,9 @@ void Simulation::setupMechanics() {
   double bound = 0;
   long long who = -1;
   nextMechDt_ = mech_->stableStep(disc_, points_, *comm_, &bound, &who);
+  const double capillary = tractionStableStep();
+  nextMechDt_ = std::min(nextMechDt_, capillary);
+  bound = std::min(bound, capillary);
   const double fixedDt = mech_->settings().fixedStep;
   if (fixedDt > 0) {
     if (fixedDt > bound)
@@ -1326,8 +1411,14 @@ void Simulation::applyForces(long long step, double dt) {
     if (!tractions_.empty()) {
       const std::size_t ns = disc_.surfaceNode.size();
       std::vector<double> xs, ft(3 * ns, 0.0);
-      const SurfaceState ss = surfaceState(tNow_, xs, tNow_);
+      SurfaceState ss = tractionState(xs);
+      surf_.K.assign(ns, 0.0);
+      ss.curvatureOut = surf_.K.data();
       for (const auto& tr : tractions_) tr->addNodalForces(ss, ft.data());
+      {
+        auto K = fields_->owned("surface_curvature").getLocalViewHost(Tpetra::Access::ReadWrite);
+        for (std::size_t k = 0; k < ns; ++k) K(disc_.surfaceNode[k], 0) = surf_.K[k];
+      }
       auto v = fields_->owned("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t k = 0; k < ns; ++k)
         for (int c = 0; c < 3; ++c) {
@@ -1458,7 +1549,7 @@ std::vector<double> Simulation::globalQuantities(double t, double dt, long long 
   if (!tractions_.empty()) {
     const std::size_t ns = disc_.surfaceNode.size();
     std::vector<double> xs, force(3 * ns, 0.0);
-    const SurfaceState ss = surfaceState(t, xs, t);
+    const SurfaceState ss = tractionState(xs);
     for (const auto& tr : tractions_) tr->addNodalForces(ss, force.data());
     for (std::size_t k = 0; k < ns; ++k)
       for (int c = 0; c < 3; ++c) local[7 + c] += force[3 * k + c];
@@ -1676,7 +1767,8 @@ RunSummary Simulation::runLoop() {
         if (mech_) {
           if (mech_->settings().relumpMomentum) lumpMomentum(dt);  // eq. 29
           updateStress(step, dt);        // stress models and artificial viscosity
-          if (mech_->settings().fixedStep <= 0) nextMechDt_ = mech_->stableStep(disc_, points_, *comm_);
+          if (mech_->settings().fixedStep <= 0)
+            nextMechDt_ = std::min(mech_->stableStep(disc_, points_, *comm_), tractionStableStep());
           applyForces(step, dt);         // f_ext - f_int -> v_n+3/2; boundary conditions; instability checks
         }
       }

@@ -89,6 +89,10 @@ class Simulation {
   // Loads of the step [tStart, t] (tStart = t: instantaneous values).
   void surfaceHeat(double t, double tStart, const double* ownedT, double* heat, double* dHeatdT);
   SurfaceState surfaceState(double t, std::vector<double>& positions, double tStart);
+  // surfaceState at tNow_ plus what the tractions need: temperatures, liquid fractions, nodal masses and the
+  // surface cloud (owned and ghost surface nodes); buffers in surf_.
+  SurfaceState tractionState(std::vector<double>& positions);
+  double tractionStableStep();  // collective: the smallest stable step the tractions allow (s)
   std::vector<double> globalQuantities(double t, double dt, long long step);
   void writeSnapshot(long long step, double t, const std::vector<bool>& due);
   RunSummary runLoop();
@@ -142,6 +146,11 @@ class Simulation {
   std::vector<const StressModel*> pointStressModel_;
   std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
   std::vector<LO> bcNode_;
+  struct TractionBuffers {
+    std::vector<double> T, fl, mass, K, cloudX, cloudN, cloudT;
+    std::vector<int> cloudBody;
+    std::vector<std::int64_t> cloudIndex;
+  } surf_;
   std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;
