@@ -70,7 +70,10 @@ CurvatureResult surfaceCurvature(const SurfaceState& s, const SurfaceNeighbourho
             const Eigen::Vector3d dx = (Eigen::Vector3d(s.cloudPosition + 3 * nb.cloud[e]) - xa) / scale;
             const double u = dx.dot(t1), v = dx.dot(t2), w = dx.dot(n);
             Eigen::Matrix<double, 5, 1> row;
-            row << u * u, u * v, v * v, u, v;
+            // SphericalQuadric: u^2 + w^2/2 and v^2 + w^2/2 for u^2, v^2, so that w = -(u^2 + v^2 + w^2) / (2R),
+            // a sphere, is fitted exactly; the change is O(r^4) and leaves the fit's order on other surfaces.
+            const double w2 = method == CurvatureMethod::SphericalQuadric ? 0.5 * w * w : 0.0;
+            row << u * u + w2, u * v, v * v + w2, u, v;
             M += row * row.transpose();
             rhs += w * row;
           }

@@ -12,6 +12,10 @@
 //    fitted by least squares; the normal is refitted from (d, e) and the fit repeated once in the new frame;
 //    K = -2 (a + c) at zero slope (the graph's mean curvature formula is used). Uses positions only, so the
 //    error of the averaged vertex normals does not enter the curvature.
+//  - SphericalQuadric: the quadric fit with u^2 + w^2/2 and v^2 + w^2/2 in place of u^2 and v^2: the implicit
+//    quadric a (u^2 + w^2/2) + b u v + c (v^2 + w^2/2) + d u + e v = w contains every sphere through the node, so
+//    a sphere's curvature is fitted exactly (the plain quadric's error there is the sphere's quartic term,
+//    ~(d/R)^2), while on other surfaces it differs from the plain fit by O(r^4) and converges alike.
 #include <vector>
 
 #include "boundary/Hotm_SurfaceNeighbourhood.hpp"
@@ -19,7 +23,7 @@
 
 namespace hotm {
 
-enum class CurvatureMethod { NormalCurvatures, QuadricFit };
+enum class CurvatureMethod { NormalCurvatures, QuadricFit, SphericalQuadric };
 
 struct CurvatureResult {
   std::vector<double> K;       // per surface node (1/m); 0 where the neighbourhood is too small to fit

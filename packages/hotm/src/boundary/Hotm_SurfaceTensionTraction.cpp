@@ -29,17 +29,19 @@ class SurfaceTensionTraction : public Traction {
     SurfaceTensionLaw::addSchema(s);
     s.addDouble("Curvature Neighbourhood", "Radius d of the surface neighbourhood the curvature is fitted over (at least "
                 "the surface node spacing; about twice it is best, docs/free_surface.md).", "m").isRequired().positive();
-    s.addString("Curvature Method", "Quadric Fit",
-                "'Quadric Fit' (heights over the tangent plane, normal refitted; converges at second order on spheres) "
-                "or 'Normal Curvatures' (the paper's eq. 59 with a least-squares Euler fit; does not converge on "
-                "irregular meshes).")
-        .oneOf({"Quadric Fit", "Normal Curvatures"});
+    s.addString("Curvature Method", "Spherical Quadric",
+                "'Spherical Quadric' (heights over the tangent plane fitted by a quadric that contains the spheres, "
+                "normal refitted: exact on spheres, second order on other surfaces), 'Quadric Fit' (the plain "
+                "quadric: second order, error ~(d/R)^2 on spheres) or 'Normal Curvatures' (the paper's eq. 59 with a "
+                "least-squares Euler fit: does not converge on irregular meshes). Measured in docs/free_surface.md.")
+        .oneOf({"Spherical Quadric", "Quadric Fit", "Normal Curvatures"});
     return s;
   }
   SurfaceTensionTraction(const Teuchos::ParameterList& p, const InputContext& ctx)
       : law_(p, ctx), d_(p.get<double>("Curvature Neighbourhood")),
-        method_(p.get<std::string>("Curvature Method") == "Quadric Fit" ? CurvatureMethod::QuadricFit
-                                                                          : CurvatureMethod::NormalCurvatures),
+        method_(p.get<std::string>("Curvature Method") == "Spherical Quadric" ? CurvatureMethod::SphericalQuadric
+                : p.get<std::string>("Curvature Method") == "Quadric Fit"      ? CurvatureMethod::QuadricFit
+                                                                               : CurvatureMethod::NormalCurvatures),
         ctx_(ctx) {}
 
   void checkGeometry(const SurfaceState& s, const Teuchos::Comm<int>& comm) override {
