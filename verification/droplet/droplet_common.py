@@ -1,0 +1,93 @@
+"""Shared pieces of the droplet suite (verification/droplet): the input of liquid bodies under surface tension
+(a Newtonian liquid, weakly compressible, isothermal above its melting temperature) and readers of the surface
+nodes, the pressure and the speeds in fields.h5.
+
+Surface nodes are recognised in the output by a non-zero `surface_curvature` (written for every surface node
+by the Surface Tension traction; a surface node's fitted curvature is never exactly zero on a curved body).
+"""
+
+import math
+import os
+
+import numpy as np
+
+import hotm_results as hr
+from hotm_inputs import fmt
+
+RHO = 4430.0        # kg/m^3, Ti-6Al-4V (the paper's Table 1)
+SIGMA = 1.53        # N/m, the paper's Table 1
+
+
+def p(name, typ, value):
+    return f'<Parameter name="{name}" type="{typ}" value="{fmt(value)}"/>'
+
+
+def drop_input(path, run_dir, *, geometries, bulk_modulus, viscosity, neighbourhood, final_time,
+               method="Spherical Quadric", sigma=SIGMA, rho=RHO, fields_time_interval=None,
+               fields_step_interval=None, max_steps=None, history_interval=10, artificial_viscosity=True,
+               corrected_gradients=True, comment=""):
+    """geometries: list of (name, {parameter: value}) for the Geometry list (one region each, all liquid)."""
+    def plist(name, params):
+        body = "".join(p(k, "string" if isinstance(v, str) else "Array(double)" if isinstance(v, (list, tuple))
+                         else "double", list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items())
+        return f'<ParameterList name="{name}">{body}</ParameterList>'
+    geo = "".join(plist(n, g) for n, g in geometries)
+    regions = "".join(plist(n, {"Material": "Liquid", "Stress Model": "Liquid", "Initial Temperature": 2000.0})
+                      for n, _ in geometries)
+    if fields_time_interval is not None:
+        writer = p("Time Interval", "double", float(fields_time_interval))
+    elif fields_step_interval is not None:
+        writer = p("Step Interval", "int", int(fields_step_interval))
+    else:
+        writer = p("Step Interval", "int", 100000000)
+    steps = p("Maximum Steps", "int", int(max_steps)) if max_steps else ""
+    xml = f"""<!-- {comment or 'Droplet verification'} (written by verification/droplet/droplet_common.py). -->
+<ParameterList name="HOTM">
+  <ParameterList name="Geometry">{geo}</ParameterList>
+  <ParameterList name="Materials">{plist("Liquid", {"Type": "Constant Properties", "Density": rho,
+      "Specific Heat": 700.0, "Thermal Conductivity": 30.0, "Melting Temperature": 1900.0})}</ParameterList>
+  <ParameterList name="Stress Models">{plist("Liquid", {"Type": "Newtonian Liquid", "Bulk Modulus": bulk_modulus,
+      "Viscosity": viscosity})}</ParameterList>
+  <ParameterList name="Regions">{regions}</ParameterList>
+  <ParameterList name="Mechanics">{p("Artificial Viscosity", "bool", bool(artificial_viscosity))}
+    {p("Corrected Gradients", "bool", bool(corrected_gradients))}</ParameterList>
+  <ParameterList name="Tractions">{plist("Surface Tension", {"Type": "Surface Tension", "Surface Tension": sigma,
+      "Curvature Neighbourhood": neighbourhood, "Curvature Method": method})}</ParameterList>
+  <ParameterList name="Time">{p("Final Time", "double", final_time)}{p("Time Step", "double", final_time)}{steps}
+  </ParameterList>
+  <ParameterList name="Output">{p("Run Directory", "string", run_dir)}{p("Time History Interval", "int", history_interval)}
+    <ParameterList name="fields">{p("Type", "string", "XDMF")}{writer}</ParameterList>
+  </ParameterList>
+</ParameterList>
+"""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(xml)
+    return path
+
+
+def surface_nodes(run_dir, snapshot=-1):
+    """Positions (n x 3), curvature K (n), velocities (n x 3) and body ids of the surface nodes; the time."""
+    n = hr.read_nodes(run_dir, snapshot, fields=["surface_curvature", "velocity", "body_id"])
+    K = np.asarray(n["surface_curvature"], float).reshape(-1)
+    s = K != 0.0
+    return (np.asarray(n["position"], float)[s], K[s], np.asarray(n["velocity"], float).reshape(-1, 3)[s],
+            np.asarray(n["body_id"], float).reshape(-1)[s].astype(int), n["time"])
+
+
+def max_node_speed(run_dir, snapshot=-1):
+    n = hr.read_nodes(run_dir, snapshot, fields=["velocity"])
+    return float(np.max(np.linalg.norm(np.asarray(n["velocity"], float).reshape(-1, 3), axis=1))), n["time"]
+
+
+def mean_pressure(run_dir, snapshot=-1):
+    """Volume-weighted mean of -tr(sigma)/3 over the material points (Pa), and the time."""
+    mp = hr.read_material_points(run_dir, snapshot, fields=["stress", "volume"])
+    s = np.asarray(mp["stress"], float).reshape(-1, 9)
+    V = np.asarray(mp["volume"], float).reshape(-1)
+    pr = -(s[:, 0] + s[:, 4] + s[:, 8]) / 3.0
+    return float(np.sum(pr * V) / np.sum(V)), mp["time"]
+
+
+def equal_volume_radius(volume):
+    return (3.0 * volume / (4.0 * math.pi)) ** (1.0 / 3.0)
