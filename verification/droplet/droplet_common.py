@@ -2,8 +2,8 @@
 (a Newtonian liquid, weakly compressible, isothermal above its melting temperature) and readers of the surface
 nodes, the pressure and the speeds in fields.h5.
 
-Surface nodes are recognised in the output by a non-zero `surface_curvature` (written for every surface node
-by the Surface Tension traction; a surface node's fitted curvature is never exactly zero on a curved body).
+Surface nodes are recognised in the output by a non-zero `surface_area_vector` (written with the tractions: the
+current area vector b_a of a surface node, zero elsewhere); `surface_curvature` holds the fitted K there.
 """
 
 import math
@@ -68,9 +68,9 @@ def drop_input(path, run_dir, *, geometries, bulk_modulus, viscosity, neighbourh
 
 def surface_nodes(run_dir, snapshot=-1):
     """Positions (n x 3), curvature K (n), velocities (n x 3) and body ids of the surface nodes; the time."""
-    n = hr.read_nodes(run_dir, snapshot, fields=["surface_curvature", "velocity", "body_id"])
+    n = hr.read_nodes(run_dir, snapshot, fields=["surface_curvature", "surface_area_vector", "velocity", "body_id"])
     K = np.asarray(n["surface_curvature"], float).reshape(-1)
-    s = K != 0.0
+    s = np.linalg.norm(np.asarray(n["surface_area_vector"], float).reshape(-1, 3), axis=1) > 0.0
     return (np.asarray(n["position"], float)[s], K[s], np.asarray(n["velocity"], float).reshape(-1, 3)[s],
             np.asarray(n["body_id"], float).reshape(-1)[s].astype(int), n["time"])
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "boundary/Hotm_HeatFlux.hpp"
+#include "boundary/Hotm_SurfaceTriangles.hpp"
 #include "boundary/Hotm_Traction.hpp"
 #include "core/Hotm_Initialize.hpp"
 #include "io/Hotm_Output.hpp"
@@ -483,7 +484,10 @@ void Simulation::setup() {
   fields_->add("phase", 1);
   fields_->add("body_id", 1);
   fields_->add("mass", 1);
-  if (!tractions_.empty()) fields_->add("surface_curvature", 1);  // K = kappa_1 + kappa_2 (1/m), from a traction
+  if (!tractions_.empty()) {
+    fields_->add("surface_curvature", 1);    // K = kappa_1 + kappa_2 (1/m), from a traction
+    fields_->add("surface_area_vector", 3);  // the current b_a (m^2) on surface nodes, 0 elsewhere
+  }
   {
     // Owned node state: position, temperature from the node's region, body id.
     auto x = fields_->owned("position").getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -1285,6 +1289,16 @@ void Simulation::moveSurfaceGeometry() {
   // to the reference b_0 instead was measured worse: in the slumping liquid the points' F differ so much that
   // their mean is a poor nodal F, and the thermal correction's CG diverged at 32 us.)
   PhaseTimer::Scope scope(timer_, "surface geometry");
+  if (mech_->settings().surfaceGeometry == "Triangles") {
+    // The exact current geometry of the boundary triangles (boundary/Hotm_SurfaceTriangles); a node whose
+    // triangles are not all on this rank keeps the Nanson-free previous values (counted).
+    std::vector<double> xo(3 * static_cast<std::size_t>(disc_.numOverlapNodes()));
+    auto x = fields_->overlap("position").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO i = 0; i < disc_.numOverlapNodes(); ++i)
+      for (int c = 0; c < 3; ++c) xo[3 * i + c] = x(i, c);
+    surfaceNodesLeft_ += updateSurfaceFromTriangles(disc_, xo.data());
+    return;
+  }
   if (!fields_->has("incremental_F")) fields_->add("incremental_F", 9, false);
   const auto& off = connectivity_->offsets();
   const auto& nodes = connectivity_->nodes();
@@ -1836,6 +1850,11 @@ RunSummary Simulation::runLoop() {
       log_.line("  gradient correction: " + std::to_string(correctionSolves_) + " solves, " +
                 fixed(double(correctionIterations_) / double(correctionSolves_), 1) + " CG iterations per solve, " +
                 std::to_string(correctionUnconverged_) + " not converged to Correction Tolerance");
+    long long left = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, surfaceNodesLeft_, Teuchos::outArg(left));
+    if (left > 0)
+      log_.line("  surface geometry: " + std::to_string(left) + " surface-node updates kept the previous area vector "
+                "(a triangle's vertex was not on the rank)");
   }
   log_.line("meshfree: " + std::to_string(ghostRebuilds_) + " ghost-layer rebuilds; " + std::to_string(totalEnlarged_) +
             " support enlargements; " + std::to_string(totalNotConverged_) + " LME evaluations not converged");

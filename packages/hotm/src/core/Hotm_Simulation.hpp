@@ -151,6 +151,7 @@ class Simulation {
     std::vector<int> cloudBody;
     std::vector<std::int64_t> cloudIndex;
   } surf_;
+  long long surfaceNodesLeft_ = 0;             // surface nodes whose triangles were not all on the rank
   std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
   std::vector<int> bcMask_;
   std::vector<double> bcVelocity_;

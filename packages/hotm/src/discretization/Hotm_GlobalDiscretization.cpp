@@ -140,6 +140,7 @@ GlobalDiscretization discretize(const TetMesh& input) {
   const BoundaryFaces faces = findBoundaryFaces(mesh);
   std::vector<double> area(static_cast<std::size_t>(nn), 0.0), normal(3 * static_cast<std::size_t>(nn), 0.0);
   const std::size_t nf = faces.nodes.size() / 3;
+  g.surfaceTriangles = faces.nodes;
   for (std::size_t f = 0; f < nf; ++f) {
     const std::int64_t* v = &faces.nodes[3 * f];
     const double* a = &mesh.coords[3 * v[0]];

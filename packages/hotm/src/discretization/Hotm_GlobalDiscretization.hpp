@@ -29,6 +29,9 @@ struct GlobalDiscretization {
   std::vector<double> surfaceArea;        // tributary area (m^2)
   std::vector<double> surfaceNormal;      // 3 per surface node, unit outward normal
   std::vector<double> surfaceAreaVector;  // 3 per surface node, sum of (triangle area * normal) / 3 (m^2)
+  // Boundary triangles: 3 node global ids each, counterclockwise seen from outside (the moving surface's
+  // geometry is recomputed from them, boundary/Hotm_SurfaceTriangles).
+  std::vector<std::int64_t> surfaceTriangles;
   // Node sets (Gmsh physical surfaces): surface node s is in the sets surfaceSetIds[e] (indices into
   // nodeSetNames), e in [surfaceSetOffsets[s], surfaceSetOffsets[s+1]), with the fraction surfaceSetFractions[e]
   // of its area that lies on the set's boundary triangles. All empty when the mesh has no node sets.

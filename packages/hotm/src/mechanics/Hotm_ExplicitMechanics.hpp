@@ -35,6 +35,7 @@ struct MechanicsSettings {
   bool correctedGradients = true;
   double correctionTolerance = 1e-4;      // relative CG tolerance of the symmetric correction
   bool relumpMomentum = false;
+  std::string surfaceGeometry = "Nanson";  // "Triangles" or "Nanson" (Mechanics/Surface Geometry)
   int thermalEvery = 0;                   // thermal step every N mechanical steps (0: by the thermal interval)
   static ParameterSchema schema();
   static MechanicsSettings fromList(const Teuchos::ParameterList& p, const InputContext& ctx);

@@ -25,6 +25,7 @@ void broadcastGlobal(const Teuchos::Comm<int>& comm, GlobalDiscretization& g, st
   broadcastVector(comm, g.surfaceArea);
   broadcastVector(comm, g.surfaceNormal);
   broadcastVector(comm, g.surfaceAreaVector);
+  broadcastVector(comm, g.surfaceTriangles);
   broadcastVector(comm, g.surfaceSetOffsets);
   broadcastVector(comm, g.surfaceSetIds);
   broadcastVector(comm, g.surfaceSetFractions);
@@ -124,6 +125,12 @@ LocalDiscretization distribute(const Teuchos::RCP<const Teuchos::Comm<int>>& com
       }
       d.surfaceSetOffsets.push_back(static_cast<std::int64_t>(d.surfaceSetIds.size()));
     }
+  }
+
+  for (std::size_t t = 0; 3 * t < g.surfaceTriangles.size(); ++t) {
+    const std::int64_t* v = &g.surfaceTriangles[3 * t];
+    if (nodePart[v[0]] == me || nodePart[v[1]] == me || nodePart[v[2]] == me)
+      for (int k = 0; k < 3; ++k) d.surfaceTriangles.push_back(static_cast<GO>(v[k]));
   }
 
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();

@@ -43,6 +43,8 @@ struct LocalDiscretization {
   std::vector<double> surfaceArea;  // m^2
   std::vector<double> surfaceNormal;  // 3 per node
   std::vector<double> surfaceAreaVector;  // 3 per node (m^2)
+  // The boundary triangles with at least one owned vertex: 3 node global ids each (outward counterclockwise).
+  std::vector<GO> surfaceTriangles;
   // Node sets, as in GlobalDiscretization, over the owned surface nodes (empty: the mesh has none).
   std::vector<std::int64_t> surfaceSetOffsets;
   std::vector<int> surfaceSetIds;
