@@ -166,6 +166,18 @@ cases.update({
     "mech_bc_bad_component": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Mechanics \\-> Boundary Conditions \\-> Base\n  parameter: Components\n  problem:   has 'w', which is not a component\n  allowed:   letters x, y, z, e\\.g\\. 'z' or 'xyz'", mech(mechanics='<ParameterList name="Boundary Conditions"><ParameterList name="Base"><Parameter name="Components" type="string" value="xw"/></ParameterList></ParameterList>')),
 })
 
+# Free surface (issue 17): the Surface Tension traction on a liquid block. TENSION(traction parameters) builds it.
+def tension(params):
+    liquid = '<Parameter name="Type" type="string" value="Newtonian Liquid"/><Parameter name="Bulk Modulus" type="double" value="1e7"/><Parameter name="Viscosity" type="double" value="0.1"/>'
+    return sub('<ParameterList name="Time">', '<ParameterList name="Tractions"><ParameterList name="Tension"><Parameter name="Type" type="string" value="Surface Tension"/>' + params +
+               '</ParameterList></ParameterList>\n  <ParameterList name="Time">', mech(model=liquid))
+
+cases.update({
+    "surface_tension_negative": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Tractions \\-> Tension\n  parameter: Surface Tension\n  problem:   value \\-1\\.5 is out of range\n  allowed:   a value of type double >= 0 \\(N/m\\)", tension('<Parameter name="Surface Tension" type="double" value="-1.5"/><Parameter name="Curvature Neighbourhood" type="double" value="1e-4"/>')),
+    "surface_tension_table_not_increasing": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Tractions \\-> Tension\n  parameter: Surface Tension Temperatures\n  problem:   temperatures must be strictly increasing, but entry 1 \\(T = 1900 K\\) is not greater than entry 0 \\(T = 2000 K\\)\n  allowed:   strictly increasing temperatures \\(K\\), as many as 'Surface Tension Values'", tension('<Parameter name="Surface Tension Temperatures" type="Array(double)" value="{2000, 1900}"/><Parameter name="Surface Tension Values" type="Array(double)" value="{1.5, 1.6}"/><Parameter name="Curvature Neighbourhood" type="double" value="1e-4"/>')),
+    "curvature_neighbourhood_below_spacing": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Tractions \\-> Tension\n  parameter: Curvature Neighbourhood\n  problem:   1e\\-05 m is smaller than the surface node spacing \\(3\\.604e\\-05 m, the mean distance to the nearest surface node\\)\n  allowed:   at least the node spacing; about twice it \\(7\\.208e\\-05 m\\) is best", tension('<Parameter name="Surface Tension" type="double" value="1.5"/><Parameter name="Curvature Neighbourhood" type="double" value="1e-5"/>')),
+})
+
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".xml"), "w") as f:

@@ -5,6 +5,9 @@
 // The paper lists it as missing (sec. 6). Its normal counterpart is the "Surface Tension" traction (list both).
 #include <Teuchos_CommHelpers.hpp>
 
+#include <cstdio>
+#include <string>
+
 #include "boundary/Hotm_SurfaceGradient.hpp"
 #include "boundary/Hotm_SurfaceNeighbourhood.hpp"
 #include "boundary/Hotm_SurfaceTensionLaw.hpp"
@@ -12,6 +15,12 @@
 
 namespace hotm {
 namespace {
+
+std::string g4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
 
 class MarangoniTraction : public Traction {
  public:
@@ -30,9 +39,9 @@ class MarangoniTraction : public Traction {
   void checkGeometry(const SurfaceState& s, const Teuchos::Comm<int>& comm) override {
     if (d_ > s.cloudRadius)
       throw InputError(ctx_, "Gradient Neighbourhood",
-                       std::to_string(d_) + " m is larger than the ghost layer radius (" + std::to_string(s.cloudRadius) +
+                       g4(d_) + " m is larger than the ghost layer radius (" + g4(s.cloudRadius) +
                            " m) within which a rank sees the other ranks' surface nodes",
-                       "at most " + std::to_string(s.cloudRadius) + " m (about twice the node spacing is best)");
+                       "at most " + g4(s.cloudRadius) + " m (about twice the node spacing is best)");
     const SurfaceNeighbourhood nb = findSurfaceNeighbourhood(s, d_);
     long long few = 0, gfew = 0;
     for (std::size_t i = 0; i < s.count; ++i) few += nb.offsets[i + 1] - nb.offsets[i] < 2 ? 1 : 0;
@@ -40,7 +49,7 @@ class MarangoniTraction : public Traction {
     if (gfew > 0)
       throw InputError(ctx_, "Gradient Neighbourhood",
                        std::to_string(gfew) + " surface nodes have fewer than 2 surface neighbours within " +
-                           std::to_string(d_) + " m (smaller than the node spacing)",
+                           g4(d_) + " m (smaller than the node spacing)",
                        "a larger neighbourhood, about twice the surface node spacing");
   }
 

@@ -6,6 +6,9 @@
 // the node's lumped mass m_a.
 #include <Teuchos_CommHelpers.hpp>
 
+#include <cstdio>
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,6 +20,12 @@
 
 namespace hotm {
 namespace {
+
+std::string g4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -65,22 +74,22 @@ class SurfaceTensionTraction : public Traction {
     const double spacing = glob[1] > 0 ? glob[0] / glob[1] : 0.0;
     if (d_ < spacing)
       throw InputError(ctx_, "Curvature Neighbourhood",
-                       std::to_string(d_) + " m is smaller than the surface node spacing (" + std::to_string(spacing) +
+                       g4(d_) + " m is smaller than the surface node spacing (" + g4(spacing) +
                            " m, the mean distance to the nearest surface node)",
-                       "at least the node spacing; about twice it (" + std::to_string(2 * spacing) + " m) is best");
+                       "at least the node spacing; about twice it (" + g4(2 * spacing) + " m) is best");
     if (d_ > s.cloudRadius)
       throw InputError(ctx_, "Curvature Neighbourhood",
-                       std::to_string(d_) + " m is larger than the ghost layer radius (" + std::to_string(s.cloudRadius) +
+                       g4(d_) + " m is larger than the ghost layer radius (" + g4(s.cloudRadius) +
                            " m) within which a rank sees the other ranks' surface nodes",
-                       "at most " + std::to_string(s.cloudRadius) + " m (about twice the node spacing is best)");
+                       "at most " + g4(s.cloudRadius) + " m (about twice the node spacing is best)");
     const CurvatureResult r = surfaceCurvature(s, findSurfaceNeighbourhood(s, d_), method_);
     long long few = r.tooFew, gfew = 0;
     Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, few, Teuchos::outArg(gfew));
     if (gfew > 0)
       throw InputError(ctx_, "Curvature Neighbourhood",
                        std::to_string(gfew) + " surface nodes have too few surface neighbours within " +
-                           std::to_string(d_) + " m to fit a curvature (surface node spacing " + std::to_string(spacing) + " m)",
-                       "a larger neighbourhood, about twice the node spacing (" + std::to_string(2 * spacing) + " m)");
+                           g4(d_) + " m to fit a curvature (surface node spacing " + g4(spacing) + " m)",
+                       "a larger neighbourhood, about twice the node spacing (" + g4(2 * spacing) + " m)");
   }
 
   void addNodalForces(const SurfaceState& s, double* force) const override {
