@@ -5,6 +5,8 @@
 #   verify_driver_selftest  hotm-verify fails what it must (selftest/test_hotm_verify.py)
 #   verify_mechanics        the mechanics suite at the CI level on 1 and 2 ranks (budget ~4 min on 2 cores)
 #   verify_mechanics_long   the same at the long level (finer resolutions; excluded by `ctest -LE long`)
+#   verify_droplet          the droplet suite (surface tension) at the CI level on 1 and 2 ranks
+#   verify_droplet_long     the same at the long level (the cube-to-sphere case and finer resolutions)
 #   analytic_selftest       the self-test of the analytic reference solutions (lib/test_hotm_analytic.py)
 #
 # The driver needs numpy, h5py and matplotlib: Debian's /usr/bin/python3 has them (python3-numpy, python3-h5py,
@@ -23,13 +25,15 @@ string(JOIN " " HOTM_VERIFY_MPIEXEC ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 
 set(_hotm_verify ${HOTM_VERIFY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hotm-verify)
 # Each suite at its CI level (label "verification") and its long level (labels "long;verification").
-foreach(suite conduction mechanics)
+foreach(suite conduction mechanics droplet)
   foreach(level ci long)
     if(level STREQUAL "ci")
       set(name verify_${suite})
       set(labels "verification")
       if(suite STREQUAL "conduction")
         set(timeout 1200)
+      elseif(suite STREQUAL "droplet")
+        set(timeout 900)
       else()
         set(timeout 600)
       endif()
@@ -38,8 +42,13 @@ foreach(suite conduction mechanics)
       set(labels "long;verification")
       set(timeout 14400)
     endif()
+    # The droplet suite's cube-to-sphere case (c) costs minutes even at its coarsest mesh: long only.
+    set(cases_arg "")
+    if(suite STREQUAL "droplet" AND level STREQUAL "ci")
+      set(cases_arg --cases a,b)
+    endif()
     add_test(NAME ${name}
-      COMMAND ${_hotm_verify} --suite ${suite} --level ${level} --ranks 1,2
+      COMMAND ${_hotm_verify} --suite ${suite} --level ${level} --ranks 1,2 ${cases_arg}
               --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
               --output ${CMAKE_CURRENT_BINARY_DIR}/results/${suite}_${level})
     set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS 2 TIMEOUT ${timeout}
