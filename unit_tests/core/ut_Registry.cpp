@@ -26,7 +26,7 @@ TEST(Registry, AllBuiltInTypesRegistered) {
             sorted({"Constant Properties", "Temperature Dependent"}));
   EXPECT_EQ(sorted(Registry<hotm::StressModel>::instance().typeNames()),
             sorted({"J2 Thermo Visco Plastic", "Newtonian Liquid", "Phase Aware", "Thermo Elastic"}));
-  EXPECT_EQ(Registry<hotm::Traction>::instance().typeNames(), std::vector<std::string>({"Uniform Pressure"}));
+  EXPECT_EQ(Registry<hotm::Traction>::instance().typeNames(), std::vector<std::string>({"Marangoni", "Recoil Pressure", "Surface Tension", "Uniform Pressure"}));
   EXPECT_EQ(sorted(Registry<hotm::HeatFlux>::instance().typeNames()),
             sorted({"Convection", "Evaporation", "Gaussian Laser", "Prescribed Flux", "Prescribed Temperature", "Radiation",
                     "Super-Gaussian Laser", "Uniform Flux", "Volumetric Source"}));
