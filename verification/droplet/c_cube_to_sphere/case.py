@@ -36,7 +36,7 @@ amplitude is then (1 + 5.5) e^-5.5 = 2.6% of its start).
 - `mach_number`: the largest nodal speed over the run's snapshots over the sound speed (a report)."""
 
 PARAMETERS = {"edge": f"{EDGE:g} m", "sigma": f"{dc.SIGMA:g} N/m", "mu": f"{MU:.3f} Pa s", "K": f"{K_BULK:g} Pa",
-              "h": "200 um (long: 120, 60 um; 60 um ~ the paper's middle mesh of 7,409 nodes)", "d": f"{D_OVER_H:g} h",
+              "h": "200 um (long: 125, 62.5 um; 62.5 um ~ the paper's middle mesh of 7,409 nodes)", "d": f"{D_OVER_H:g} h",
               "t_end": f"{T_END:g} s"}
 
 JUSTIFICATION = """\
@@ -51,7 +51,7 @@ five elements per edge) asserts the volume only and reports the radius error."""
 
 
 def resolutions(level):
-    return [1.2e-4, 6.0e-5] if level == "long" else [2.0e-4]
+    return [1.25e-4, 6.25e-5] if level == "long" else [2.0e-4]
 
 
 def write_input(h, run_dir, path):
