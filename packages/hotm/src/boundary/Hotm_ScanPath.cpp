@@ -1,3 +1,4 @@
+#include "core/Hotm_Format.hpp"
 #include "boundary/Hotm_ScanPath.hpp"
 #include "core/Hotm_Limits.hpp"
 
@@ -32,12 +33,7 @@ Vec3 vec3Parameter(const Teuchos::ParameterList& p, const std::string& name) {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 12); }
 
 template <class T>
 T required(const Teuchos::ParameterList& p, const std::string& name, const std::string& type) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_GmshGenerator.hpp"
 #include "mesh/Hotm_MeshQuality.hpp"
@@ -13,12 +14,7 @@
 namespace hotm {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 6); }
 
 std::shared_ptr<const ParameterSchema> refinementSchema() {
   auto s = std::make_shared<ParameterSchema>(

@@ -1,3 +1,4 @@
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_ContactCuts.hpp"
 
 #include <algorithm>
@@ -7,12 +8,7 @@
 namespace hotm {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 6); }
 
 struct FlatSphere {
   std::size_t particle, sphere;

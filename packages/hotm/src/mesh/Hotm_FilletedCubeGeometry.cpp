@@ -3,18 +3,14 @@
 
 #include <sstream>
 
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_GmshGenerator.hpp"
 
 namespace hotm {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 10); }
 
 class FilletedCubeGeometry : public GeometrySource {
  public:

@@ -1,3 +1,4 @@
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_GmshGenerator.hpp"
 
 #include <gmsh.h>
@@ -21,12 +22,7 @@ std::mutex& gmshMutex() {
   return m;
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 6); }
 
 [[noreturn]] void generationFailed(const std::string& what, const std::string& problem) {
   throw Error(ExitCode::Mesh,

@@ -1,3 +1,4 @@
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
 
 #include <algorithm>
@@ -11,12 +12,7 @@
 namespace hotm {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 6); }
 
 // Counts the items with one kind of problem and remembers the first.
 struct Tally {

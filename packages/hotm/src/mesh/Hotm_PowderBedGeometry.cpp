@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_ContactCuts.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_GmshGenerator.hpp"
@@ -24,18 +25,7 @@
 namespace hotm {
 namespace {
 
-std::string shortNumber(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
-std::string num(double v, int precision = 6) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << v;
-  return os.str();
-}
+std::string num(double v, int precision = 6) { return formatNumber(v, precision); }
 
 std::shared_ptr<const ParameterSchema> substrateSchema() {
   auto s = std::make_shared<ParameterSchema>(
@@ -114,9 +104,9 @@ class PowderBedGeometry : public GeometrySource {
       const auto& lo = generator_.get<Teuchos::Array<double>>("Box Lower");
       if (lo.size() < 3 || std::abs(lo[2] - upper_[2]) > 1e-9 * std::abs(upper_[2]) + 1e-15)
         throw InputError(ctx.child("Generator"), "Box Lower",
-                         "its z (" + (lo.size() >= 3 ? shortNumber(lo[2]) : std::string("missing")) +
+                         "its z (" + (lo.size() >= 3 ? num(lo[2]) : std::string("missing")) +
                              " m), the floor the particles settle on, is not the substrate's top (Upper Corner z = " +
-                             shortNumber(upper_[2]) + " m)",
+                             num(upper_[2]) + " m)",
                          "Box Lower z equal to the Substrate's Upper Corner z");
     }
   }
