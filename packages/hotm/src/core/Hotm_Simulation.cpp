@@ -984,19 +984,25 @@ std::vector<std::string> Simulation::historyExtraColumns() const {
   return c;
 }
 
+PointState Simulation::pointLoadState(double stepStart, double time) const {
+  // What the volumetric loads see of the material points over the window [stepStart, time].
+  PointState ps;
+  ps.count = static_cast<std::size_t>(disc_.numPoints());
+  ps.position = disc_.mpX.data();
+  ps.volume = disc_.mpVolume.data();
+  ps.temperature = points_.data("temperature");
+  ps.time = time;
+  ps.stepStart = stepStart;
+  return ps;
+}
+
 void Simulation::thermalLoads(double t, double tStart, double tWindowEnd, std::vector<double>& pointHeat,
                               std::vector<double>& fixedOverlap) {
   pointHeat.clear();
   fixedOverlap.clear();
   if (pointSources_) {
     pointHeat.assign(static_cast<std::size_t>(disc_.numPoints()), 0.0);
-    PointState ps;
-    ps.count = pointHeat.size();
-    ps.position = disc_.mpX.data();
-    ps.volume = disc_.mpVolume.data();
-    ps.temperature = points_.data("temperature");
-    ps.time = tWindowEnd;
-    ps.stepStart = tStart;
+    const PointState ps = pointLoadState(tStart, tWindowEnd);
     for (const auto& f : heatFluxes_) f->addPointHeat(ps, pointHeat.data());
   }
   if (prescribedT_) {
@@ -1110,13 +1116,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
       for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
       SurfaceState ss = surfaceState(w1, xs, w0);
       ss.temperature = Ts.data();
-      PointState ps;
-      ps.count = static_cast<std::size_t>(disc_.numPoints());
-      ps.position = disc_.mpX.data();
-      ps.volume = disc_.mpVolume.data();
-      ps.temperature = points_.data("temperature");
-      ps.time = w1;
-      ps.stepStart = w0;
+      const PointState ps = pointLoadState(w0, w1);
       for (std::size_t m = 0; m < nm; ++m) {
         std::fill(q.begin(), q.end(), 0.0);
         qp.assign(ps.count, 0.0);
@@ -1169,13 +1169,7 @@ std::string Simulation::nonFiniteCause(long long residualNode, double w0, double
     for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
     SurfaceState ss = surfaceState(w1, xs, w0);
     ss.temperature = Ts.data();
-    PointState ps;
-    ps.count = static_cast<std::size_t>(disc_.numPoints());
-    ps.position = disc_.mpX.data();
-    ps.volume = disc_.mpVolume.data();
-    ps.temperature = points_.data("temperature");
-    ps.time = w1;
-    ps.stepStart = w0;
+    const PointState ps = pointLoadState(w0, w1);
     for (std::size_t m = 0; m < nm && key == none; ++m) {
       std::fill(q.begin(), q.end(), 0.0);
       std::fill(dq.begin(), dq.end(), 0.0);

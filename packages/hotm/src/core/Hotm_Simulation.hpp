@@ -28,6 +28,7 @@ class GeometrySource;
 class Material;
 class Traction;
 class HeatFlux;
+struct PointState;
 class Output;
 class NodalFields;
 class MeshfreeConnectivity;
@@ -145,6 +146,7 @@ class Simulation {
   std::vector<double> moduleHeatIntegral_;
   std::vector<std::string> historyExtraColumns() const;
   double totalEnthalpy(const std::vector<const Material*>& pointMaterial);
+  PointState pointLoadState(double stepStart, double time) const;  // for the heat fluxes' point sources
   // The conservative transfer of the nodal temperatures across a reconnection: called before the new
   // connectivity is built and after its lumped masses (thermal/Hotm_EnthalpyTransfer.hpp).
   void transferEnthalpy(bool beforeRebuild);
