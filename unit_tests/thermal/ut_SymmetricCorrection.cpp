@@ -240,3 +240,28 @@ TEST(SymmetricCorrection, PortableAndVectorLoopsAgree) {
 }
 
 }  // namespace
+
+// The two-level solve does not depend on where the body is: a cube 1 mm from the origin converges like the one
+// at the origin. (With the coarse null space held off by a 1e-9 regularization alone, CG stalled at a residual of
+// 3e-3 there; the coarse level now pins one aggregate per component.)
+TEST(SymmetricCorrection, TwoLevelIsTranslationInvariant) {
+  int its[2] = {0, 0};
+  for (int t = 0; t < 2; ++t) {
+    Teuchos::RCP<const Teuchos::Comm<int>> self = Teuchos::rcp(new Teuchos::SerialComm<int>());
+    hotm::TetMesh m = hotm::test::kuhnCube(5, 1e-5, 0.2);
+    for (std::size_t i = 0; i < m.coords.size(); i += 3) m.coords[i] += t * 1e-3;
+    hotm::GlobalDiscretization g = hotm::discretize(m);
+    std::vector<int> part(static_cast<std::size_t>(g.numNodes()), 0);
+    hotm::LocalDiscretization d = hotm::distribute(self, g, part);
+    hotm::MeshfreeParameters mp;
+    hotm::MeshfreeConnectivity c(mp);
+    c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), static_cast<std::size_t>(d.numPoints()),
+              d.nodeX0.data(), d.nodeGid.data(), static_cast<std::size_t>(d.numOverlapNodes()));
+    hotm::SymmetricCorrection sym(1e-10, 3000, true, 4.0);
+    const auto st = sym.compute(d, c);
+    EXPECT_TRUE(st.converged) << "offset " << t << " mm: residual " << st.finalResidual;
+    EXPECT_GT(st.aggregates, 1);
+    its[t] = st.iterations;
+  }
+  EXPECT_LE(std::abs(its[1] - its[0]), 3) << its[0] << " iterations at the origin, " << its[1] << " at 1 mm";
+}

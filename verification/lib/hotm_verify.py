@@ -9,6 +9,8 @@ A case is a directory <suite>/<letter>_<name>/ holding case.py with:
     DESCRIPTION      markdown: what is solved
     PARAMETERS       dict name -> value (text) for the report (optional)
     JUSTIFICATION    markdown: why the tolerances are what they are (optional but expected)
+    RANK_AGREEMENT_TOLERANCE  optional: the case's own rank-agreement tolerance (default 1e-10), which its
+                     JUSTIFICATION must derive (a long explicit run accumulates the rank counts' round-off)
     resolutions(level) -> [h, ...]      element sizes in m, coarse to fine ('long' adds finer ones)
     write_input(h, run_dir, path)       writes the XML input to path; hotm must write into run_dir
     evaluate(run_dir, h) -> [dict]      one dict per quantity:
@@ -88,6 +90,11 @@ class Case:
         self.description = getattr(self.module, "DESCRIPTION", "").strip()
         self.parameters = getattr(self.module, "PARAMETERS", {})
         self.justification = getattr(self.module, "JUSTIFICATION", "").strip()
+        self.rank_tolerance = float(getattr(self.module, "RANK_AGREEMENT_TOLERANCE", RANK_AGREEMENT_TOLERANCE))
+        if not (0 < self.rank_tolerance < 1e-3) or "RANK_AGREEMENT_TOLERANCE" in vars(self.module) and \
+                "rank" not in self.justification.lower():
+            raise RuntimeError(f"{self.name}: RANK_AGREEMENT_TOLERANCE must lie in (0, 1e-3) and be derived in "
+                               "JUSTIFICATION")
 
     def resolutions(self, level):
         hs = [float(h) for h in self.module.resolutions(level)]
@@ -443,11 +450,12 @@ def rows_for(case, ranks, hs, runs):
 
 def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs):
     rows = []
+    tol = case.rank_tolerance
     label = f"{case.name}/np{other_ranks}"
     b = base_runs[-1] if base_runs and base_runs[-1].ok and base_runs[-1].h == hs[-1] else None
     o = other_runs[-1] if other_runs and other_runs[-1].ok and other_runs[-1].h == hs[-1] else None
     if b is None or o is None:
-        rows.append(_row(label, "all_quantities", "rank_agreement", tolerance=RANK_AGREEMENT_TOLERANCE,
+        rows.append(_row(label, "all_quantities", "rank_agreement", tolerance=tol,
                          passed=False))
         return rows, []
     detail = []
@@ -455,17 +463,17 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
         qo = next((q for q in o.quantities if q["quantity"] == qb["quantity"]), None)
         if qo is None:
             rows.append(_row(label, qb["quantity"], "rank_agreement", reference=qb["value"],
-                             tolerance=RANK_AGREEMENT_TOLERANCE, passed=False))
+                             tolerance=tol, passed=False))
             continue
         diff = abs(qo["value"] - qb["value"])
         d = diff / abs(qb["value"]) if qb["value"] != 0 else diff
         rows.append(_row(label, qb["quantity"], "rank_agreement", qo["value"], qb["value"], d,
-                         tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
+                         tolerance=tol, passed=d <= tol))
         detail.append((qb["quantity"], qo["value"], qb["value"], d))
     for qo in o.quantities:
         if not any(q["quantity"] == qo["quantity"] for q in b.quantities):
             rows.append(_row(label, qo["quantity"], "rank_agreement", value=qo["value"],
-                             tolerance=RANK_AGREEMENT_TOLERANCE, passed=False))
+                             tolerance=tol, passed=False))
     if b.field is not None and o.field is not None:
         gb, db, tb = b.field
         go, do, _ = o.field
@@ -477,11 +485,11 @@ def rank_agreement_rows(case, base_ranks, base_runs, other_ranks, other_runs, hs
                 scale = float(np.max(np.abs(tb)))
             d = float(np.max(np.abs(do - db))) / scale
             rows.append(_row(label, "temperature_change_field", "rank_agreement", float(np.max(np.abs(do - db))),
-                             scale, d, tolerance=RANK_AGREEMENT_TOLERANCE, passed=d <= RANK_AGREEMENT_TOLERANCE))
+                             scale, d, tolerance=tol, passed=d <= tol))
             detail.append(("temperature_change_field (max abs difference of T - T(0) at the material points, K)",
                            float(np.max(np.abs(do - db))), scale, d))
         else:
-            rows.append(_row(label, "temperature_change_field", "rank_agreement", tolerance=RANK_AGREEMENT_TOLERANCE,
+            rows.append(_row(label, "temperature_change_field", "rank_agreement", tolerance=tol,
                              passed=False))
     return rows, detail
 
@@ -648,7 +656,7 @@ def _case_report(case, results, rows, orders, agreement, plots, level):
                        f"{_PASSED[row['passed']]} | {'; '.join(notes) or '-'} |")
     out.append("")
     if agreement:
-        out.append(f"Rank agreement at the finest resolution (tolerance {RANK_AGREEMENT_TOLERANCE:g} relative):\n")
+        out.append(f"Rank agreement at the finest resolution (tolerance {case.rank_tolerance:g} relative):\n")
         out.append("| ranks vs | quantity | value | reference value | rel. difference |")
         out.append("|---|---|---|---|---|")
         for (ranks, base), detail in agreement.items():

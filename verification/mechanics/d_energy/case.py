@@ -33,7 +33,15 @@ bounded in time (it does not grow with the number of steps). For the fundamental
 = 0.167, 0.118, 0.083 at L/2.83, L/4, L/5.66, i.e. 0.70%, 0.35%, 0.17%; the higher modes carry (2n - 1)^-4 of the
 energy. So 1% holds for a conservative scheme at every CI resolution, with the error falling like h^2; asserted
 minimum order 1.5 (2 less 0.5 for the high modes, whose omega dt does not fall with h). The CI resolutions are coarse
-because 10,000 steps dominate the suite's budget; the long level adds L/8 and L/11.3."""
+because 10,000 steps dominate the suite's budget; the long level adds L/8 and L/11.3.
+
+Rank agreement: tolerance N_steps x 5e-13 = 5e-9 relative, not the suite's 1e-10. On 1 and 2 ranks the gradient
+correction's CG sums in different orders; its round-off, amplified by the condition of its operator, makes the
+kinetic energy of the first step differ by 5e-13 relative between the rank counts (measured: 5.0e-13 at step 1 at
+the finest CI resolution). Nothing damps an undamped vibration, so these differences are kept and add up, at most
+linearly in the number of steps: N_steps x 5e-13. (Measured at the end: 1.0e-10 for the largest kinetic energy.)"""
+
+RANK_AGREEMENT_TOLERANCE = N_STEPS * 5.0e-13
 
 
 def resolutions(level):

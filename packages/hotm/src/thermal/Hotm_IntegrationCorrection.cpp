@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "discretization/Hotm_SupportComponents.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_ColumnCg.hpp"
 
@@ -92,19 +93,11 @@ IntegrationCorrectionStats IntegrationCorrection::compute(const LocalDiscretizat
     auto di = invDiag.getLocalViewHost(Tpetra::Access::ReadWrite);
     for (LO a = 0; a < no; ++a) di(a, 0) = di(a, 0) > 0 ? 1.0 / di(a, 0) : 0.0;  // a node no point sees: left alone
   }
-  {
-    // The Laplacian's null space holds the constants, so r must sum to zero per component: it does when the area
-    // vectors close the surface; the area vectors moved with the nodes (mechanics) close it only approximately,
-    // and CG then diverged (|r - L xi| ~ 1e10). Remove the mean: a no-op, to round-off, on a consistent r.
-    auto b = rhs.getLocalViewHost(Tpetra::Access::ReadWrite);
-    double loc[4] = {0, 0, 0, double(no)}, glob[4];
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) loc[k] += b(a, k);
-    Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_SUM, 4, loc, glob);
-    if (glob[3] > 0)
-      for (LO a = 0; a < no; ++a)
-        for (int k = 0; k < 3; ++k) b(a, k) -= glob[k] / glob[3];
-  }
+  // The Laplacian's null space holds the constants of each connected component of the supports (each body,
+  // until bodies touch), so r must sum to zero per component and column: it does when the area vectors close
+  // each body's surface; area vectors moved with the nodes (mechanics) close it only approximately, and CG then
+  // diverged (|r - L xi| ~ 1e10). Remove each component's mean: a no-op, to round-off, on a consistent r.
+  removeComponentPolynomials(d, supportComponents(d, c), c.nodePositions().data(), rhs, 0);
   // Warm start from the last solution when the owned nodes are the same.
   warm_.restore(d.nodeGid, no, X);
   Teuchos::Array<double> bn(3);

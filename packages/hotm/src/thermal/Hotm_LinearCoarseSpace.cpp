@@ -203,16 +203,31 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
     component_[I] = rootIndex[r];
     ++componentSize[component_[I]];
   }
+  // One aggregate per component is pinned (its rows and columns become the identity at A_c's scale): a linear
+  // field is fixed by its four coefficients on one aggregate, so pinning removes the component's null space
+  // exactly and the rest is non-singular. (The regularization alone left the null space to a relative 1e-9 and
+  // amplified, by 1e9, whatever of the right-hand side the projection did not remove exactly: CG stalled at
+  // 1e-3 on a cube 1 mm from the origin, and on two bodies 1 mm apart, where it converged at the origin.) The
+  // pinned aggregate is the one with the largest mass sum_p V_p N_a in its component: its four functions are
+  // well seen. With the right-hand side projected first, the pinned solve is a solution of A_c x = b.
+  std::vector<int> pin(ncomp, -1);
+  for (int I = 0; I < na; ++I) {
+    int& q = pin[component_[I]];
+    if (q < 0 || diagonal[4 * I] > diagonal[4 * q]) q = I;
+  }
+  pinned_.assign(na, 0);
+  for (int I = 0; I < na; ++I) pinned_[I] = pin[component_[I]] == I ? 1 : 0;
   for (int I = 0; I < na; ++I) {
     // An aggregate alone in its component (an isolated small body): all four functions are linear fields, its block
     // is round-off, and the projection removes whatever the solve gives; the identity (at A_c's scale) stands in.
-    if (componentSize[component_[I]] == 1) {
+    // So does a pinned aggregate.
+    if (componentSize[component_[I]] == 1 || pinned_[I]) {
       for (int i = 0; i < 4; ++i) entries.emplace_back(4 * I + i, 4 * I + i, dmax);
       continue;
     }
     for (int slot = 0; slot < stencil; ++slot) {
       const int J = neighbour(I, slot);
-      if (J < 0) continue;
+      if (J < 0 || pinned_[J]) continue;
       const double* blk = &total[(static_cast<std::size_t>(I) * stencil + slot) * 16];
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
@@ -296,6 +311,10 @@ void LinearAggregationCoarseSpace::apply(const mv_t& R, mv_t& Z) const {
     }
   };
   project(Bm);
+  for (int I = 0; I < na_; ++I)
+    if (pinned_[I])
+      for (int k = 0; k < nc; ++k)
+        for (int i = 0; i < 4; ++i) Bm(4 * I + i, k) = 0.0;
   Eigen::MatrixXd Xc = factor_.solve(Bm);
   project(Xc);
   auto z = Z.getLocalViewHost(Tpetra::Access::ReadWrite);

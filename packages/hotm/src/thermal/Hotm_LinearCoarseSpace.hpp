@@ -15,9 +15,10 @@
 //       block (I, J) += V_p [delta_IJ B_I - w_I w_J^T - Y_I^T C_p^-1 Y_J];
 //   - A_c is symmetric positive semi-definite and singular: its null space holds the linear fields on each
 //     connected component of the aggregates. They are projected out of the coarse right-hand side and solution
-//     (so the coarse level adds no linear field to xi, which the corrected gradients cancel anyway), and A_c is
-//     factored (sparse LDL^T, on every rank) with a relative 1e-9 added to its diagonal, which keeps the
-//     factorization defined and changes no mode that matters.
+//     (so the coarse level adds no linear field to xi, which the corrected gradients cancel anyway); one
+//     aggregate per component is pinned (its four functions held at zero), which removes the null space
+//     exactly, and the rest is factored (sparse LDL^T, on every rank) with a relative 1e-9 added to its
+//     diagonal against aggregates whose nodes barely span 3D.
 // The preconditioner is additive: M^-1 = D^-1 + P A_c^-1 P^T (symmetric, so CG applies).
 #include <iostream>  // Eigen/MetisSupport uses std::cerr without including it
 #include <Eigen/MetisSupport>
@@ -54,6 +55,7 @@ class LinearAggregationCoarseSpace {
   std::vector<int> component_;       // per aggregate, its connected component
   int numComponents_ = 0;
   std::vector<double> null_;         // 4 per coarse function: the orthonormal null basis of each component
+  std::vector<char> pinned_;         // per aggregate: the one per component whose functions are held at zero
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> factor_;
 };
 

@@ -18,6 +18,7 @@
 
 #include "core/Hotm_HugePages.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "discretization/Hotm_SupportComponents.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 #include "thermal/Hotm_CompressedGradients.hpp"
 #include "thermal/Hotm_LinearCoarseSpace.hpp"
@@ -223,37 +224,13 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_MAX, dmax, Teuchos::outArg(gmax));
     for (LO a = 0; a < no; ++a) di(a, 0) = di(a, 0) > 1e-10 * gmax ? 1.0 / di(a, 0) : 0.0;
   }
-  {
-    // L's null space holds the linear fields, so L xi = r needs r orthogonal to 1, x, y, z (per component). That
-    // holds exactly when the area vectors b_a close the current surface; once nodes have moved, b_a carried
-    // along by a transform (or kept from the reference) closes it only approximately, and CG would chase the
-    // inconsistent part into a huge xi. Remove it: a no-op, to round-off, on a consistent r.
-    auto b = rhs.getLocalViewHost(Tpetra::Access::ReadWrite);
-    double c[4] = {0, 0, 0, 0}, cg[4];
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) c[k] += X[3 * a + k];
-    c[3] = double(no);
-    Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_SUM, 4, c, cg);
-    const double mean[3] = {cg[0] / cg[3], cg[1] / cg[3], cg[2] / cg[3]};
-    double loc[28] = {0}, glob[28];  // the 4x4 Gram matrix of phi = (1, x - mean), then phi^T r for 3 components
-    for (LO a = 0; a < no; ++a) {
-      const double phi[4] = {1.0, X[3 * a] - mean[0], X[3 * a + 1] - mean[1], X[3 * a + 2] - mean[2]};
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) loc[4 * i + j] += phi[i] * phi[j];
-        for (int k = 0; k < 3; ++k) loc[16 + 4 * k + i] += phi[i] * b(a, k);
-      }
-    }
-    Teuchos::reduceAll(*d.ownedNodeMap->getComm(), Teuchos::REDUCE_SUM, 28, loc, glob);
-    Eigen::Matrix4d Gm;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) Gm(i, j) = glob[4 * i + j];
-    const Eigen::LDLT<Eigen::Matrix4d> ldlt(Gm);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector4d coef = ldlt.solve(Eigen::Vector4d(glob[16 + 4 * k], glob[17 + 4 * k], glob[18 + 4 * k], glob[19 + 4 * k]));
-      for (LO a = 0; a < no; ++a)
-        b(a, k) -= coef(0) + coef(1) * (X[3 * a] - mean[0]) + coef(2) * (X[3 * a + 1] - mean[1]) + coef(3) * (X[3 * a + 2] - mean[2]);
-    }
-  }
+  // L's null space holds the linear fields of each connected component of the supports (each body, until
+  // bodies touch), so L xi = r needs r orthogonal to 1, x, y, z on each (per column). That holds exactly when the
+  // area vectors b_a close each body's current surface; once nodes have moved, b_a carried along by a transform
+  // closes it only approximately, and CG would chase the inconsistent part into a huge xi. Remove it, per
+  // component: a no-op, to round-off, on a consistent r. (Once over all nodes, two bodies far apart left each
+  // other's inconsistent part and CG diverged at the first step.)
+  removeComponentPolynomials(d, supportComponents(d, c), X, rhs, 1);
   warm_.restore(d.nodeGid, no, Xs);
   Teuchos::Array<double> bn(3);
   std::vector<double> xs, ys;
