@@ -20,17 +20,21 @@ struct Collision {
 };
 
 // Two equal spheres of radius r approaching head-on at relative speed v0 along x; steps until they separate.
-Collision collide(DemParameters p, double r, double v0, double fraction, double contactTime) {
+// gapRatio: the starting gap over r; it sets where within a step the contact starts.
+// r2: the second sphere's radius (default r).
+Collision collide(DemParameters p, double r, double v0, double fraction, double contactTime, double gapRatio = 0.3,
+                  double r2 = 0) {
+  if (r2 <= 0) r2 = r;
   p.gravity = {0, 0, 0};
   p.floor = false;
   p.sideWalls = false;
   p.lower = {-1, -1, -1}, p.upper = {1, 1, 1};
   p.timeStep = fraction * contactTime;
-  const double gap = 0.3 * r;  // start apart: the contact begins inside the run
-  std::vector<ParticleShape> shapes{sphereShape(2 * r), sphereShape(2 * r)};
+  const double gap = gapRatio * r;  // start apart: the contact begins inside the run
+  std::vector<ParticleShape> shapes{sphereShape(2 * r), sphereShape(2 * r2)};
   std::vector<Pose> poses(2);
   poses[0].position = {-(r + 0.5 * gap), 0, 0};
-  poses[1].position = {r + 0.5 * gap, 0, 0};
+  poses[1].position = {r2 + 0.5 * gap, 0, 0};
   DemSystem dem(shapes, poses, p);
   dem.setVelocity(0, {0.5 * v0, 0, 0});
   dem.setVelocity(1, {-0.5 * v0, 0, 0});
@@ -38,7 +42,7 @@ Collision collide(DemParameters p, double r, double v0, double fraction, double 
   double prevDelta = -gap, prevT = 0, tStart = -1;
   for (int i = 0; i < 1000000; ++i) {
     dem.step();
-    const double delta = 2 * r - (dem.position(1)[0] - dem.position(0)[0]);
+    const double delta = r + r2 - (dem.position(1)[0] - dem.position(0)[0]);
     const double t = dem.time();
     if (delta > 0 && prevDelta <= 0) tStart = prevT + (t - prevT) * (-prevDelta) / (delta - prevDelta);
     c.maxOverlap = std::max(c.maxOverlap, delta);
@@ -110,25 +114,72 @@ TEST(PowderDem, HertzDampingRestitutionIndependentOfSpeed) {
 }
 
 TEST(PowderDem, LinearSpringDashpotRestitution) {
+  // Issue 18: the requested restitution within 1e-3, here at the generator's default step (0.05 t_c). The force is
+  // averaged over each step's cell (DemSystem::linearForce), so the dashpot's jump at the contact's start and end
+  // no longer costs an O(dt) impulse; what is left is velocity Verlet's O(dt^2) error. Where in a step the contact
+  // starts varies with the starting gap: 16 gaps, the largest error asserted. The limit 1e-3 is the issue's.
   DemParameters p;
   p.model = ContactModel::LinearSpringDashpot;
   p.normalStiffness = 50.0, p.density = 4430;
   const double r = 15e-6, v0 = 0.2;
   const double m = p.density * 4.0 / 3.0 * kPi * r * r * r;
-  for (const double e : {0.5, 0.9}) {
+  for (const double e : {0.1, 0.5, 0.9}) {
     p.restitution = e;
     const double tc = linearContactTime(m / 2, p.normalStiffness, e);
-    for (const double fraction : {0.05, 0.0005}) {
-      const Collision c = collide(p, r, v0, fraction, tc);
-      const double eMeasured = c.vOut / v0;
-      std::printf("[ measured ] linear spring-dashpot e = %.2f, dt = %.4f t_c: restitution %.6f (error %.2e), contact "
-                  "time error %.2e\n", e, fraction, eMeasured, eMeasured - e, c.contactTime / tc - 1);
-      // The step's error: the dashpot force jumps by c v at the contact's start and end, an impulse error of up to
-      // 2 zeta omega0 dt per end; below 1e-3 at dt = 5e-4 t_c (bound 2 * 2 zeta pi * 5e-4 <= 1e-3 for zeta <= 0.22).
-      if (fraction < 0.001) {
-        EXPECT_NEAR(eMeasured, e, 1e-3);
+    for (const double fraction : {0.1, 0.05, 0.01}) {
+      double worst = 0, worstTime = 0;
+      for (int k = 0; k < 16; ++k) {
+        // Gaps 0.3 r + k/16 of the approach in one step: the contact starts at 16 phases within a step.
+        const double gapRatio = 0.3 + (k / 16.0) * v0 * fraction * tc / r;
+        const Collision c = collide(p, r, v0, fraction, tc, gapRatio);
+        worst = std::max(worst, std::abs(c.vOut / v0 - e));
+        worstTime = std::max(worstTime, std::abs(c.contactTime / tc - 1));
+      }
+      std::printf("[ measured ] linear spring-dashpot e = %.2f, dt = %.2f t_c, 16 phases: largest restitution error "
+                  "%.2e, largest contact time error %.2e\n", e, fraction, worst, worstTime);
+      if (fraction <= 0.05) {
+        EXPECT_LT(worst, 1e-3);
       }
     }
+    // Unequal spheres (r and 1.7 r) at the step of the equal pair: a heavier m*, so another omega0 dt (between
+    // the entries of the damping-ratio table).
+    const double fraction = 0.05;
+    double worst = 0;
+    for (int k = 0; k < 8; ++k) {
+      const double gapRatio = 0.3 + (k / 8.0) * v0 * fraction * tc / r;
+      const Collision c = collide(p, r, v0, fraction, tc, gapRatio, 1.7 * r);
+      worst = std::max(worst, std::abs(c.vOut / v0 - e));
+    }
+    std::printf("[ measured ] linear spring-dashpot e = %.2f, radii r and 1.7 r at dt = 0.05 t_c(r, r), 8 phases: "
+                "largest restitution error %.2e\n", e, worst);
+    EXPECT_LT(worst, 1e-3);
+  }
+}
+
+TEST(PowderDem, LinearSpringDashpotBounceOnTheFloor) {
+  // The same on the floor (a wall: m* = m): a sphere falling without gravity at 0.2 m/s, default step.
+  DemParameters p;
+  p.model = ContactModel::LinearSpringDashpot;
+  p.normalStiffness = 50.0, p.density = 4430, p.gravity = {0, 0, 0}, p.sideWalls = false;
+  p.lower = {-1e-3, -1e-3, 0}, p.upper = {1e-3, 1e-3, 1e-3};
+  const double r = 15e-6, v0 = 0.2, m = p.density * 4.0 / 3.0 * kPi * r * r * r;
+  for (const double e : {0.5, 0.9}) {
+    p.restitution = e;
+    const double tc = linearContactTime(m, p.normalStiffness, e);
+    p.timeStep = 0.05 * tc;
+    double worst = 0;
+    for (int k = 0; k < 8; ++k) {
+      std::vector<Pose> poses(1);
+      poses[0].position = {0, 0, r * 1.2 + (k / 8.0) * v0 * p.timeStep};
+      DemSystem dem({sphereShape(2 * r)}, poses, p);
+      dem.setVelocity(0, {0, 0, -v0});
+      int i = 0;
+      while (i++ < 100000 && !(dem.velocity(0)[2] > 0 && dem.position(0)[2] > 1.05 * r)) dem.step();
+      worst = std::max(worst, std::abs(dem.velocity(0)[2] / v0 - e));
+    }
+    std::printf("[ measured ] linear spring-dashpot on the floor, e = %.2f, dt = 0.05 t_c, 8 phases: largest "
+                "restitution error %.2e\n", e, worst);
+    EXPECT_LT(worst, 1e-3);
   }
 }
 

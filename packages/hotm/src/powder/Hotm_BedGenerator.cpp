@@ -56,6 +56,26 @@ std::shared_ptr<const ParameterSchema> shapeSchema() {
   s->addInt("Clump Spheres", 2, "Spheres in a chain clump.").atLeast(2).atMost(16);
   s->addDoubleArray("Clump Template", "An explicit clump instead of the chain: {x1, y1, z1, r1, x2, ...}, centres and "
                     "radii in units of the drawn radius (d/2); at least 2 spheres, each overlapping another.", "-");
+  // Defective particles: satellites (small spheres fused onto a particle) and irregular, elongated particles.
+  s->addDouble("Satellite Fraction", 0.0, "Fraction of the particles (by number) that carry satellites: small spheres "
+               "fused onto a sphere of the drawn diameter, in random directions.", "-").atLeast(0).atMost(1);
+  s->addInt("Satellites Per Particle", 1, "Satellites on each satellite particle.").atLeast(1).atMost(8);
+  s->addDouble("Satellite Radius Ratio", 0.3, "Radius of a satellite over its host's radius (the drawn d/2).", "-")
+      .positive().lessThan(1);
+  s->addDouble("Satellite Embedding", 0.25, "Depth a satellite sinks into its host over the satellite's diameter "
+               "(0: touching, 1: inside); its centre lies d/2 + r (1 - 2 embedding) from the host's.", "-")
+      .positive().lessThan(1);
+  s->addDouble("Irregular Fraction", 0.0, "Fraction of the particles (by number) that are irregular, elongated "
+               "clumps: Irregular Spheres spheres along a line with random aspect ratio, radii and lateral offsets.",
+               "-").atLeast(0).atMost(1);
+  s->addInt("Irregular Spheres", 3, "Spheres of an irregular particle.").atLeast(2).atMost(16);
+  s->addDouble("Irregular Aspect Ratio Minimum", 1.2, "Smallest aspect ratio of an irregular particle: the span of "
+               "its sphere centres plus d, over d; drawn uniformly between the minimum and the maximum.", "-").greaterThan(1);
+  s->addDouble("Irregular Aspect Ratio Maximum", 2.0, "Largest aspect ratio of an irregular particle; at least the "
+               "minimum.", "-").greaterThan(1);
+  s->addDouble("Irregular Radius Variation", 0.2, "v: each sphere of an irregular particle has a radius drawn "
+               "uniformly in [(1 - v) d/2, d/2] and its centre moved sideways by up to v d/2 in y and in z (each "
+               "uniform); neighbouring spheres must still overlap at the largest aspect ratio.", "-").atLeast(0).lessThan(1);
   return s;
 }
 
@@ -198,9 +218,31 @@ ParticleBed generateBed(const Teuchos::ParameterList& generatorIn, const InputCo
       throw InputError(ctx, "Box Upper", "entry " + std::to_string(k) + " (" + numberText(hi[k]) + ") is not larger than "
                        "the same entry of Box Lower (" + numberText(lo[k]) + ")", "Box Upper > Box Lower in x, y and z (m)");
   const double hollowFrac = shapeList.get<double>("Hollow Fraction"), clumpFrac = shapeList.get<double>("Clump Fraction");
-  if (hollowFrac + clumpFrac > 1 + 1e-12)
-    throw InputError(shapeCtx, "Clump Fraction", "Hollow Fraction + Clump Fraction = " + numberText(hollowFrac + clumpFrac) +
-                     " is above 1", "fractions (-) summing to at most 1");
+  const double satFrac = shapeList.get<double>("Satellite Fraction"), irrFrac = shapeList.get<double>("Irregular Fraction");
+  if (hollowFrac + clumpFrac + satFrac + irrFrac > 1 + 1e-12)
+    throw InputError(shapeCtx, irrFrac > 0 ? "Irregular Fraction" : satFrac > 0 ? "Satellite Fraction" : "Clump Fraction",
+                     "Hollow Fraction + Clump Fraction + Satellite Fraction + Irregular Fraction = " +
+                     numberText(hollowFrac + clumpFrac + satFrac + irrFrac) + " is above 1", "fractions (-) summing to at most 1");
+  const int satN = shapeList.get<int>("Satellites Per Particle");
+  const double satRatio = shapeList.get<double>("Satellite Radius Ratio"), satEmbed = shapeList.get<double>("Satellite Embedding");
+  const int irrN = shapeList.get<int>("Irregular Spheres");
+  const double irrMin = shapeList.get<double>("Irregular Aspect Ratio Minimum");
+  const double irrMax = shapeList.get<double>("Irregular Aspect Ratio Maximum");
+  const double irrVar = shapeList.get<double>("Irregular Radius Variation");
+  if (irrFrac > 0) {
+    if (irrMax < irrMin)
+      throw InputError(shapeCtx, "Irregular Aspect Ratio Maximum", numberText(irrMax) + " is below Irregular Aspect Ratio "
+                       "Minimum " + numberText(irrMin), "a maximum at least the minimum (-)");
+    // Worst case of two neighbours (units d/2): centres (a - 1) 2 / (n - 1) apart along the axis and 2 sqrt(2) v
+    // sideways, radii (1 - v) each; they must overlap for the particle to be one body.
+    const double along = 2 * (irrMax - 1) / (irrN - 1), worst = std::sqrt(along * along + 8 * irrVar * irrVar);
+    if (!(worst < 2 * (1 - irrVar)))
+      throw InputError(shapeCtx, "Irregular Aspect Ratio Maximum", "with " + std::to_string(irrN) + " spheres, aspect ratio " +
+                       numberText(irrMax) + " and radius variation " + numberText(irrVar) + " neighbouring spheres can be " +
+                       numberText(worst) + " radii apart, beyond their smallest radius sum " + numberText(2 * (1 - irrVar)),
+                       "a smaller aspect ratio or variation, or more Irregular Spheres: sqrt((2 (a_max - 1)/(n - 1))^2 + "
+                       "8 v^2) < 2 (1 - v)");
+  }
   const double innerRatio = shapeList.get<double>("Hollow Inner Radius Ratio");
   const double aspect = shapeList.get<double>("Clump Aspect Ratio");
   const int chainN = shapeList.get<int>("Clump Spheres");
@@ -238,9 +280,30 @@ ParticleBed generateBed(const Teuchos::ParameterList& generatorIn, const InputCo
   for (int i = 0; i < n; ++i) {
     const double d = dist.sample(rng);
     const double u = rng.uniform();
-    if (u < hollowFrac) shapes.push_back(sphereShape(d, innerRatio));
-    else if (u < hollowFrac + clumpFrac) shapes.push_back(tmpl.empty() ? chainClump(d, aspect, chainN) : templateClump(d, tmpl));
-    else shapes.push_back(sphereShape(d));
+    if (u < hollowFrac) {
+      shapes.push_back(sphereShape(d, innerRatio));
+    } else if (u < hollowFrac + clumpFrac) {
+      shapes.push_back(tmpl.empty() ? chainClump(d, aspect, chainN) : templateClump(d, tmpl));
+    } else if (u < hollowFrac + clumpFrac + satFrac) {
+      std::vector<std::array<double, 3>> dirs;  // uniform on the unit sphere (Archimedes: z uniform in [-1, 1])
+      for (int k = 0; k < satN; ++k) {
+        const double z = 2 * rng.uniform() - 1, phi = 2 * kPi * rng.uniform(), rho = std::sqrt(std::max(0.0, 1 - z * z));
+        dirs.push_back({rho * std::cos(phi), rho * std::sin(phi), z});
+      }
+      shapes.push_back(satelliteClump(d, satRatio, satEmbed, dirs));
+    } else if (u < hollowFrac + clumpFrac + satFrac + irrFrac) {
+      const double a = irrMin + (irrMax - irrMin) * rng.uniform();
+      std::vector<double> f;
+      std::vector<std::array<double, 2>> off;
+      for (int k = 0; k < irrN; ++k) {
+        f.push_back(1 - irrVar * rng.uniform());
+        const double oy = irrVar * (2 * rng.uniform() - 1), oz = irrVar * (2 * rng.uniform() - 1);
+        off.push_back({oy, oz});
+      }
+      shapes.push_back(irregularClump(d, a, f, off));
+    } else {
+      shapes.push_back(sphereShape(d));
+    }
     envelope += shapes.back().envelopeVolume;
     maxExtent = std::max(maxExtent, 2 * shapes.back().boundingRadius);
   }
@@ -345,6 +408,7 @@ ParticleBed generateBed(const Teuchos::ParameterList& generatorIn, const InputCo
   for (std::size_t b = 0; b < shapes.size(); ++b) {
     Particle& part = bed.particles[b];
     part.id = std::int64_t(b);
+    part.kind = shapes[b].kind;
     part.orientation = shapes[b].isClump() ? poses[b].orientation : std::array<double, 4>{1, 0, 0, 0};
     for (const Sphere& s : shapes[b].spheres) {
       Sphere w = s;

@@ -69,13 +69,14 @@ void writeParticleCsv(const std::string& path, const ParticleBed& bed) {
 void writeParticleHdf5(const std::string& path, const ParticleBed& bed) {
   const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) outputError(path, "cannot create the HDF5 file");
-  std::vector<std::int64_t> sid, pid, count, hollow;
+  std::vector<std::int64_t> sid, pid, count, hollow, kind, skind;
   std::vector<double> sc, sr, sri, so, pc;
   for (const Particle& p : bed.particles) {
     double vol = 0, c[3] = {0, 0, 0};
     bool isHollow = false;
     for (const Sphere& s : p.spheres) {
       sid.push_back(p.id);
+      skind.push_back(std::int64_t(p.kind));
       sc.insert(sc.end(), s.center.begin(), s.center.end());
       sr.push_back(s.radius);
       sri.push_back(s.innerRadius);
@@ -89,6 +90,7 @@ void writeParticleHdf5(const std::string& path, const ParticleBed& bed) {
     for (int k = 0; k < 3; ++k) pc.push_back(vol > 0 ? c[k] / vol : 0.0);
     count.push_back(std::int64_t(p.spheres.size()));
     hollow.push_back(isHollow ? 1 : 0);
+    kind.push_back(std::int64_t(p.kind));
   }
   const hsize_t ns = sr.size(), np = pid.size();
   const hid_t gs = H5Gcreate2(f, "spheres", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -97,6 +99,7 @@ void writeParticleHdf5(const std::string& path, const ParticleBed& bed) {
   writeDataset(gs, "radius", H5T_NATIVE_DOUBLE, sr.data(), ns, 1, path);
   writeDataset(gs, "inner_radius", H5T_NATIVE_DOUBLE, sri.data(), ns, 1, path);
   writeDataset(gs, "orientation", H5T_NATIVE_DOUBLE, so.data(), ns, 4, path);
+  writeDataset(gs, "kind", H5T_NATIVE_INT64, skind.data(), ns, 1, path);
   std::vector<std::int64_t> vertex(ns);  // the XDMF view's vertex cells: one per sphere
   for (hsize_t i = 0; i < ns; ++i) vertex[i] = std::int64_t(i);
   writeDataset(gs, "vertex", H5T_NATIVE_INT64, vertex.data(), ns, 1, path);
@@ -106,6 +109,7 @@ void writeParticleHdf5(const std::string& path, const ParticleBed& bed) {
   writeDataset(gp, "center", H5T_NATIVE_DOUBLE, pc.data(), np, 3, path);
   writeDataset(gp, "sphere_count", H5T_NATIVE_INT64, count.data(), np, 1, path);
   writeDataset(gp, "hollow", H5T_NATIVE_INT64, hollow.data(), np, 1, path);
+  writeDataset(gp, "kind", H5T_NATIVE_INT64, kind.data(), np, 1, path);
   H5Gclose(gp);
   writeAttribute(f, "box_lower", bed.boxLower.data(), 3);
   writeAttribute(f, "box_upper", bed.boxUpper.data(), 3);
@@ -133,6 +137,7 @@ void writeParticleXdmf(const std::string& path, const std::string& h5Name, const
   attr("radius", "radius", "Float", "8");
   attr("inner_radius", "inner_radius", "Float", "8");
   attr("particle_id", "particle_id", "Int", "8");
+  attr("kind", "kind", "Int", "8");
   out << "  </Grid>\n </Domain>\n</Xdmf>\n";
   if (!out) outputError(path, "writing failed");
 }
@@ -148,6 +153,8 @@ BedStatistics computeStatistics(const ParticleBed& bed, double layerThickness, b
     bool hollow = false;
     for (const Sphere& s : p.spheres) hollow = hollow || s.innerRadius > 0;
     if (hollow) ++st.hollow;
+    st.satellites += p.kind == ParticleKind::Satellite;
+    st.irregular += p.kind == ParticleKind::Irregular;
     const double v = unionVolume(p.spheres, 32);
     st.solidVolume += v;
     d.push_back(std::cbrt(6 * v / kPi));
@@ -198,7 +205,7 @@ BedStatistics computeStatistics(const ParticleBed& bed, double layerThickness, b
 std::string formatStatistics(const BedStatistics& s) {
   char buf[1536];
   std::snprintf(buf, sizeof buf,
-                "particles %lld (spheres %lld, clumps %lld, hollow %lld)\n"
+                "particles %lld (spheres %lld, clumps %lld, hollow %lld; of the clumps satellite %lld, irregular %lld)\n"
                 "equivalent diameter by number: mean %.3f um, sd %.3f um, min %.3f um, max %.3f um\n"
                 "  d10 %.3f um, d50 %.3f um, d90 %.3f um; by volume d50 %.3f um\n"
                 "particle volume %.6e m^3\n"
@@ -206,6 +213,7 @@ std::string formatStatistics(const BedStatistics& s) {
                 "packing density up to the bed top (%.3f um above the substrate): %.4f\n"
                 "largest overlap between particles: %.4f%% of the smaller radius (%lld pairs above 1%%)\n",
                 (long long)s.particles, (long long)s.spheres, (long long)s.clumps, (long long)s.hollow,
+                (long long)s.satellites, (long long)s.irregular,
                 s.meanDiameter * 1e6, s.sdDiameter * 1e6, s.minDiameter * 1e6, s.maxDiameter * 1e6, s.d10 * 1e6,
                 s.d50 * 1e6, s.d90 * 1e6, s.volumeD50 * 1e6, s.solidVolume, s.layerThickness * 1e6, s.packingLayer,
                 s.bedHeight * 1e6, s.packingBedHeight, 100 * s.maxOverlapRatio, (long long)s.overlapsAbove1Percent);

@@ -12,15 +12,17 @@ namespace hotm::powder {
 // The CSV form of Hotm_ParticleBed.hpp (17 significant digits). Error(Output) if the file cannot be written.
 void writeParticleCsv(const std::string& path, const ParticleBed& bed);
 // The reader (validating, with line and column in its errors) is powder/Hotm_ParticleCsv.hpp.
-// HDF5: /spheres/{particle_id, center (n x 3), radius, inner_radius, orientation (n x 4), vertex} and
-// /particles/{id, center (n x 3, volume-weighted mean of its spheres), sphere_count, hollow}, attributes
-// box_lower, box_upper, substrate_top (m).
+// HDF5: /spheres/{particle_id, center (n x 3), radius, inner_radius, orientation (n x 4), kind, vertex} and
+// /particles/{id, center (n x 3, volume-weighted mean of its spheres), sphere_count, hollow, kind}, attributes
+// box_lower, box_upper, substrate_top (m). kind: the ParticleKind (0 sphere, 1 hollow, 2 clump, 3 satellite,
+// 4 irregular).
 void writeParticleHdf5(const std::string& path, const ParticleBed& bed);
 // An XDMF 3 file next to the HDF5 file (h5Name relative to it) showing the spheres as points.
 void writeParticleXdmf(const std::string& path, const std::string& h5Name, const ParticleBed& bed);
 
 struct BedStatistics {
   std::int64_t particles = 0, spheres = 0, clumps = 0, hollow = 0;
+  std::int64_t satellites = 0, irregular = 0;  // of the clumps
   // Volume-equivalent diameters by number (m).
   double meanDiameter = 0, sdDiameter = 0, minDiameter = 0, maxDiameter = 0, d10 = 0, d50 = 0, d90 = 0;
   double volumeD50 = 0;           // m, the diameter below which half the particle volume lies

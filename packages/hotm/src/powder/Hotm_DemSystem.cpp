@@ -7,6 +7,7 @@ namespace hotm::powder {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kLinTableStep = 1.0 / 128;  // omega0 dt between the entries of the damping-ratio table
 
 inline void cross(const double* a, const double* b, double* c) {
   c[0] = a[1] * b[2] - a[2] * b[1];
@@ -74,6 +75,46 @@ double dampingRatio(double restitution) {
   return -l / std::sqrt(kPi * kPi + l * l);
 }
 
+double verletLinearRestitution(double zeta, double omegaDt) {
+  // The head-on contact as DemSystem::step integrates it (the force averaged over the step's cell, the velocity
+  // predicted to the full step), in units omega0 = m* = k = 1: delta'' = -F. The mean over four places of the
+  // contact's start within a step (the rest of the dependence on it is below 1e-4, docs/powder_bed.md).
+  const double dt = omegaDt, h = 0.5 * dt, c = 2 * zeta;
+  auto force = [&](double x, double v) {  // v = d delta/dt = -v_n
+    double lo = -h, hi = h;
+    if (v > 0) lo = std::max(lo, -x / v);
+    else if (v < 0) hi = std::min(hi, -x / v);
+    else if (x <= 0) return 0.0;
+    if (!(hi > lo)) return 0.0;
+    return (hi - lo) / dt * (x + v * 0.5 * (lo + hi) + c * v);
+  };
+  double sum = 0;
+  for (int k = 0; k < 4; ++k) {
+    double x = -(0.5 + 0.25 * k + 0.125) * dt, v = 1, a = -force(x, v);
+    for (int i = 0; i < 100000; ++i) {
+      const double vh = v + h * a;
+      x += dt * vh;
+      a = -force(x, vh + h * a);
+      v = vh + h * a;
+      if (x < -dt && v < 0) break;  // apart, beyond the look-ahead: free flight
+    }
+    sum += -v;
+  }
+  return 0.25 * sum;
+}
+
+double verletDampingRatio(double restitution, double omegaDt) {
+  if (restitution >= 1) return 0.0;
+  const double z0 = dampingRatio(restitution);
+  double lo = 0, hi = std::min(1.0, 4 * z0 + 0.1);
+  if (verletLinearRestitution(hi, omegaDt) > restitution) return -1.0;  // (cannot reach e below the limit)
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (verletLinearRestitution(mid, omegaDt) > restitution ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double linearContactTime(double mStar, double k, double restitution) {
   const double z = dampingRatio(restitution);
   return kPi / (std::sqrt(k / mStar) * std::sqrt(1 - z * z));
@@ -84,7 +125,7 @@ DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector
   const std::size_t nb = shapes.size();
   x_.resize(3 * nb), v_.assign(3 * nb, 0.0), f_.assign(3 * nb, 0.0), t_.assign(3 * nb, 0.0);
   L_.assign(3 * nb, 0.0), w_.assign(3 * nb, 0.0), q_.resize(4 * nb), mass_.resize(nb), invI_.resize(3 * nb);
-  clump_.resize(nb), contacts_.assign(nb, 0);
+  clump_.resize(nb), contacts_.assign(nb, 0), bodyReach_.resize(nb);
   rMin_ = 1e300;
   for (std::size_t b = 0; b < nb; ++b) {
     for (int k = 0; k < 3; ++k) x_[3 * b + k] = poses[b].position[k];
@@ -92,6 +133,7 @@ DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector
     mass_[b] = p.density * shapes[b].solidVolume;
     for (int k = 0; k < 3; ++k) invI_[3 * b + k] = 1.0 / (p.density * shapes[b].inertia[k]);
     clump_[b] = shapes[b].isClump();
+    bodyReach_[b] = shapes[b].boundingRadius;
     for (const Sphere& s : shapes[b].spheres) {
       sBody_.push_back(b);
       sOff_.insert(sOff_.end(), s.center.begin(), s.center.end());
@@ -105,6 +147,10 @@ DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector
   // Tsuji's form with its coefficient calibrated: 2 sqrt(5/6) |beta| restitutes ~0.55 for e = 0.5.
   if (p.model == ContactModel::Hertz) hertzDamp_ = hertzDampingCoefficient(p.restitution);
   linDamp_ = 2.0 * dampingRatio(p.restitution);
+  // Velocity Verlet's own damping error (O(dt^2), nearly the same wherever a contact starts: -4.6e-3 for e = 0.5
+  // at dt = 0.05 t_c) is removed by the damping ratio of the discrete contact, tabulated over omega0 dt up to 2
+  // (the undamped scheme's stability limit) and filled when first needed.
+  if (p.model == ContactModel::LinearSpringDashpot) linZeta_.assign(std::size_t(2.0 / kLinTableStep) + 1, -1.0);
   skin_ = 0.5 * rMin_;
   updateSpheres();
   buildList();
@@ -221,7 +267,35 @@ inline double DemSystem::normalForce(double mStar, double rStar, double delta, d
     const double f = (4.0 / 3.0) * eStar_ * sq * delta - hertzDamp_ * std::sqrt(2 * eStar_ * sq * mStar) * vn;
     return std::max(f, 0.0);  // no attraction
   }
-  return p_.normalStiffness * delta - linDamp_ * std::sqrt(mStar * p_.normalStiffness) * vn;  // not clipped
+  return linearForce(mStar, delta, vn);
+}
+
+inline double DemSystem::linearDampingRatio(double mStar) const {
+  const double u = std::sqrt(p_.normalStiffness / mStar) * p_.timeStep / kLinTableStep;
+  const std::size_t i = std::min(std::size_t(u), linZeta_.size() - 2);  // beyond the table: unstable anyway
+  for (std::size_t j = i; j <= i + 1; ++j)
+    if (linZeta_[j] < 0) {
+      const double z = j == 0 ? -1.0 : verletDampingRatio(p_.restitution, double(j) * kLinTableStep);
+      linZeta_[j] = z >= 0 ? z : dampingRatio(p_.restitution);  // none: the continuous one
+    }
+  const double f = std::min(u - double(i), 1.0);
+  return (1 - f) * linZeta_[i] + f * linZeta_[i + 1];
+}
+
+inline double DemSystem::linearForce(double mStar, double delta, double vn) const {
+  // Velocity Verlet applies the force sampled at t_n over the cell [t_n - dt/2, t_n + dt/2]. The dashpot force
+  // jumps by c |v_n| when a contact starts and ends: sampled once, that jump lands up to dt/2 early or late (an
+  // impulse error of order zeta omega0 dt). Instead the force is averaged over the part of the cell in contact,
+  // with the overlap linear in time, delta(tau) = delta - v_n tau (so delta may be negative here): exact for the
+  // linear law, and the same as sampling wherever the whole cell is in contact.
+  const double h = 0.5 * p_.timeStep;
+  double lo = -h, hi = h;
+  if (vn < 0) lo = std::max(lo, delta / vn);       // approaching: in contact after tau = delta / v_n
+  else if (vn > 0) hi = std::min(hi, delta / vn);  // separating: in contact before it
+  else if (delta <= 0) return 0.0;
+  if (!(hi > lo)) return 0.0;
+  const double k = p_.normalStiffness;
+  return (hi - lo) / p_.timeStep * (k * (delta - vn * 0.5 * (lo + hi)) - 2 * linearDampingRatio(mStar) * std::sqrt(mStar * k) * vn);
 }
 
 inline void DemSystem::addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta,
@@ -233,6 +307,7 @@ inline void DemSystem::addContact(std::size_t pair, std::size_t i, std::size_t j
     const double vn = (v_[3 * bi] - v_[3 * bj]) * n[0] + (v_[3 * bi + 1] - v_[3 * bj + 1]) * n[1] +
                       (v_[3 * bi + 2] - v_[3 * bj + 2]) * n[2];
     const double fn = normalForce(pairMStar_[pair], pairRStar_[pair], delta, vn);
+    if (fn == 0 && delta <= 0) return;  // the linear law's look-ahead: no contact within this step
     for (int k = 0; k < 3; ++k) f_[3 * bi + k] += fn * n[k], f_[3 * bj + k] -= fn * n[k];
     ++contacts_[bi], ++contacts_[bj];
     (void)cp, (void)shift;
@@ -256,7 +331,8 @@ inline void DemSystem::addContact(std::size_t pair, std::size_t i, std::size_t j
     fn = std::max(fn, 0.0);  // no attraction
   } else {
     kEff = p_.normalStiffness;
-    fn = kEff * delta - linDamp_ * std::sqrt(mStar * kEff) * vn;  // not clipped: the restitution formula's convention
+    fn = linearForce(mStar, delta, vn);  // not clipped: the restitution formula's convention
+    if (fn == 0 && delta <= 0) return;   // the look-ahead: no contact within this step
   }
   double F[3] = {fn * n[0], fn * n[1], fn * n[2]};
   if (p_.friction > 0) {
@@ -292,7 +368,8 @@ inline void DemSystem::addWall(std::size_t s, const double n[3], double delta) {
     fn = std::max((4.0 / 3.0) * eStar_ * sq * delta - hertzDamp_ * std::sqrt(kEff * m) * vn, 0.0);
   } else {
     kEff = p_.normalStiffness;
-    fn = kEff * delta - linDamp_ * std::sqrt(m * kEff) * vn;
+    fn = linearForce(m, delta, vn);
+    if (fn == 0 && delta <= 0) return;
   }
   double F[3] = {fn * n[0], fn * n[1], fn * n[2]};
   if (p_.friction > 0) {
@@ -318,6 +395,19 @@ void DemSystem::computeForces() {
     }
     contacts_[b] = 0;
   }
+  // The linear law's force is averaged over the step's cell (linearForce), so a pair still apart by less than its
+  // approach over half a step already feels it: look that far ahead (bounded by the fastest contact point).
+  double reach = 0;
+  if (p_.model == ContactModel::LinearSpringDashpot) {
+    double vMax = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double* v = &v_[3 * b];
+      const double* w = &w_[3 * b];
+      vMax = std::max(vMax, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+                                std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * bodyReach_[b]);
+    }
+    reach = vMax * p_.timeStep;  // two bodies approaching, each at most vMax, over dt / 2
+  }
   const std::size_t np = pairI_.size();
   checks_ += std::int64_t(np);
   for (std::size_t c = 0; c < np; ++c) {
@@ -327,10 +417,10 @@ void DemSystem::computeForces() {
                          sx_[3 * i + 2] - sx_[3 * j + 2]};
     const double ri = sRad_[i], rj = sRad_[j], sum = ri + rj;
     const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (d2 >= sum * sum) continue;
+    if (d2 >= (sum + reach) * (sum + reach)) continue;
     const double dist = std::sqrt(d2), inv = 1.0 / dist;
     const double n[3] = {d[0] * inv, d[1] * inv, d[2] * inv};
-    const double delta = sum - dist;
+    const double delta = sum - dist;  // < 0 only for the linear law's look-ahead
     const double cp[3] = {sx_[3 * i] - (ri - 0.5 * delta) * n[0], sx_[3 * i + 1] - (ri - 0.5 * delta) * n[1],
                           sx_[3 * i + 2] - (ri - 0.5 * delta) * n[2]};
     addContact(c, i, j, n, delta, cp, sh);
@@ -339,18 +429,19 @@ void DemSystem::computeForces() {
   for (std::size_t s = 0; s < ns; ++s) {
     const double r = sRad_[s];
     const double* x = &sx_[3 * s];
-    if (p_.floor && x[2] - r < p_.lower[2]) {
+    const double wr = 0.5 * reach;  // a wall does not move: half the pairs' look-ahead
+    if (p_.floor && x[2] - r < p_.lower[2] + wr) {
       const double n[3] = {0, 0, 1};
       addWall(s, n, p_.lower[2] - (x[2] - r));
     }
     if (p_.periodic || !p_.sideWalls) continue;
     for (int k = 0; k < 2; ++k) {
-      if (x[k] - r < p_.lower[k]) {
+      if (x[k] - r < p_.lower[k] + wr) {
         double n[3] = {0, 0, 0};
         n[k] = 1;
         addWall(s, n, p_.lower[k] - (x[k] - r));
       }
-      if (x[k] + r > p_.upper[k]) {
+      if (x[k] + r > p_.upper[k] - wr) {
         double n[3] = {0, 0, 0};
         n[k] = -1;
         addWall(s, n, x[k] + r - p_.upper[k]);

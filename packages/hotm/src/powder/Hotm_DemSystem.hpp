@@ -44,6 +44,12 @@ double linearContactTime(double mStar, double k, double restitution);
 double hertzDampingCoefficient(double restitution);
 // Damping ratio zeta = -ln e / sqrt(pi^2 + ln^2 e) of the linear model.
 double dampingRatio(double restitution);
+// The restitution that DemSystem's velocity Verlet gives a head-on linear spring-dashpot contact of damping ratio
+// zeta at omega0 dt = omegaDt (the discrete contact integrated as step() does, mean over four starting phases).
+double verletLinearRestitution(double zeta, double omegaDt);
+// The damping ratio for which that discrete contact restitutes e (at omegaDt; bisection). Velocity Verlet with
+// the continuous zeta restitutes e - 4.6e-3 for e = 0.5 at dt = 0.05 t_c; this one gives e. -1 if none exists.
+double verletDampingRatio(double restitution, double omegaDt);
 
 class DemSystem {
  public:
@@ -87,16 +93,22 @@ class DemSystem {
   void computeForces();
   // The normal force of a sphere pair (N), > 0 repulsive; vn the normal relative velocity (m/s), < 0 approaching.
   double normalForce(double mStar, double rStar, double delta, double vn) const;
+  // The linear spring-dashpot force averaged over the time step's cell around now (delta may be < 0: apart now,
+  // in contact within dt/2).
+  double linearForce(double mStar, double delta, double vn) const;
+  double linearDampingRatio(double mStar) const;  // of the discrete contact, from the table over omega0 dt
   void addContact(std::size_t pair, std::size_t i, std::size_t j, const double n[3], double delta, const double cp[3],
                   const double shift[3]);
   void addWall(std::size_t s, const double n[3], double delta);
 
   DemParameters p_;
   double eStar_ = 0, hertzDamp_ = 0, linDamp_ = 0;
+  mutable std::vector<double> linZeta_;  // verletDampingRatio at omega0 dt = i * kLinTableStep, < 0: not yet computed
   // bodies
   std::vector<double> x_, v_, f_, t_, L_, w_, q_, mass_, invI_;  // invI_: body-frame principal inverse inertia
   std::vector<double> vHalf_, lHalf_;  // scratch: the half-step velocities and angular momenta
   std::vector<char> clump_;
+  std::vector<double> bodyReach_;  // m, from the centre of mass to the farthest sphere surface
   std::vector<int> contacts_;
   // spheres
   std::vector<std::size_t> sBody_;

@@ -15,8 +15,14 @@ struct Sphere {
   double innerRadius = 0.0;        // m, the void of a hollow sphere (0: solid)
 };
 
+// What the generator made a particle as (a particle file does not say: its particles are Sphere, Hollow or Clump
+// by their spheres). Satellites and irregular particles are the "defective" clumps of docs/powder_bed.md.
+enum class ParticleKind : int { Sphere = 0, Hollow = 1, Clump = 2, Satellite = 3, Irregular = 4 };
+const char* particleKindName(ParticleKind k);
+
 struct Particle {
   std::int64_t id = 0;
+  ParticleKind kind = ParticleKind::Sphere;
   std::vector<Sphere> spheres;                          // one for a sphere, two or more for a multisphere clump
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // unit quaternion (w, x, y, z) of the clump's body frame
 };

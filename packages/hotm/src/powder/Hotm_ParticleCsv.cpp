@@ -136,6 +136,11 @@ ParticleBed readParticleCsv(const std::string& path) {
   if (!header) throw ParticleCsvError(path, 0, 0, "", "the file has no header line", "the header line " + joinedHeader());
   if (bed.particles.empty())
     throw ParticleCsvError(path, 0, 0, "", "the file holds no particles", "at least one row after the header");
+  for (Particle& p : bed.particles) {  // the file does not say what made a clump: Clump, Hollow or Sphere
+    bool hollow = false;
+    for (const Sphere& sp : p.spheres) hollow = hollow || sp.innerRadius > 0;
+    p.kind = p.spheres.size() > 1 ? ParticleKind::Clump : hollow ? ParticleKind::Hollow : ParticleKind::Sphere;
+  }
   return bed;
 }
 

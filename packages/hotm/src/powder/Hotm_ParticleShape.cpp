@@ -85,6 +85,7 @@ ParticleShape sphereShape(double d, double innerRatio) {
   s.solidVolume = 4.0 / 3.0 * kPi * (r * r * r - ri * ri * ri);
   const double i = 8.0 / 15.0 * kPi * (std::pow(r, 5) - std::pow(ri, 5));  // (2/5) m (R^5 - r^5)/(R^3 - r^3) per density
   s.inertia = {i, i, i};
+  s.kind = innerRatio > 0 ? ParticleKind::Hollow : ParticleKind::Sphere;
   finishBounds(s);
   return s;
 }
@@ -94,14 +95,53 @@ ParticleShape chainClump(double d, double aspect, int n) {
   const double step = (length - d) / (n - 1);
   std::vector<Sphere> sp;
   for (int i = 0; i < n; ++i) sp.push_back(Sphere{{-0.5 * (length - d) + i * step, 0, 0}, r, 0});
-  return unionShape(std::move(sp));
+  ParticleShape s = unionShape(std::move(sp));
+  s.kind = ParticleKind::Clump;
+  return s;
 }
 
 ParticleShape templateClump(double d, const std::vector<std::array<double, 4>>& unitSpheres) {
   const double r = 0.5 * d;
   std::vector<Sphere> sp;
   for (const auto& u : unitSpheres) sp.push_back(Sphere{{u[0] * r, u[1] * r, u[2] * r}, u[3] * r, 0});
-  return unionShape(std::move(sp));
+  ParticleShape s = unionShape(std::move(sp));
+  s.kind = ParticleKind::Clump;
+  return s;
+}
+
+ParticleShape satelliteClump(double d, double radiusRatio, double embedding,
+                             const std::vector<std::array<double, 3>>& directions) {
+  const double R = 0.5 * d, r = radiusRatio * R, dist = R + r * (1 - 2 * embedding);
+  std::vector<Sphere> sp{Sphere{{0, 0, 0}, R, 0}};
+  for (const auto& u : directions) sp.push_back(Sphere{{dist * u[0], dist * u[1], dist * u[2]}, r, 0});
+  ParticleShape s = unionShape(std::move(sp));
+  s.kind = ParticleKind::Satellite;
+  return s;
+}
+
+ParticleShape irregularClump(double d, double aspect, const std::vector<double>& radiusFactors,
+                             const std::vector<std::array<double, 2>>& lateralOffsets) {
+  const double R = 0.5 * d;
+  const std::size_t n = radiusFactors.size();
+  const double span = (aspect - 1) * d, step = n > 1 ? span / double(n - 1) : 0.0;
+  std::vector<Sphere> sp;
+  for (std::size_t i = 0; i < n; ++i)
+    sp.push_back(Sphere{{-0.5 * span + double(i) * step, lateralOffsets[i][0] * R, lateralOffsets[i][1] * R},
+                        radiusFactors[i] * R, 0});
+  ParticleShape s = unionShape(std::move(sp));
+  s.kind = ParticleKind::Irregular;
+  return s;
+}
+
+const char* particleKindName(ParticleKind k) {
+  switch (k) {
+    case ParticleKind::Sphere: return "sphere";
+    case ParticleKind::Hollow: return "hollow";
+    case ParticleKind::Clump: return "clump";
+    case ParticleKind::Satellite: return "satellite";
+    case ParticleKind::Irregular: return "irregular";
+  }
+  return "";
 }
 
 std::array<double, 3> rotate(const std::array<double, 4>& q, const std::array<double, 3>& v) {

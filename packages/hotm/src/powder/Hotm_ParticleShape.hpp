@@ -17,6 +17,7 @@ struct ParticleShape {
   double boundingRadius = 0;            // m, of the sphere around the origin holding every sphere
   std::array<double, 3> obbCenter{};    // m, body frame: the oriented bounding box (axes = body axes)
   std::array<double, 3> obbHalf{};      // m, its half extents
+  ParticleKind kind = ParticleKind::Sphere;
   bool isClump() const { return spheres.size() > 1; }
   // Diameter of the sphere of the same envelope volume (m).
   double equivalentDiameter() const;
@@ -29,6 +30,16 @@ ParticleShape chainClump(double d, double aspect, int n);
 // The template spheres {x, y, z, r} in units of d/2, scaled by d/2 (the template's own origin and axes are
 // replaced by its centre of mass and principal axes).
 ParticleShape templateClump(double d, const std::vector<std::array<double, 4>>& unitSpheres);
+
+// A satellite particle: a host sphere of diameter d with small spheres fused onto it, each of radius
+// radiusRatio * d/2 and sunk into the host by embedding times its own diameter (0 < embedding < 1), its centre at
+// distance d/2 + r (1 - 2 embedding) along its unit direction.
+ParticleShape satelliteClump(double d, double radiusRatio, double embedding,
+                             const std::vector<std::array<double, 3>>& directions);
+// An irregular (elongated) particle: n spheres along the body x axis whose centres span (aspect - 1) d, each with
+// its radius factor f_i (radius f_i d/2) and lateral offset (y, z) in units of d/2.
+ParticleShape irregularClump(double d, double aspect, const std::vector<double>& radiusFactors,
+                             const std::vector<std::array<double, 2>>& lateralOffsets);
 
 // Rotates a body-frame vector by the unit quaternion q = (w, x, y, z).
 std::array<double, 3> rotate(const std::array<double, 4>& q, const std::array<double, 3>& v);
