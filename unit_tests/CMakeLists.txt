@@ -159,3 +159,10 @@ foreach(np 1 2)
 endforeach()
 set_tests_properties(restart_mechanics_np1 PROPERTIES LABELS "runs;restart;mechanics;np1" TIMEOUT 600)
 set_tests_properties(restart_mechanics_np2 PROPERTIES LABELS "runs;restart;mechanics;mpi;np2" PROCESSORS 2 TIMEOUT 900)
+
+# The "Powder Bed" geometry's Generator path: a small bed drawn (with satellites and irregular particles), compacted
+# by DEM and meshed in one `hotm --check`; particle count, packing density and one body per particle checked.
+add_test(NAME powder_bed_generated_check
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_generated_bed_check.py $<TARGET_FILE:hotm_exe>
+          ${CMAKE_CURRENT_SOURCE_DIR}/powder/powder_bed_generated_check.xml)
+set_tests_properties(powder_bed_generated_check PROPERTIES LABELS "runs;mesh;np1;powder")

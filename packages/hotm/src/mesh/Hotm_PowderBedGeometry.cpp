@@ -1,15 +1,15 @@
 // Geometry Type "Powder Bed": a bed of powder particles on a substrate block, meshed by Gmsh so that every particle
 // is a body of its own (its own Gmsh model: no node shared with a neighbour) and the substrate a graded box below.
 //
-// The particles come from "Particles File" (the CSV of powder/Hotm_ParticleBed.hpp). The "Generator" sublist is the
-// place for the bed generator, hotm::powder::generateBed(const Teuchos::ParameterList&, const InputContext&), which
-// will return the ParticleBed that build() now reads from the file; until it is wired in, a "Generator" sublist is
-// an input error saying so (its contents are passed through unvalidated, for the generator's own schema).
+// The particles come from "Particles File" (the CSV of powder/Hotm_ParticleBed.hpp) or from a "Generator" sublist,
+// handed to the bed generator hotm::powder::generateBed (validated by its own schema at input time; the bed is
+// generated, compacted and reported in the run log when the mesh is built).
 #include <Teuchos_Array.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <sstream>
 
 #include "core/Hotm_Format.hpp"
@@ -20,6 +20,7 @@
 #include "mesh/Hotm_MeshQuality.hpp"
 #include "mesh/Hotm_MeshSizeField.hpp"
 #include "mesh/Hotm_MeshTopology.hpp"
+#include "powder/Hotm_PackingDensity.hpp"
 #include "powder/Hotm_ParticleCsv.hpp"
 
 namespace hotm {
@@ -126,20 +127,23 @@ class PowderBedGeometry : public GeometrySource {
 
     powder::ParticleBed bed = readBed(ctx);
 
-    // Element sizes: relative to each particle's smallest sphere, at most a hollow sphere's wall.
+    // Element sizes: relative to each particle's largest sphere, but fine enough for four elements across the
+    // diameter of its smallest (a satellite's) and for a hollow sphere's wall.
     double smallestRadius = 1e300, smallestSize = 1e300, estimate = 0;
     std::vector<double> sizes(bed.particles.size());
     long clumps = 0, hollow = 0;
     for (std::size_t i = 0; i < bed.particles.size(); ++i) {
       const auto& part = bed.particles[i];
-      double rMin = 1e300, h = 1e300, v = 0;
+      double rMin = 1e300, rMax = 0, h = 1e300, v = 0;
       bool isHollow = false;
       for (const auto& sp : part.spheres) {
-        rMin = std::min(rMin, sp.radius);
+        rMin = std::min(rMin, sp.radius), rMax = std::max(rMax, sp.radius);
         if (sp.innerRadius > 0) h = std::min(h, sp.radius - sp.innerRadius), isHollow = true;
         v += 4.0 / 3.0 * M_PI * (std::pow(sp.radius, 3) - std::pow(sp.innerRadius, 3));
       }
-      sizes[i] = std::min(h, relativeSize_ * 2 * rMin);
+      // Equal spheres: Relative Element Size times their diameter, as before; a satellite of radius 0.3 R gets
+      // 0.15 R instead of 0.06 R at the default 0.1 (15 times fewer tets in that particle).
+      sizes[i] = std::min(h, std::min(relativeSize_ * 2 * rMax, std::max(relativeSize_ * 2 * rMin, 0.5 * rMin)));
       smallestRadius = std::min(smallestRadius, rMin);
       smallestSize = std::min(smallestSize, sizes[i]);
       estimate += estimatedTetCount(v, sizes[i]);
@@ -211,9 +215,16 @@ class PowderBedGeometry : public GeometrySource {
                                                   "one connected mesh per particle"));
     const MeshQualityStats q = meshQuality(mesh);
     auto pct = [](double a, double b) { return num(100.0 * (a - b) / b, 3) + "%"; };
+    long satellites = 0, irregular = 0;
+    for (const auto& part : bed.particles)
+      satellites += part.kind == powder::ParticleKind::Satellite, irregular += part.kind == powder::ParticleKind::Irregular;
     mesh.report.push_back("Powder Bed: " + std::to_string(bed.particles.size()) + " particles (" + std::to_string(clumps) +
-                          " clumps, " + std::to_string(hollow) + " hollow) from '" + particlesFile_ + "'; " +
-                          std::to_string(bed.particles.size() + 1) + " bodies expected (particles + substrate)");
+                          " clumps, " + std::to_string(hollow) + " hollow) " +
+                          (hasGenerator_ ? std::string("generated") : "from '" + particlesFile_ + "'") + "; " +
+                          std::to_string(bed.particles.size() + 1) + " bodies expected (particles + substrate)" +
+                          (satellites + irregular > 0 ? "; of the clumps " + std::to_string(satellites) + " satellite, " +
+                                                            std::to_string(irregular) + " irregular" : std::string()));
+    if (hasGenerator_) mesh.report.push_back("  " + generatedLine_);
     mesh.report.push_back("  contact gap " + num(gap) + " m: " + std::to_string(cuts.pairCuts) + " sphere pairs and " +
                           std::to_string(cuts.substrateCuts) + " substrate contacts cut; the caps remove " +
                           num(100.0 * (nominal - cutVolume) / nominal, 3) + "% of the particles' volume (" +
@@ -233,7 +244,18 @@ class PowderBedGeometry : public GeometrySource {
  private:
   powder::ParticleBed readBed(const InputContext& ctx) const {
     if (hasGenerator_) {
-      return powder::generateBed(generator_, ctx.child("Generator"));
+      powder::GenerationReport rep;
+      powder::ParticleBed bed = powder::generateBed(generator_, ctx.child("Generator"), &rep, &std::cout);
+      const auto& c = rep.compaction;
+      double height = 0;
+      const double bedTop = powder::packingDensity(bed, 0.0, &height);
+      generatedLine_ = "generator: " + (rep.compacted ? "DEM " + std::string(powder::stopReasonText(c.reason)) + " after " +
+                                            std::to_string(c.steps) + " steps of " + num(rep.timeStep) + " s (" +
+                                            num(c.cpuSeconds, 3) + " core-s)" : std::string("no DEM")) +
+                       "; packing density " + num(bedTop, 4) + " up to the bed top (" + num(height) + " m)" +
+                       (rep.layerThickness > 0 ? ", " + num(powder::packingDensity(bed, rep.layerThickness), 4) +
+                                                     " in the layer of " + num(rep.layerThickness) + " m" : std::string());
+      return bed;
     }
     try {
       return powder::readParticleCsv(particlesFile_);
@@ -243,6 +265,7 @@ class PowderBedGeometry : public GeometrySource {
   }
 
   bool hasGenerator_;
+  mutable std::string generatedLine_;  // what the generator did, for the run log
   Teuchos::ParameterList generator_;  // validated copy of the "Generator" sublist
   std::string particlesFile_;
   double relativeSize_, maxOverlap_, gap_ = 0;
