@@ -556,6 +556,21 @@ powder_cases = {
     "powder_unknown_parameter": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator\n  parameter: Number of Particle\n  problem:   unknown parameter (did you mean 'Number of Particles'?)\n  allowed:   the parameters 'Number of Particles', 'Seed', 'Box Lower', 'Box Upper', 'Sides', 'Material Density', 'Insertion Attempts', 'Size Distribution (sublist)', 'Shapes (sublist)', 'Compaction (sublist)'",
                                  powder('name="Number of Particles"', 'name="Number of Particle"')),
 }
+# Defective particles (branch powder2): the shape fractions summing above 1, irregular spheres that may not overlap,
+# a satellite as large as its host.
+def powder_shapes(entries):
+    return powder('    <ParameterList name="Compaction">', '    <ParameterList name="Shapes">\n' + entries +
+                  '    </ParameterList>\n    <ParameterList name="Compaction">')
+
+
+powder_cases.update({
+    "powder_shape_fractions_above_1": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Shapes\n  parameter: Irregular Fraction\n  problem:   Hollow Fraction + Clump Fraction + Satellite Fraction + Irregular Fraction = 1.2 is above 1\n  allowed:   fractions (-) summing to at most 1",
+                                       powder_shapes('      <Parameter name="Hollow Fraction" type="double" value="0.3"/>\n      <Parameter name="Satellite Fraction" type="double" value="0.5"/>\n      <Parameter name="Irregular Fraction" type="double" value="0.4"/>\n')),
+    "powder_irregular_spheres_apart": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Shapes\n  parameter: Irregular Aspect Ratio Maximum\n  problem:   with 2 spheres, aspect ratio 1.9 and radius variation 0.2 the centres of neighbouring spheres can be 1.887 d/2 apart, beyond their smallest radius sum 1.6 d/2\n  allowed:   a smaller aspect ratio or variation, or more Irregular Spheres: sqrt((2 (a_max - 1)/(n - 1))^2 + 8 v^2) < 2 (1 - v)",
+                                       powder_shapes('      <Parameter name="Irregular Fraction" type="double" value="0.5"/>\n      <Parameter name="Irregular Spheres" type="int" value="2"/>\n      <Parameter name="Irregular Aspect Ratio Maximum" type="double" value="1.9"/>\n')),
+    "powder_satellite_as_large_as_host": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM Powder -> Generator -> Shapes\n  parameter: Satellite Radius Ratio\n  problem:   value 1.2 is out of range\n  allowed:   a value of type double in (0, 1)",
+                                          powder_shapes('      <Parameter name="Satellite Fraction" type="double" value="0.5"/>\n      <Parameter name="Satellite Radius Ratio" type="double" value="1.2"/>\n')),
+})
 powder_dir = os.path.join(here, "powder")
 os.makedirs(powder_dir, exist_ok=True)
 with open(os.path.join(powder_dir, "not_cumulative_psd.csv"), "w") as f:

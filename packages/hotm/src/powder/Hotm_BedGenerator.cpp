@@ -238,8 +238,9 @@ ParticleBed generateBed(const Teuchos::ParameterList& generatorIn, const InputCo
     const double along = 2 * (irrMax - 1) / (irrN - 1), worst = std::sqrt(along * along + 8 * irrVar * irrVar);
     if (!(worst < 2 * (1 - irrVar)))
       throw InputError(shapeCtx, "Irregular Aspect Ratio Maximum", "with " + std::to_string(irrN) + " spheres, aspect ratio " +
-                       numberText(irrMax) + " and radius variation " + numberText(irrVar) + " neighbouring spheres can be " +
-                       numberText(worst) + " radii apart, beyond their smallest radius sum " + numberText(2 * (1 - irrVar)),
+                       numberText(irrMax) + " and radius variation " + numberText(irrVar) + " the centres of neighbouring spheres "
+                       "can be " + numberText(std::round(1000 * worst) / 1000) + " d/2 apart, beyond their smallest radius sum " +
+                       numberText(2 * (1 - irrVar)) + " d/2",
                        "a smaller aspect ratio or variation, or more Irregular Spheres: sqrt((2 (a_max - 1)/(n - 1))^2 + "
                        "8 v^2) < 2 (1 - v)");
   }
