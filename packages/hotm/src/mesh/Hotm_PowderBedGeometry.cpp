@@ -64,8 +64,9 @@ class PowderBedGeometry : public GeometrySource {
     s.addPassThroughSublist("Generator", "The bed generator (docs/powder_bed.md; its parameters are those of "
                             "hotm-powder's \"Generator\" list): the particles are drawn, inserted and compacted by DEM "
                             "instead of read from 'Particles File'. Its Box Lower z must be the substrate's top.");
-    s.addDouble("Relative Element Size", 0.1, "Element size of a particle over the diameter of its smallest sphere "
-                "(a hollow sphere's elements are at most its wall thickness).", "-").positive().atMost(1.0);
+    s.addDouble("Relative Element Size", 0.1, "Element size of a particle over the diameter of its largest sphere, "
+                "but at most the larger of this times and a quarter of its smallest sphere's diameter (a satellite "
+                "keeps four elements across), and at most a hollow sphere's wall thickness.", "-").positive().atMost(1.0);
     s.addDouble("Contact Gap", "Distance kept between the surfaces of neighbouring particles and between a particle and "
                 "the substrate top where they touch or overlap. Default: 1% of the smallest sphere radius.", "m")
         .positive();
