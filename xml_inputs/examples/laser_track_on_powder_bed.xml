@@ -5,8 +5,8 @@
      lie 1 um above the substrate, more than the contact gap, so none is cut. -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">
-    <!-- The bed from a particle list; a generated bed takes a "Generator" sublist here instead of "Particles File"
-         once the generator is wired in (the sublist is reserved: today it is an input error). -->
+    <!-- The bed from a particle list (a particles.csv written by hotm-powder works as well); a generated bed takes
+         a "Generator" sublist here instead of "Particles File", as powder_bed_paper_4_2_meshed.xml does. -->
     <ParameterList name="Powder">
       <Parameter name="Type" type="string" value="Powder Bed"/>
       <Parameter name="Particles File" type="string" value="laser_track_particles.csv"/>

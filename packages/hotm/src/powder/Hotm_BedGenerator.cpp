@@ -44,8 +44,8 @@ std::shared_ptr<const ParameterSchema> sizeSchema() {
 
 std::shared_ptr<const ParameterSchema> shapeSchema() {
   auto s = std::make_shared<ParameterSchema>(
-      "Particle shapes: solid spheres by default; a fraction hollow, a fraction multisphere clumps (drawn at random "
-      "per particle).");
+      "Particle shapes: solid spheres by default; fractions hollow, multisphere clumps, satellite particles and "
+      "irregular (elongated) particles, drawn at random per particle; the four fractions sum to at most 1.");
   s->addDouble("Hollow Fraction", 0.0, "Fraction of the particles (by number) that are hollow spheres.", "-").atLeast(0).atMost(1);
   s->addDouble("Hollow Inner Radius Ratio", 0.6, "Void radius of a hollow sphere over its outer radius (the wall is "
                "(1 - ratio) times the radius thick).", "-").positive().lessThan(1);
