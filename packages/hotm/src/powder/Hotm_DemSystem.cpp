@@ -106,7 +106,7 @@ double verletLinearRestitution(double zeta, double omegaDt) {
 double verletDampingRatio(double restitution, double omegaDt) {
   if (restitution >= 1) return 0.0;
   const double z0 = dampingRatio(restitution);
-  double lo = 0, hi = std::min(1.0, 4 * z0 + 0.1);
+  double lo = 0, hi = std::min(0.99, 4 * z0 + 0.1);  // below critical damping: the contact ends
   if (verletLinearRestitution(hi, omegaDt) > restitution) return -1.0;  // (cannot reach e below the limit)
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -146,7 +146,6 @@ DemSystem::DemSystem(const std::vector<ParticleShape>& shapes, const std::vector
   eStar_ = effectiveModulus(p);
   // Tsuji's form with its coefficient calibrated: 2 sqrt(5/6) |beta| restitutes ~0.55 for e = 0.5.
   if (p.model == ContactModel::Hertz) hertzDamp_ = hertzDampingCoefficient(p.restitution);
-  linDamp_ = 2.0 * dampingRatio(p.restitution);
   // Velocity Verlet's own damping error (O(dt^2), nearly the same wherever a contact starts: -4.6e-3 for e = 0.5
   // at dt = 0.05 t_c) is removed by the damping ratio of the discrete contact, tabulated over omega0 dt up to 2
   // (the undamped scheme's stability limit) and filled when first needed.

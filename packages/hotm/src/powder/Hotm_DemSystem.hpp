@@ -102,7 +102,7 @@ class DemSystem {
   void addWall(std::size_t s, const double n[3], double delta);
 
   DemParameters p_;
-  double eStar_ = 0, hertzDamp_ = 0, linDamp_ = 0;
+  double eStar_ = 0, hertzDamp_ = 0;
   mutable std::vector<double> linZeta_;  // verletDampingRatio at omega0 dt = i * kLinTableStep, < 0: not yet computed
   // bodies
   std::vector<double> x_, v_, f_, t_, L_, w_, q_, mass_, invI_;  // invI_: body-frame principal inverse inertia
