@@ -166,3 +166,8 @@ add_test(NAME powder_bed_generated_check
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_generated_bed_check.py $<TARGET_FILE:hotm_exe>
           ${CMAKE_CURRENT_SOURCE_DIR}/powder/powder_bed_generated_check.xml)
 set_tests_properties(powder_bed_generated_check PROPERTIES LABELS "runs;mesh;np1;powder")
+# The paper's sec. 4.2 bed (xml_inputs/examples/powder_bed_paper_4_2.xml) generated and written by hotm-powder.
+add_test(NAME powder_bed_paper_4_2_example
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_paper_bed_example.py $<TARGET_FILE:hotm_powder>
+          ${PROJECT_SOURCE_DIR}/xml_inputs/examples/powder_bed_paper_4_2.xml)
+set_tests_properties(powder_bed_paper_4_2_example PROPERTIES LABELS "runs;np1;powder")
