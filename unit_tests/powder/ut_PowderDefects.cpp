@@ -239,3 +239,42 @@ TEST(PowderDefects, DefectiveBedCompactsWithoutOverlapAndIsWritten) {
   std::remove(path.c_str());
   for (std::size_t i = 0; i < bed.particles.size(); ++i) EXPECT_EQ(kind[i], (long long)bed.particles[i].kind);
 }
+
+TEST(PowderDefects, LinearSpringDashpotBedCompacts) {
+  // The linear law in a bed (its force averaged over the step's cell, with the look-ahead of pairs and walls, and
+  // the discrete damping ratio): 100 particles, a fifth satellites, a fifth irregular, k_n = 50 N/m, friction 0.3,
+  // walls, to 0.45 in a 60 um layer; no pair overlaps by 1 % of the smaller radius, no sphere sinks into the floor
+  // or a wall by 1 % of its radius.
+  auto g = baseGenerator(100, 4, 4e-4);
+  g.set("Box Upper", arr({1.5e-4, 1.5e-4, 4e-4}));
+  auto& sh = g.sublist("Shapes");
+  sh.set("Satellite Fraction", 0.2);
+  sh.set("Irregular Fraction", 0.2);
+  auto& c = g.sublist("Compaction");
+  c.set("Enabled", true);
+  c.set("Contact Model", std::string("Linear Spring Dashpot"));
+  c.set("Normal Stiffness", 50.0);
+  c.set("Friction Coefficient", 0.3);
+  c.set("Target Packing Density", 0.45);
+  c.set("Layer Thickness", 60e-6);
+  GenerationReport rep;
+  const ParticleBed bed = generateBed(g, context(), &rep, nullptr);
+  const BedStatistics st = computeStatistics(bed, 60e-6, false);
+  double below = 0, outside = 0;
+  for (const Particle& p : bed.particles)
+    for (const Sphere& s : p.spheres) {
+      below = std::max(below, (bed.substrateTop - (s.center[2] - s.radius)) / s.radius);
+      for (int k = 0; k < 2; ++k)
+        outside = std::max({outside, (bed.boxLower[k] - (s.center[k] - s.radius)) / s.radius,
+                            (s.center[k] + s.radius - bed.boxUpper[k]) / s.radius});
+    }
+  std::printf("[ measured ] linear spring-dashpot bed: %s after %lld steps (%.3f core-s): packing %.4f in 60 um; "
+              "overlap %.4f%%, floor %.4f%%, walls %.4f%% of the radius\n", stopReasonText(rep.compaction.reason),
+              (long long)rep.compaction.steps, rep.compaction.cpuSeconds, rep.compaction.density,
+              100 * st.maxOverlapRatio, 100 * below, 100 * outside);
+  EXPECT_EQ(rep.compaction.reason, StopReason::Target);
+  EXPECT_NEAR(rep.compaction.density, 0.45, 0.01);
+  EXPECT_LT(st.maxOverlapRatio, 0.01);
+  EXPECT_LT(below, 0.01);
+  EXPECT_LT(outside, 0.01);
+}
