@@ -1,6 +1,7 @@
 // Defective particles (issue 18, item 2): satellites (small spheres fused onto a particle) and irregular,
 // elongated clumps. Their mass properties against a direct integration, the fractions drawn against the requested
-// ones (binomial bound), their geometry, and a bed of them compacted by DEM without overlaps, written with its kinds.
+// ones (binomial bound), their insertion without overlap, their geometry, and beds of them compacted by DEM (Hertz
+// and linear) without overlaps, written with their kinds.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -124,6 +125,21 @@ TEST(PowderDefects, FractionsDrawnMatchTheRequest) {
                              : p.kind == ParticleKind::Clump ? 2 : 1;
     EXPECT_EQ(p.spheres.size(), want);
   }
+  // Inserted (no DEM): no sphere of one particle overlaps a sphere of another (all pairs; the OBB / separating
+  // axis broad phase must not miss a satellite or an irregular particle's offset sphere).
+  struct S { double x, y, z, r; std::size_t p; };
+  std::vector<S> all;
+  for (std::size_t i = 0; i < bed.particles.size(); ++i)
+    for (const Sphere& sp : bed.particles[i].spheres) all.push_back({sp.center[0], sp.center[1], sp.center[2], sp.radius, i});
+  int overlaps = 0;
+  for (std::size_t a = 0; a < all.size(); ++a)
+    for (std::size_t b = a + 1; b < all.size(); ++b) {
+      if (all[a].p == all[b].p) continue;
+      const double dx = all[a].x - all[b].x, dy = all[a].y - all[b].y, dz = all[a].z - all[b].z, rs = all[a].r + all[b].r;
+      overlaps += dx * dx + dy * dy + dz * dz < rs * rs;
+    }
+  std::printf("[ measured ] inserted: %zu spheres of %zu particles, %d overlapping pairs\n", all.size(), bed.particles.size(), overlaps);
+  EXPECT_EQ(overlaps, 0);
   const std::pair<ParticleKind, double> asked[] = {{ParticleKind::Hollow, 0.1}, {ParticleKind::Clump, 0.1},
       {ParticleKind::Satellite, 0.2}, {ParticleKind::Irregular, 0.15}, {ParticleKind::Sphere, 0.45}};
   for (const auto& [kind, p] : asked) {
