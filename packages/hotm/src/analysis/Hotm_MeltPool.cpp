@@ -20,6 +20,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // best estimate are not searched. Crossings are found to kRootTol h, the body's edge to kEdgeTol h.
 constexpr double kRootTol = 1e-10, kEdgeTol = 1e-8;
 constexpr double kReach = 1.5, kMargin = 0.25;
+// The best line of each extent is shifted across its direction (golden sections of kGolden samples over +-h / 2,
+// one per transverse axis): lines from fixed starts sample an extreme between them, an error up to
+// (offset)^2 / (2 R) (R the isotherm's radius of curvature) that made the per-step width read low by 0.1-0.2%.
+constexpr int kGolden = 10;
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
@@ -345,6 +349,59 @@ double MeltPoolAnalysis::crossing(const MeltPoolField& f, const Start& st, int k
   return t;
 }
 
+double MeltPoolAnalysis::refineExtreme(const MeltPoolField& f, const Start& st, int k, double base) {
+  double dir[3], axes[3][3];
+  direction(k, dir);
+  direction(0, axes[0]);
+  direction(2, axes[1]);
+  axes[2][0] = axes[2][1] = 0;
+  axes[2][2] = 1;
+  const int skipAxis = k <= 1 ? 0 : (k <= 3 ? 1 : 2);
+  Start cur = st;
+  double best = base;
+  // The extreme coordinate of the line from st shifted by t along axis a; -inf if that start is not in the pool.
+  const auto lineAt = [&](const Start& from, int a, double t, Start& moved) {
+    moved = from;
+    for (int c = 0; c < 3; ++c) moved.x[c] = from.x[c] + t * axes[a][c];
+    sampler_.resetWarmStart();
+    if (!sampler_.sample(moved.x, moved.h, f.nodeT, &moved.T) || !(moved.T >= moved.iso)) return -kInf;
+    const double u = moved.coordinate(dir);
+    return u + crossing(f, moved, k, std::max(0.0, best - u));
+  };
+  constexpr double kInvPhi = 0.6180339887498949;
+  for (int a = 0; a < 3; ++a) {
+    if (a == skipAxis) continue;
+    double lo = -0.5 * st.h, hi = 0.5 * st.h;
+    double t1 = hi - kInvPhi * (hi - lo), t2 = lo + kInvPhi * (hi - lo);
+    Start s1, s2;
+    double g1 = lineAt(cur, a, t1, s1), g2 = lineAt(cur, a, t2, s2);
+    Start bestStart = cur;
+    for (int it = 0; it < kGolden; ++it) {
+      if (g1 > best) best = g1, bestStart = s1;
+      if (g2 > best) best = g2, bestStart = s2;
+      if (g1 >= g2) {
+        hi = t2;
+        t2 = t1;
+        g2 = g1;
+        s2 = s1;
+        t1 = hi - kInvPhi * (hi - lo);
+        g1 = lineAt(cur, a, t1, s1);
+      } else {
+        lo = t1;
+        t1 = t2;
+        g1 = g2;
+        s1 = s2;
+        t2 = lo + kInvPhi * (hi - lo);
+        g2 = lineAt(cur, a, t2, s2);
+      }
+    }
+    if (g1 > best) best = g1, bestStart = s1;
+    if (g2 > best) best = g2, bestStart = s2;
+    cur = bestStart;  // the next axis searches around the best start so far
+  }
+  return best;
+}
+
 double MeltPoolAnalysis::cellVolume(const LocalDiscretization& d, const MeltPoolField& f, LO p, const double* g) const {
   const double iso = pointIso_[p], V = d.mpVolume[p];
   double lo = iso, hi = iso;
@@ -479,6 +536,8 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
 
   // 5. Root-finding along the lines whose estimate comes close to the best one (or to the section's record).
   std::vector<double> ext(5 + 3 * ns, -kInf), gext(ext.size());
+  std::size_t bestLine[5] = {nl, nl, nl, nl, nl};  // per direction: the local line of the largest extent
+  double bestLineX[5] = {-kInf, -kInf, -kInf, -kInf, -kInf};
   for (std::size_t i = 0; i < nl; ++i) {
     const Start& st = starts[i];
     const double h = st.h;
@@ -498,7 +557,11 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
       direction(k, dir);
       const double u = st.coordinate(dir);
       const double x = u + crossing(f, st, k, e - u);
-      if (forPool) ext[k] = std::max(ext[k], x);
+      if (forPool && x > ext[k]) {
+        ext[k] = x;
+        bestLine[k] = i;
+        bestLineX[k] = x;
+      }
       if (forSection) ext[5 + 3 * sk + (k - 2)] = std::max(ext[5 + 3 * sk + (k - 2)], x);
     }
   }
@@ -515,6 +578,15 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     }
   }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(ext.size()), ext.data(), gext.data());
+  // The pool's extremes between the starts: the rank(s) holding the best line shift it (the same computation on
+  // any rank that holds that start, so the result does not depend on the partition).
+  double refined[5], grefined[5];
+  for (int k = 0; k < 5; ++k) {
+    refined[k] = -kInf;
+    if (bestLine[k] < nl && bestLineX[k] == gext[k]) refined[k] = refineExtreme(f, starts[bestLine[k]], k, gext[k]);
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 5, refined, grefined);
+  for (int k = 0; k < 5; ++k) gext[k] = std::max(gext[k], grefined[k]);
   double gvol = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, vol, Teuchos::outArg(gvol));
 

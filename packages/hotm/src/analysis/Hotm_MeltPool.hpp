@@ -106,6 +106,8 @@ class MeltPoolAnalysis {
   };
   void direction(int k, double* dir) const;  // k = 0..4: +s, -s, +c, -c, -z
   double crossing(const MeltPoolField& f, const Start& st, int k, double guess);
+  // The extreme along direction k of the lines from st shifted across k by up to h / 2, at least base.
+  double refineExtreme(const MeltPoolField& f, const Start& st, int k, double base);
   double cellVolume(const LocalDiscretization& d, const MeltPoolField& f, LO p, const double* grad) const;
 
   InputContext ctx_;
