@@ -47,6 +47,10 @@ foreach(suite conduction mechanics droplet)
     if(suite STREQUAL "droplet" AND level STREQUAL "ci")
       set(cases_arg --cases a,b)
     endif()
+    # The conduction suite's quasi-steady pool (i) does not converge over CI-sized meshes (its justification): long only.
+    if(suite STREQUAL "conduction" AND level STREQUAL "ci")
+      set(cases_arg --cases a,b,c,d,e,f,g,h)
+    endif()
     add_test(NAME ${name}
       COMMAND ${_hotm_verify} --suite ${suite} --level ${level} --ranks 1,2 ${cases_arg}
               --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"

@@ -63,7 +63,7 @@ measures its pool the same way as the quasi-steady one. The box was chosen with 
 alpha / v) is long enough that the start's transient has left the tail (200 um: length -1.2e-3), and 75 um in y
 and z keep the heat reflected by the faces out of the pool (60 x 60 um and a travel of 300 um: length +3.3e-3,
 width +2.7e-4); with 75 x 75 um and 240 um the box's pool differs from the quasi-steady one by +1.6e-5 (length),
-+1.0e-5 (width), +2.0e-5 (depth), +X (volume), far below the tolerances. The beam starts and ends 4 sigma from the
++1.0e-5 (width), +2.0e-5 (depth), +1.3e-4 (volume), far below the tolerances. The beam starts and ends 4 sigma from the
 x faces (3.2e-5 of its power beyond them at the ends of the path, none in the pool's time window).
 **Tolerances.** 0.5% at the finest long resolution (h = 2.5 um, sigma / h = 4, depth / h = 8): the accuracy issue 20
 requires of every melt-pool measure, the one docs/analysis.md states. 1% at the finest CI resolution (h = 5 um,
