@@ -81,11 +81,13 @@ and deepest sections are the final pool's). Tolerance 0.5% at h = 5 um for each,
 (docs/analysis.md): the measures locate the isotherm of the LME field to round-off (unit_tests/analysis), so their
 error is the field's, which at 5 um is 0.1-0.3% here (the probe-interpolated width above: 0.13%, the surface
 field 0.69% RMS of the rise, whose gradient at the isotherm is steep), plus the sampling of the isotherm's extreme
-between lines, second order. Measured (2026-12-22, 1 rank) at 10 / 7.1 / 5 um: length 0.87% / 0.031% / 0.35%,
-width 0.11% / 0.11% / 0.15%, depth 0.84% / 0.51% / 0.33%, volume 0.67% / 0.22% / 0.19%, track width 0.11% / 0.037%
-/ 0.017%, track depth 0.20% / 0.13% / 0.23%. Only the depth converges monotonically (least squares 1.36): its order
-is asserted >= 1 (the line sampling is second order, the field's point values first order at worst); the others
-scatter from mesh to mesh at the level of the field's own error, so their orders are reported, not asserted."""
+between lines, second order (since removed for the pool by the extreme refinement, docs/analysis.md). Measured
+(2026-12-22, 1 rank, with the refinement; signed) at 10 / 7.1 / 5 um: length +0.084% / -0.031% / -0.11%, width
++0.45% / +0.26% / -0.083%, depth -0.56% / -0.44% / -0.060%, volume -0.67% / -0.22% / -0.19%, track width +0.11% /
+-0.037% / +0.017%, track depth +0.20% / -0.13% / -0.23% (before the refinement: length -0.87% / -0.031% / -0.35%,
+width +0.11% / -0.11% / -0.15%, depth -0.84% / -0.51% / -0.33%). Only the depth converges monotonically (least
+squares 3.2, 1.36 before): its order is asserted >= 1 (the line sampling is second order, the field's point values
+first order at worst); the others change sign or scatter from mesh to mesh at the level of the field's own error, so their orders are reported, not asserted."""
 
 
 # ---- the exact isotherm T0 + DT_ISO at T_END, for the melt-pool measures ("Melt Pool", mirrored in y = 0) ----

@@ -66,12 +66,24 @@ width +2.7e-4); with 75 x 75 um and 240 um the box's pool differs from the quasi
 +1.0e-5 (width), +2.0e-5 (depth), +1.3e-4 (volume), far below the tolerances. The beam starts and ends 4 sigma from the
 x faces (3.2e-5 of its power beyond them at the ends of the path, none in the pool's time window).
 **Tolerances.** 0.5% at the finest long resolution (h = 2.5 um, sigma / h = 4, depth / h = 8): the accuracy issue 20
-requires of every melt-pool measure, the one docs/analysis.md states. 1% at the finest CI resolution (h = 5 um,
-sigma / h = 2, a pool 4 h deep): the accuracy issue 20 found the solver itself reaching on such problems ("all
-within 1% of the exact values"); the measures add only the second-order sampling of the isotherm's extremes.
+requires of every melt-pool measure, the one docs/analysis.md states. 1% at h = 5 um (sigma / h = 2, a pool 4 h
+deep): the accuracy issue 20 found the solver itself reaching on such problems ("all within 1% of the exact
+values"); the measures add only the second-order sampling of the isotherm's extremes.
 **Orders.** >= 1 asserted for each measure: the field's point values converge at first order at least (second
 in the bulk), the line sampling at second order; the margin below the expected second order is room for the
-mesh-to-mesh scatter of unstructured meshes."""
+mesh-to-mesh scatter of unstructured meshes.
+**Measured, and why the case is long only.** Signed errors at h = 10, 7.1, 5 um (1 rank, 2026-12-22, before the
+extreme refinement of docs/analysis.md): length -2.5%, -2.1%, -1.4%; width -8.1%, -1.5%, -0.53%; depth -0.60%,
+-1.3%, -1.8%; volume -3.6%, -2.4%, -1.7%. The depth moves away from the exact value as h shrinks, so over these
+meshes the case fails its 1% and its orders; the cause is not found. What is known: (1) the reference is right
+(Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width, 2 x depth and length to 1e-4; the box's exact transient
+differs by 2e-5, above); (2) the time step: v dt = h / 4 at h = 10 um moved the length by +3.4% when divided by 4
+(the depth by +0.1%, the width not at all), so the length's error at these steps is mostly BDF2's; (3) a uniform
+mesh at 7.1 um instead of the graded one: length -0.54%, width -1.2%, depth -1.2%, volume -1.9% (with the
+refinement), so the grading costs the length about 1.5% at 7.1 um and not the depth. The thermal layer ahead of
+the beam is alpha / v = 5 um thick, one element at h = 5 um: the meshes are not in the asymptotic range, which
+starts where that layer has a few elements (the long level's 3.5 and 2.5 um). Cost at 5 um: 15,854 points,
+192 steps, 20 s on 1 rank."""
 
 _POOL = {}
 
