@@ -72,9 +72,11 @@ values"); the measures add only the second-order sampling of the isotherm's extr
 **Orders.** >= 1 asserted for each measure: the field's point values converge at first order at least (second
 in the bulk), the line sampling at second order; the margin below the expected second order is room for the
 mesh-to-mesh scatter of unstructured meshes.
-**Measured, and why the case is long only.** Signed errors at h = 10, 7.1, 5 um (1 rank, 2026-12-22, before the
-extreme refinement of docs/analysis.md): length -2.5%, -2.1%, -1.4%; width -8.1%, -1.5%, -0.53%; depth -0.60%,
--1.3%, -1.8%; volume -3.6%, -2.4%, -1.7%. The depth moves away from the exact value as h shrinks, so over these
+**Measured, and why the case is long only.** Relative errors at h = 10, 7.1, 5 um (1 rank, 2026-12-22, with the
+extreme refinement of docs/analysis.md): length 1.0%, 0.25%, 0.098%; width 8.1%, 0.75%, 0.079%; depth 0.55%, 1.19%,
+1.38% (all low); volume 3.6%, 2.4%, 1.7% (low). Before the refinement: length -2.5%, -2.1%, -1.4%; width -8.1%,
+-1.5%, -0.53%; depth -0.60%, -1.3%, -1.8%. Length and width converge (5 um within 0.1%), the volume slowly (order
+about 1.1). The depth moves away from the exact value as h shrinks, so over these
 meshes the case fails its 1% and its orders; the cause is not found. What is known: (1) the reference is right
 (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width, 2 x depth and length to 1e-4; the box's exact transient
 differs by 2e-5, above); (2) the time step: v dt = h / 4 at h = 10 um moved the length by +3.4% when divided by 4
