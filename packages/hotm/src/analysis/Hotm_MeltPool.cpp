@@ -1,6 +1,7 @@
 #include "analysis/Hotm_MeltPool.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_MultiVector.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -204,13 +205,28 @@ void MeltPoolAnalysis::setup(const LocalDiscretization& d, const double* nodeX,
     if (!g.empty()) Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(g.size()), regionIso_.data(), g.data());
     regionIso_ = g;
   }
-  nodeH_.assign(static_cast<std::size_t>(d.numOwnedNodes), 0.0);
+  // A node's tets may lie on several ranks: the largest over all of them (owners' copies by ABSMAX), so that its
+  // lines reach as far on any partition.
+  const std::size_t nov = static_cast<std::size_t>(d.numOverlapNodes());
+  std::vector<double> hOv(nov, 0.0);
   if (d.mpNodes.size() == 4 * static_cast<std::size_t>(np))
     for (LO p = 0; p < np; ++p)
       for (int v = 0; v < 4; ++v) {
         const LO a = d.mpNodes[4 * p + v];
-        if (a < d.numOwnedNodes) nodeH_[a] = std::max(nodeH_[a], d.mpSpacing[p]);
+        if (a >= 0 && static_cast<std::size_t>(a) < nov) hOv[a] = std::max(hOv[a], d.mpSpacing[p]);
       }
+  if (comm.getSize() > 1 && d.nodeImporter) {
+    mv_t own(d.ownedNodeMap, 1), ov(d.overlapNodeMap, 1);
+    {
+      auto v = ov.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (std::size_t a = 0; a < nov; ++a) v(a, 0) = hOv[a];
+    }
+    own.putScalar(0.0);
+    own.doExport(ov, *d.nodeImporter, Tpetra::ABSMAX);
+    auto v = own.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO a = 0; a < d.numOwnedNodes; ++a) hOv[a] = v(a, 0);
+  }
+  nodeH_.assign(hOv.begin(), hOv.begin() + d.numOwnedNodes);
   // Symmetry planes: the domain must lie on one side; the side towards the plane needs no search (its extreme is
   // the mirror image of the other side's).
   for (auto& mr : mirrors_) {
