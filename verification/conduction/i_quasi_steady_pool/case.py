@@ -82,7 +82,9 @@ meshes the case fails its 1% and its orders; the cause is not found. What is kno
 differs by 2e-5, above); (2) the time step: v dt = h / 4 at h = 10 um moved the length by +3.4% when divided by 4
 (the depth by +0.1%, the width not at all), so the length's error at these steps is mostly BDF2's; (3) a uniform
 mesh at 7.1 um instead of the graded one: length -0.54%, width -1.2%, depth -1.2%, volume -1.9% (with the
-refinement), so the grading costs the length about 1.5% at 7.1 um and not the depth. The thermal layer ahead of
+refinement), so the grading costs the length about 1.5% at 7.1 um and not the depth. (4) the symmetry plane: the
+full width (y from -75 to 75 um, no Symmetry Planes) at 7.1 um gives length +0.95%, width +0.24%, depth -1.6%,
+volume -2.5%, so the depth's error is not that of the LME on the face y = 0. The thermal layer ahead of
 the beam is alpha / v = 5 um thick, one element at h = 5 um: the meshes are not in the asymptotic range, which
 starts where that layer has a few elements (the long level's 3.5 and 2.5 um). Cost at 5 um: 15,854 points,
 192 steps, 20 s on 1 rank."""
