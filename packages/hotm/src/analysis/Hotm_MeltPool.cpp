@@ -1,6 +1,7 @@
 #include "analysis/Hotm_MeltPool.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_MultiVector.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +21,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // best estimate are not searched. Crossings are found to kRootTol h, the body's edge to kEdgeTol h.
 constexpr double kRootTol = 1e-10, kEdgeTol = 1e-8;
 constexpr double kReach = 1.5, kMargin = 0.25;
+// The best line of each extent is shifted across its direction (golden sections of kGolden samples over +-h / 2,
+// one per transverse axis): lines from fixed starts sample an extreme between them, an error up to
+// (offset)^2 / (2 R) (R the isotherm's radius of curvature) that made the per-step width read low by 0.1-0.2%.
+constexpr int kGolden = 10;
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
@@ -200,13 +205,28 @@ void MeltPoolAnalysis::setup(const LocalDiscretization& d, const double* nodeX,
     if (!g.empty()) Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(g.size()), regionIso_.data(), g.data());
     regionIso_ = g;
   }
-  nodeH_.assign(static_cast<std::size_t>(d.numOwnedNodes), 0.0);
+  // A node's tets may lie on several ranks: the largest over all of them (owners' copies by ABSMAX), so that its
+  // lines reach as far on any partition.
+  const std::size_t nov = static_cast<std::size_t>(d.numOverlapNodes());
+  std::vector<double> hOv(nov, 0.0);
   if (d.mpNodes.size() == 4 * static_cast<std::size_t>(np))
     for (LO p = 0; p < np; ++p)
       for (int v = 0; v < 4; ++v) {
         const LO a = d.mpNodes[4 * p + v];
-        if (a < d.numOwnedNodes) nodeH_[a] = std::max(nodeH_[a], d.mpSpacing[p]);
+        if (a >= 0 && static_cast<std::size_t>(a) < nov) hOv[a] = std::max(hOv[a], d.mpSpacing[p]);
       }
+  if (comm.getSize() > 1 && d.nodeImporter) {
+    mv_t own(d.ownedNodeMap, 1), ov(d.overlapNodeMap, 1);
+    {
+      auto v = ov.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (std::size_t a = 0; a < nov; ++a) v(a, 0) = hOv[a];
+    }
+    own.putScalar(0.0);
+    own.doExport(ov, *d.nodeImporter, Tpetra::ABSMAX);
+    auto v = own.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO a = 0; a < d.numOwnedNodes; ++a) hOv[a] = v(a, 0);
+  }
+  nodeH_.assign(hOv.begin(), hOv.begin() + d.numOwnedNodes);
   // Symmetry planes: the domain must lie on one side; the side towards the plane needs no search (its extreme is
   // the mirror image of the other side's).
   for (auto& mr : mirrors_) {
@@ -345,6 +365,59 @@ double MeltPoolAnalysis::crossing(const MeltPoolField& f, const Start& st, int k
   return t;
 }
 
+double MeltPoolAnalysis::refineExtreme(const MeltPoolField& f, const Start& st, int k, double base) {
+  double dir[3], axes[3][3];
+  direction(k, dir);
+  direction(0, axes[0]);
+  direction(2, axes[1]);
+  axes[2][0] = axes[2][1] = 0;
+  axes[2][2] = 1;
+  const int skipAxis = k <= 1 ? 0 : (k <= 3 ? 1 : 2);
+  Start cur = st;
+  double best = base;
+  // The extreme coordinate of the line from st shifted by t along axis a; -inf if that start is not in the pool.
+  const auto lineAt = [&](const Start& from, int a, double t, Start& moved) {
+    moved = from;
+    for (int c = 0; c < 3; ++c) moved.x[c] = from.x[c] + t * axes[a][c];
+    sampler_.resetWarmStart();
+    if (!sampler_.sample(moved.x, moved.h, f.nodeT, &moved.T) || !(moved.T >= moved.iso)) return -kInf;
+    const double u = moved.coordinate(dir);
+    return u + crossing(f, moved, k, std::max(0.0, best - u));
+  };
+  constexpr double kInvPhi = 0.6180339887498949;
+  for (int a = 0; a < 3; ++a) {
+    if (a == skipAxis) continue;
+    double lo = -0.5 * st.h, hi = 0.5 * st.h;
+    double t1 = hi - kInvPhi * (hi - lo), t2 = lo + kInvPhi * (hi - lo);
+    Start s1, s2;
+    double g1 = lineAt(cur, a, t1, s1), g2 = lineAt(cur, a, t2, s2);
+    Start bestStart = cur;
+    for (int it = 0; it < kGolden; ++it) {
+      if (g1 > best) best = g1, bestStart = s1;
+      if (g2 > best) best = g2, bestStart = s2;
+      if (g1 >= g2) {
+        hi = t2;
+        t2 = t1;
+        g2 = g1;
+        s2 = s1;
+        t1 = hi - kInvPhi * (hi - lo);
+        g1 = lineAt(cur, a, t1, s1);
+      } else {
+        lo = t1;
+        t1 = t2;
+        g1 = g2;
+        s1 = s2;
+        t2 = lo + kInvPhi * (hi - lo);
+        g2 = lineAt(cur, a, t2, s2);
+      }
+    }
+    if (g1 > best) best = g1, bestStart = s1;
+    if (g2 > best) best = g2, bestStart = s2;
+    cur = bestStart;  // the next axis searches around the best start so far
+  }
+  return best;
+}
+
 double MeltPoolAnalysis::cellVolume(const LocalDiscretization& d, const MeltPoolField& f, LO p, const double* g) const {
   const double iso = pointIso_[p], V = d.mpVolume[p];
   double lo = iso, hi = iso;
@@ -479,6 +552,8 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
 
   // 5. Root-finding along the lines whose estimate comes close to the best one (or to the section's record).
   std::vector<double> ext(5 + 3 * ns, -kInf), gext(ext.size());
+  std::size_t bestLine[5] = {nl, nl, nl, nl, nl};  // per direction: the local line of the largest extent
+  double bestLineX[5] = {-kInf, -kInf, -kInf, -kInf, -kInf};
   for (std::size_t i = 0; i < nl; ++i) {
     const Start& st = starts[i];
     const double h = st.h;
@@ -498,7 +573,11 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
       direction(k, dir);
       const double u = st.coordinate(dir);
       const double x = u + crossing(f, st, k, e - u);
-      if (forPool) ext[k] = std::max(ext[k], x);
+      if (forPool && x > ext[k]) {
+        ext[k] = x;
+        bestLine[k] = i;
+        bestLineX[k] = x;
+      }
       if (forSection) ext[5 + 3 * sk + (k - 2)] = std::max(ext[5 + 3 * sk + (k - 2)], x);
     }
   }
@@ -515,6 +594,15 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     }
   }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(ext.size()), ext.data(), gext.data());
+  // The pool's extremes between the starts: the rank(s) holding the best line shift it (the same computation on
+  // any rank that holds that start, so the result does not depend on the partition).
+  double refined[5], grefined[5];
+  for (int k = 0; k < 5; ++k) {
+    refined[k] = -kInf;
+    if (bestLine[k] < nl && bestLineX[k] == gext[k]) refined[k] = refineExtreme(f, starts[bestLine[k]], k, gext[k]);
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 5, refined, grefined);
+  for (int k = 0; k < 5; ++k) gext[k] = std::max(gext[k], grefined[k]);
   double gvol = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, vol, Teuchos::outArg(gvol));
 
