@@ -26,8 +26,8 @@ the Surface Tension traction (Spherical Quadric, d = {D_OVER_H:g} h) to a sphere
 allows, the viscosity is raised to {MU:.3f} Pa s, which damps the l = 2 mode critically (tau_2 = rho R^2 / (5 mu) =
 1 / omega_2, omega_2 = {OMEGA2:.0f} rad/s by Rayleigh), and the bulk modulus reduced to {K_BULK:g} Pa (sound speed
 {math.sqrt(K_BULK / dc.RHO):.1f} m/s; the Laplace pressure 2 sigma / R = {2 * dc.SIGMA / R_EQ:.0f} Pa compresses the
-liquid by {2 * dc.SIGMA / R_EQ / K_BULK:.2%}); run to {T_END * 1e3:g} ms (5.5 / omega_2: the critically damped l = 2
-amplitude is then (1 + 5.5) e^-5.5 = 2.6% of its start).
+liquid by {2 * dc.SIGMA / R_EQ / K_BULK:.2%}); run to {T_END * 1e3:g} ms ({T_END * OMEGA2:.1f} / omega_2: the critically damped l = 2
+amplitude is then (1 + 10.3) e^-10.3 = 4e-4 of its start).
 
 - `radius_l2_error`: eqs. 64-65 at the end: R^h = the distance of each surface node from the volume-weighted
   centre of the material points, R = the radius of the sphere of the initial (discrete) volume; the integrals by
@@ -36,7 +36,7 @@ amplitude is then (1 + 5.5) e^-5.5 = 2.6% of its start).
 - `mach_number`: the largest nodal speed over the run's snapshots over the sound speed (a report)."""
 
 PARAMETERS = {"edge": f"{EDGE:g} m", "sigma": f"{dc.SIGMA:g} N/m", "mu": f"{MU:.3f} Pa s", "K": f"{K_BULK:g} Pa",
-              "h": "200 um (long: 125, 62.5 um; 62.5 um ~ the paper's middle mesh of 7,409 nodes)", "d": f"{D_OVER_H:g} h",
+              "h": "200 um (long: 125, 52, 37 um; 52 um: 7,443 nodes, the paper's middle mesh of 7,409 nodes)", "d": f"{D_OVER_H:g} h",
               "t_end": f"{T_END:g} s"}
 
 JUSTIFICATION = """\
@@ -45,13 +45,19 @@ p / K = 2 sigma / (R K) = 0.17% at rest plus the dynamic pressure (rho v^2 / K <
 the OTM update V <- det(dF) V has no other volume error. Radius: the equilibrium of the discrete drop is the
 shape on which the fitted K is uniform; the fit's error on a non-spherical smooth surface (the unit test's
 ellipsoid, an independent measurement: 1.8% at h/R = 0.15, 0.50% at 0.075, order 1.86) bounds how far the
-surface nodes may sit from the sphere, plus the residual 2.6% of the l = 2 amplitude. At the middle mesh (h/R =
-0.1) that is about 1% curvature error: the tolerance there is the issue's 1.0%. The CI resolution (h/R = 0.32,
-five elements per edge) asserts the volume only and reports the radius error."""
+surface nodes may sit from the sphere, plus the residual 4e-4 of the l = 2 amplitude. At the middle mesh (h/R =
+0.084, 52 um) that is about 1% curvature error: the tolerance there is the issue's 1.0%. The finest (37 um, h/R = 0.06) asserts the issue's 0.6% (the paper's 0.68% at half its middle mesh size, bettered).
+The coarse meshes (125 um; the CI level's 200 um, five elements per edge) assert the volume only and report the
+radius error."""
+
+
+# The long level's three meshes: 125 um (790 nodes), 52 um (7,443 nodes, 37,480 points: the paper's middle mesh of
+# 7,409 nodes / 38,048 points) and 37 um (about 2.8 times the nodes). The issue's radius targets per mesh:
+RADIUS_TOLERANCE = {5.2e-5: 0.010, 3.7e-5: 0.006}
 
 
 def resolutions(level):
-    return [1.25e-4, 6.25e-5] if level == "long" else [2.0e-4]
+    return [1.25e-4, 5.2e-5, 3.7e-5] if level == "long" else [2.0e-4]
 
 
 def write_input(h, run_dir, path):
@@ -85,9 +91,9 @@ def evaluate(run_dir, h):
     profile = dict(x=ts * 1e3, y=es, x_ref=ts * 1e3, y_ref=np.zeros_like(ts), xlabel="t (ms)",
                    ylabel="||R^h - R|| / ||R||", title="filleted cube relaxing to a sphere", label="HOTM",
                    label_ref="sphere")
-    fine = h < 1.0e-4
+    tol = next((t for hh, t in RADIUS_TOLERANCE.items() if abs(h - hh) < 1e-3 * hh), None)
     c = math.sqrt(K_BULK / dc.RHO)
     return [dict(quantity="radius_l2_error", value=es[-1], reference=0.0, rel_error=es[-1], signed_error=es[-1],
-                 tolerance=0.01 if fine else None, profile=profile),
+                 tolerance=tol, asserted_at="every", profile=profile),
             dict(quantity="volume", value=V1, reference=V0, tolerance=0.005, asserted_at="every"),
             dict(quantity="mach_number", value=vmax / c, reference=0.0, rel_error=vmax / c, signed_error=vmax / c)]
