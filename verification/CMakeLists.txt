@@ -42,10 +42,11 @@ foreach(suite conduction mechanics droplet)
       set(labels "long;verification")
       set(timeout 14400)
     endif()
-    # The droplet suite's cube-to-sphere case (c) costs minutes even at its coarsest mesh: long only.
+    # The droplet suite: the cube-to-sphere (c) and the oscillating drop (d) cost minutes even at their coarsest
+    # meshes: long only.
     set(cases_arg "")
     if(suite STREQUAL "droplet" AND level STREQUAL "ci")
-      set(cases_arg --cases a,b)
+      set(cases_arg --cases a,b,e)
     endif()
     add_test(NAME ${name}
       COMMAND ${_hotm_verify} --suite ${suite} --level ${level} --ranks 1,2 ${cases_arg}

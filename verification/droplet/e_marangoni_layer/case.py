@@ -27,7 +27,7 @@ T_HOT = T_COLD + GRAD_T * LX
 SOUND = 2.0                 # m/s: c = sqrt(K/rho), 100 times the surface speed
 K_BULK = dc.RHO * SOUND ** 2
 T_END = 2.5 * T_VISC
-D_OVER_H = 2.0
+D_OVER_H = 2.1                # not 2: the box carries nodes at exact multiples of h (below)
 CP, KTH = 10.0, 1000.0      # J/(kg K), W/(m K): diffusivity KTH/(rho CP) holds the linear temperature (below)
 TAU_SIGNED = DSIGMA_DT * GRAD_T
 
@@ -84,7 +84,10 @@ tilts the end faces; the top stays flat (unidirectional flow has no normal stres
 rest is the discretisation (the least-squares surface gradient is exact for a linear T; the traction is
 integrated with each node's tributary area; the 2-D part of the flow, linear in z, is reproduced exactly by the
 linearly consistent LME approximation; the side-wall part is smooth). The temperature gradient is a report: the
-end faces' Prescribed Temperature and conduction give T linear to the solver tolerance."""
+end faces' Prescribed Temperature and conduction give T linear to the solver tolerance. The Gradient
+Neighbourhood is 2.1 h, not 2 h: the box's edges carry nodes at exact multiples of h, so with d = 2 h a node at
+the distance d was in or out of the fit by round-off, which differs between rank counts (the rank agreement
+failed by 6e-7 with d = 2 h; with 2.1 h it holds to 1e-10)."""
 
 
 def resolutions(level):

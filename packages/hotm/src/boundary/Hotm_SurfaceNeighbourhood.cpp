@@ -7,6 +7,10 @@
 
 namespace hotm {
 
+namespace {
+constexpr double kMinFacing = 1e-6;  // the smallest n_a . n_b of a neighbour (perpendicular normals: left out)
+}  // namespace
+
 SurfaceNeighbourhood findSurfaceNeighbourhood(const SurfaceState& s, double d) {
   SurfaceNeighbourhood nb;
   nb.offsets.assign(s.count + 1, 0);
@@ -48,7 +52,9 @@ SurfaceNeighbourhood findSurfaceNeighbourhood(const SurfaceState& s, double d) {
               r2 += (xb[c] - xa[c]) * (xb[c] - xa[c]);
               dot += na[c] * nb2[c];
             }
-            if (r2 <= d2 && dot > 0) nb.cloud.push_back(b);
+            // Not dot > 0: on a box the faces around a corner are exactly perpendicular (dot = +-1e-17 by
+            // rounding), which made the neighbourhood depend on the rank count (droplet case e).
+            if (r2 <= d2 && dot > kMinFacing) nb.cloud.push_back(b);
           }
         }
     nb.offsets[i + 1] = static_cast<std::int64_t>(nb.cloud.size());

@@ -1,8 +1,9 @@
 #pragma once
 // The surface neighbourhood of each owned surface node (paper sec. 3.5): the surface nodes of its body within a
 // distance d, S_a = {x_b in Gamma : |x_b - x_a| <= d}, taken from the rank's surface cloud (owned and ghost
-// surface nodes, SurfaceState). Nodes whose normal faces away from the node's (n_a . n_b <= 0: the far side of a
-// thin wall or of a neck) are left out, so that a fit never mixes two sheets of the surface.
+// surface nodes, SurfaceState). Nodes whose normal faces away from the node's or is perpendicular to it
+// (n_a . n_b <= 1e-6: the far side of a thin wall or of a neck, a face around a box corner) are left out, so that
+// a fit never mixes two sheets of the surface and rounding never decides.
 #include <cstdint>
 #include <vector>
 
