@@ -27,6 +27,7 @@
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "contact/Hotm_BodyContact.hpp"
 #include "mechanics/Hotm_ExplicitMechanics.hpp"
 #include "mechanics/Hotm_OtmKinematics.hpp"
 #include "materials/Hotm_StressModel.hpp"
@@ -607,6 +608,20 @@ void Simulation::setup() {
     for (const auto& m : materials_) mats.push_back(m.get());
     meltPool_->setup(disc_, overlapX_.data(), mats, *comm_);
   }
+  {
+    // Body-aware supports (docs/contact.md): contact groups from the welded pairs, checked against the mesh.
+    const MeshfreeParameters& mp = connectivity_->parameters();
+    std::vector<int> groups;
+    try {
+      groups = contactGroups(disc_.numBodies, mp.weldedPairs, !mp.contact);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(ctx("Meshfree"), "Welded Body Pairs", e.what(),
+                       "pairs of two different body ids in 0.." + std::to_string(disc_.numBodies - 1) +
+                           " (the output's body_id)");
+    }
+    if (std::any_of(groups.begin(), groups.end(), [&](int g) { return g != groups[0]; }))
+      contact_ = std::make_unique<BodyContact>(groups, disc_, *fields_, points_);
+  }
   reconnect(0, true);
   if (mech_) {
     correctGradients();
@@ -710,8 +725,10 @@ void Simulation::reconnect(long long step, bool force) {
     if (replaying_) lambda.assign(w, w + n3);
     else if (lambda.size() == n3) std::copy(lambda.begin(), lambda.end(), w);
     else std::fill(w, w + n3, 0.0);
+    // Body-aware supports: seizures from the nodal velocities (mechanics only); a restart replays the saved ones.
+    const ContactSupportInput* ci = contact_ ? &contact_->input(disc_, *fields_, points_, mech_ != nullptr, !replaying_) : nullptr;
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
-                                  overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl));
+                                  overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl), ci);
     connectedX_ = overlapX_;
   }
   if (step == 0) {
@@ -749,6 +766,7 @@ void Simulation::reconnect(long long step, bool force) {
   timer_.add("  of which LME shape functions", diag.lmeSeconds);
   totalEnlarged_ += glob[3];
   totalNotConverged_ += glob[4];
+  if (contact_) contact_->update(disc_, *fields_, *connectivity_, diag.contact);  // nodes in contact, surface mask
 
   // 3. Lumped nodal mass m_a = sum_p N_a(x_p) m_p (eq. A3): partial sums on the overlap copy, summed into the
   //    owners by the reverse Import. Partition of unity makes the total equal the material points' mass.
@@ -843,6 +861,7 @@ SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions, 
   ss.nodeSetNames = &disc_.nodeSetNames;
   ss.time = t;
   ss.stepStart = tStart;
+  if (contact_) contact_->maskSurface(ss);  // no surface load on a node in contact
   return ss;
 }
 
@@ -1493,6 +1512,21 @@ void Simulation::reconnectStage(long long step) {
   double before[6] = {0, 0, 0, 0, 0, 0};
   const bool restore = mech_ && !mech_->settings().relumpMomentum;
   if (restore) nodalMomenta(before);
+  if (mech_ && mech_->settings().relumpMomentum) {
+    // Eq. 27's point velocity (x_p,n+1 - x_p,n) / dt as sum_a N_a(x_p,n) v_a with the shape functions the motion
+    // used (before the reconnection replaces them): equal in exact arithmetic, but the positions' difference
+    // carries the LME's linear-reproduction residual (up to 1e-12 h a step), which drifted the momentum of a
+    // collision by 9e-10 in 480 steps; this sums to the nodes' momentum to round-off.
+    fields_->updateGhosts("velocity");
+    auto v = fields_->overlap("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+    const auto& off = connectivity_->offsets();
+    const auto& nodes = connectivity_->nodes();
+    const auto& N = connectivity_->shape();
+    pointVelocity_.assign(3 * static_cast<std::size_t>(disc_.numPoints()), 0.0);
+    for (LO p = 0; p < disc_.numPoints(); ++p)
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+        for (int c = 0; c < 3; ++c) pointVelocity_[3 * p + c] += N[e] * v(nodes[e], c);
+  }
   reconnect(step, false);
   if (restore) {
     double after[6], extra[13] = {0};
@@ -1597,8 +1631,10 @@ void Simulation::moveSurfaceGeometry() {
 }
 
 void Simulation::lumpMomentum(double dt) {
-  // Eq. 29: l_a = sum_p N_a(x_p,n+1) m_p (x_p,n+1 - x_p,n) / dt on the new connectivity, v_a = l_a / m_a. Sums
-  // to the points' momentum exactly (partition of unity), which is the nodes' before the step.
+  // Eq. 29: l_a = sum_p N_a(x_p,n+1) m_p v_p on the new connectivity (v_p: eq. 27, from reconnectStage),
+  // v_a = l_a / m_a. Sums to the points' momentum exactly (partition of unity), which is the nodes' before the
+  // step. With body-aware supports this is the contact force (eqs. 29-31): a point that seized another body's
+  // nodes shares its momentum with them.
   PhaseTimer::Scope scope(timer_, "momentum");
   if (!fields_->has("momentum")) fields_->add("momentum", 3, false, false);
   const auto& off = connectivity_->offsets();
@@ -1610,7 +1646,7 @@ void Simulation::lumpMomentum(double dt) {
       for (int c = 0; c < 3; ++c) l(i, c) = 0.0;
     for (LO p = 0; p < disc_.numPoints(); ++p) {
       double lp[3];
-      for (int c = 0; c < 3; ++c) lp[c] = disc_.mpMass[p] * (disc_.mpX[3 * p + c] - Xold_[3 * p + c]) / dt;
+      for (int c = 0; c < 3; ++c) lp[c] = disc_.mpMass[p] * pointVelocity_[3 * p + c];
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
         for (int c = 0; c < 3; ++c) l(nodes[e], c) += N[e] * lp[c];
     }
@@ -2200,6 +2236,11 @@ RunSummary Simulation::runLoop() {
   const auto g = globalQuantities(t, 0, step);
   log_.line("summary: " + std::to_string(step) + " steps to t = " + sci(t) + " s; mass " + sci(g[3], 6) +
             " kg; volume " + sci(g[4], 6) + " m^3; kinetic energy " + sci(g[5], 6) + " J; min V/V0 " + fixed(g[9], 6));
+  if (contact_)
+    log_.line("contact: " + std::to_string(contact_->seizures()) + " seizures (point, body) over the run" +
+              (contact_->overflow() > 0 ? ", " + std::to_string(contact_->overflow()) + " refused (slots full)" : "") +
+              "; at the end " + std::to_string(contact_->crossEntries()) + " support entries across bodies, " +
+              std::to_string(contact_->surfaceNodesInContact()) + " surface nodes in contact (no surface loads)");
   if (mech_) {
     const auto mq = mechanicsQuantities();
     log_.line("mechanics: stored energy " + sci(mq[0], 6) + " J, dissipated " + sci(mq[1], 6) + " J, gravity potential " +
@@ -2390,6 +2431,7 @@ void Simulation::registerRestartState() {
       {"correction_unconverged", &correctionUnconverged_}, {"correction_fallbacks", &correctionFallbacks_},
       {"enthalpy_transfer_massless", &transferMassless_}};
   for (const auto& c : counters) r.addCount(c.first, c.second);
+  if (contact_) r.addCount("contact_seizures", &contact_->seizures());
   r.addDouble("melt_pool_length", &meltNow_.length);
   r.addDouble("melt_pool_width", &meltNow_.width);
   r.addDouble("melt_pool_depth", &meltNow_.depth);

@@ -129,6 +129,7 @@ class Simulation {
   std::vector<std::pair<std::string, std::unique_ptr<Output>>> outputs_;
   std::unique_ptr<Motion> motion_;
   std::unique_ptr<MeshfreeConnectivity> connectivity_;
+  std::unique_ptr<class BodyContact> contact_;  // body-aware supports (docs/contact.md); null: one body or Welded
   std::unique_ptr<ThermalSolver> thermal_;
   std::unique_ptr<MeltPoolAnalysis> meltPool_;
   MeltPoolSize meltNow_;
@@ -167,6 +168,7 @@ class Simulation {
   std::vector<std::string> stressModelNames_;
   std::vector<const StressModel*> pointStressModel_;
   std::vector<double> Fold_, Xold_, dF_, mechHeat_, correctedGrad_;
+  std::vector<double> pointVelocity_;  // eq. 27's v_p from the old shape functions (lumpMomentum)
   std::vector<LO> bcNode_;
   struct TractionBuffers {
     std::vector<double> T, fl, mass, K, cloudX, cloudN, cloudT;

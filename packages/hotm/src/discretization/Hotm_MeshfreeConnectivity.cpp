@@ -25,6 +25,25 @@ ParameterSchema MeshfreeParameters::schema() {
                                      "convex hull of its nodes, is enlarged per retry.", "-")
       .greaterThan(1);
   s.addInt("Support Retries", 3, "Enlargements tried before the run stops for a point without valid shape functions.").nonNegative();
+  s.addString("Contact", "Seizing",
+              "Supports across bodies (docs/contact.md). Seizing: a material point's support holds its own body's "
+              "nodes and those of the bodies it has seized, a body being seized when one of its nodes within the "
+              "point's radius approaches the point (paper eq. 28); kept from then on. Welded: every node within the "
+              "radius, whatever its body (bodies closer than a support radius conduct heat and stick from step 0).")
+      .oneOf({"Seizing", "Welded"});
+  {
+    ParamSpec& w = s.addDoubleArray("Welded Body Pairs",
+                                    "Pairs of body ids (b0 b1 b0' b1' ...; integers, the point field body_id) that share "
+                                    "supports from the start as if one body, with Contact = Seizing. Absent: none.", "-");
+    w.check = [](const Teuchos::ParameterList& l) -> std::string {
+      if (!l.isParameter("Welded Body Pairs")) return "";
+      const auto& a = l.get<Teuchos::Array<double>>("Welded Body Pairs");
+      if (a.size() % 2 != 0) return "\"Welded Body Pairs\" has " + std::to_string(a.size()) + " entries, not a list of pairs";
+      for (double v : a)
+        if (!(v >= 0) || v != std::floor(v) || v > 2e9) return "\"Welded Body Pairs\" holds " + std::to_string(v) + ", not a body id (an integer >= 0)";
+      return "";
+    };
+  }
   s.addDouble("Ghost Skin", 1.0, "Extra width of the ghost-node layer in units of the largest h; ghosts are re-found "
                                  "when some node has moved more than half of it.", "-")
       .greaterThan(0);
@@ -40,12 +59,15 @@ MeshfreeParameters MeshfreeParameters::fromList(const Teuchos::ParameterList& p)
   m.supportGrowth = p.get<double>("Support Growth");
   m.supportRetries = p.get<int>("Support Retries");
   m.ghostSkin = p.get<double>("Ghost Skin");
+  m.contact = p.get<std::string>("Contact") == "Seizing";
+  if (p.isParameter("Welded Body Pairs"))
+    for (double v : p.get<Teuchos::Array<double>>("Welded Body Pairs")) m.weldedPairs.push_back(static_cast<long long>(v));
   return m;
 }
 
 ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, const double* spacing, const GO* pointGid,
                                                       std::size_t np, const double* nodes, const GO* nodeGid,
-                                                      std::size_t nn) {
+                                                      std::size_t nn, const ContactSupportInput* contact) {
   static std::atomic<std::uint64_t> rebuilds{0};  // unique in the process: a new connectivity at an old address differs
   generation_ = ++rebuilds;
   nodeX_.assign(nodes, nodes + 3 * nn);
@@ -62,6 +84,19 @@ ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, cons
   sortedNodes_.resize(3 * nn);
   for (std::size_t i = 0; i < nn; ++i)
     for (int c = 0; c < 3; ++c) sortedNodes_[3 * i + c] = nodes[3 * order_[i] + c];
+  ContactSupportInput sortedContact;
+  if (contact) {
+    sortedGroup_.resize(nn);
+    for (std::size_t i = 0; i < nn; ++i) sortedGroup_[i] = contact->nodeGroup[order_[i]];
+    sortedContact = *contact;
+    sortedContact.nodeGroup = sortedGroup_.data();
+    if (contact->nodeVelocity) {
+      sortedVelocity_.resize(3 * nn);
+      for (std::size_t i = 0; i < nn; ++i)
+        for (int c = 0; c < 3; ++c) sortedVelocity_[3 * i + c] = contact->nodeVelocity[3 * order_[i] + c];
+      sortedContact.nodeVelocity = sortedVelocity_.data();
+    }
+  }
 
   radii_.resize(np);
   effSpacing_.resize(np);
@@ -81,6 +116,15 @@ ConnectivityDiagnostics MeshfreeConnectivity::rebuild(const double* points, cons
     }
     const auto t0 = std::chrono::steady_clock::now();
     findNeighborsWithinRadius(kDefaultNeighborSearch, points, np, radii_.data(), sortedNodes_.data(), nn, lists_);
+    if (contact) {
+      // Seizures on the first pass only: a retry (and a restart's replay) filters with the slots as they are.
+      if (attempt > 0) sortedContact.capture = false;
+      const ContactSupportStats cs =
+          filterContactSupports(sortedContact, points, effSpacing_.data(), params_.lme.gamma, sortedNodes_.data(), lists_);
+      diag.contact.captures += cs.captures;
+      diag.contact.overflow += cs.overflow;
+      diag.contact.foreignEntries = cs.foreignEntries;
+    }
     const std::size_t ne = lists_.indices.size();
     // Grow with headroom: the support sizes drift from step to step, and a reallocation of these arrays (2.8 kB
     // per point) would page-fault the whole new block in during the LME pass.

@@ -19,6 +19,7 @@
 #include "core/Hotm_Types.hpp"
 #include "discretization/Hotm_LmeShapeFunctions.hpp"
 #include "discretization/Hotm_NeighborSearch.hpp"
+#include "contact/Hotm_ContactSupports.hpp"
 
 namespace hotm {
 
@@ -27,12 +28,15 @@ struct MeshfreeParameters {
   double supportGrowth = 1.5;  // radius factor per retry
   int supportRetries = 3;
   double ghostSkin = 1.0;      // in units of the largest h: ghosts are rebuilt when a node moved half of it
+  bool contact = true;         // "Contact" = "Seizing": body-aware supports (contact/Hotm_ContactSupports)
+  std::vector<long long> weldedPairs;  // "Welded Body Pairs": bodies that share supports from the start
   static ParameterSchema schema();
   static MeshfreeParameters fromList(const Teuchos::ParameterList& validated);
 };
 
 struct ConnectivityDiagnostics {
   long long points = 0, neighbors = 0, newtonIterations = 0, enlarged = 0, notConverged = 0;
+  ContactSupportStats contact;  // body-aware supports: foreign entries, seizures of this rebuild
   int maxIterations = 0;
   double searchSeconds = 0, lmeSeconds = 0;  // wall time of this rebuild's neighbour search and LME evaluation
   GO failedPoint = -1;  // global id of a point whose support could not be repaired
@@ -44,9 +48,12 @@ class MeshfreeConnectivity {
   explicit MeshfreeConnectivity(const MeshfreeParameters& p) : params_(p) {}
 
   // points: 3 per point (current positions), spacing h per point; nodes: 3 per overlap node (current positions)
-  // with their global ids. Local diagnostics (reduce them for a global view).
+  // with their global ids. Local diagnostics (reduce them for a global view). contact (optional): body-aware
+  // supports, its node arrays indexed as `nodes` (overlap order); seizures are tried only on the first pass, so
+  // that support retries and a restart's replay (capture = false with the saved slots) give the same rows.
   ConnectivityDiagnostics rebuild(const double* points, const double* spacing, const GO* pointGid, std::size_t numPoints,
-                                  const double* nodes, const GO* nodeGid, std::size_t numNodes);
+                                  const double* nodes, const GO* nodeGid, std::size_t numNodes,
+                                  const ContactSupportInput* contact = nullptr);
 
   std::size_t numPoints() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   const std::vector<std::int64_t>& offsets() const { return offsets_; }
@@ -74,7 +81,8 @@ class MeshfreeConnectivity {
   std::uint64_t generation_ = 0;
   // Scratch, kept to avoid reallocation every step.
   std::vector<std::size_t> order_;
-  std::vector<double> sortedNodes_, radii_, effSpacing_;
+  std::vector<double> sortedNodes_, radii_, effSpacing_, sortedVelocity_;
+  std::vector<int> sortedGroup_;
   NeighborLists lists_;
 };
 

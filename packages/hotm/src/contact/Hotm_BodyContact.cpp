@@ -1,0 +1,93 @@
+#include "contact/Hotm_BodyContact.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include "boundary/Hotm_SurfaceState.hpp"
+#include "core/Hotm_PointFields.hpp"
+#include "discretization/Hotm_MeshfreeConnectivity.hpp"
+#include "parallel/Hotm_Distribution.hpp"
+#include "parallel/Hotm_NodalFields.hpp"
+
+namespace hotm {
+
+BodyContact::BodyContact(std::vector<int> groups, const LocalDiscretization& d, NodalFields& fields,
+                         PointFields& points)
+    : groups_(std::move(groups)) {
+  points.add({"contact_bodies", kContactSlots, std::vector<double>(kContactSlots, -1.0), kPointOutput | kPointRestart, "-",
+              "contact groups (bodies) this point has seized, -1 for a free slot (docs/contact.md)"});
+  if (!fields.has("contact_points")) fields.add("contact_points", 1, true, false);
+  pointGroup_.resize(d.mpBody.size());
+  for (std::size_t p = 0; p < d.mpBody.size(); ++p) pointGroup_[p] = groups_[d.mpBody[p]];
+}
+
+const ContactSupportInput& BodyContact::input(const LocalDiscretization& d, NodalFields& fields, PointFields& points,
+                                              bool velocities, bool capture) {
+  // The ghosts' body ids (a ghost layer rebuild leaves them to the owners' import; done every time, it is cheap).
+  fields.updateGhosts("body_id");
+  const LO nl = d.numOverlapNodes();
+  nodeGroup_.resize(static_cast<std::size_t>(nl));
+  {
+    auto b = fields.overlap("body_id").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO i = 0; i < nl; ++i) nodeGroup_[i] = groups_[static_cast<std::size_t>(b(i, 0))];
+  }
+  in_ = ContactSupportInput{};
+  in_.pointGroup = pointGroup_.data();
+  in_.nodeGroup = nodeGroup_.data();
+  in_.slots = points.data("contact_bodies");
+  in_.capture = capture;
+  if (velocities) {
+    fields.updateGhosts("velocity");
+    auto v = fields.overlap("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
+    velocity_.resize(3 * static_cast<std::size_t>(nl));
+    for (LO i = 0; i < nl; ++i)
+      for (int c = 0; c < 3; ++c) velocity_[3 * i + c] = v(i, c);
+    in_.nodeVelocity = velocity_.data();
+  }
+  return in_;
+}
+
+void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, const MeshfreeConnectivity& c,
+                         const ContactSupportStats& diag) {
+  const auto& off = c.offsets();
+  const auto& nodes = c.nodes();
+  {
+    auto k = fields.overlap("contact_points").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < d.numOverlapNodes(); ++i) k(i, 0) = 0.0;
+    for (LO p = 0; p < d.numPoints(); ++p)
+      for (std::int64_t e = off[p]; e < off[p + 1]; ++e)
+        if (nodeGroup_[nodes[e]] != pointGroup_[p]) k(nodes[e], 0) += 1.0;
+  }
+  fields.sumIntoOwners("contact_points");
+  const std::size_t ns = d.surfaceNode.size();
+  surfaceContact_.assign(ns, 0);
+  long long loc[4] = {diag.captures, diag.overflow, 0, diag.foreignEntries}, glob[4];
+  {
+    auto k = fields.owned("contact_points").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t s = 0; s < ns; ++s)
+      if (k(d.surfaceNode[s], 0) > 0) {
+        surfaceContact_[s] = 1;
+        ++loc[2];
+      }
+  }
+  localMasked_ = loc[2];
+  Teuchos::reduceAll(*d.comm, Teuchos::REDUCE_SUM, 4, loc, glob);
+  seizures_ += glob[0];
+  overflow_ += glob[1];
+  surfaceInContact_ = glob[2];
+  crossEntries_ = glob[3];
+}
+
+void BodyContact::maskSurface(SurfaceState& s) const {
+  if (localMasked_ == 0 || surfaceContact_.size() != s.count) return;
+  area_.assign(s.area, s.area + s.count);
+  if (s.areaVector) areaVector_.assign(s.areaVector, s.areaVector + 3 * s.count);
+  for (std::size_t k = 0; k < s.count; ++k)
+    if (surfaceContact_[k]) {
+      area_[k] = 0.0;
+      if (s.areaVector) areaVector_[3 * k] = areaVector_[3 * k + 1] = areaVector_[3 * k + 2] = 0.0;
+    }
+  s.area = area_.data();
+  if (s.areaVector) s.areaVector = areaVector_.data();
+}
+
+}  // namespace hotm

@@ -1,0 +1,51 @@
+#pragma once
+// What a run keeps of the OTM seizing contact (docs/contact.md): the bodies' contact groups, the point state of
+// the seizures (the point field "contact_bodies": output and restart), the nodes in contact and the surface
+// nodes' loads switched off there. The supports themselves are filtered by contact/Hotm_ContactSupports inside
+// MeshfreeConnectivity::rebuild; Simulation::reconnect calls input() before and update() after it.
+#include <vector>
+
+#include "contact/Hotm_ContactSupports.hpp"
+#include "core/Hotm_Types.hpp"
+
+namespace hotm {
+
+struct LocalDiscretization;
+struct SurfaceState;
+class NodalFields;
+class PointFields;
+class MeshfreeConnectivity;
+
+class BodyContact {
+ public:
+  // groups: contact group per body (contactGroups()). Registers "contact_bodies" (points) and "contact_points"
+  // (nodes: how many support entries of other bodies' points hold the node; output only).
+  BodyContact(std::vector<int> groups, const LocalDiscretization& d, NodalFields& fields, PointFields& points);
+
+  // Collective (ghost updates). The filter's input for this reconnection: node groups and (with velocities)
+  // the nodal velocities of the overlap copy; capture = false replays the saved seizures.
+  const ContactSupportInput& input(const LocalDiscretization& d, NodalFields& fields, PointFields& points,
+                                   bool velocities, bool capture);
+  // Collective. After the rebuild: which nodes other bodies' points hold, the surface mask; the seizures of
+  // this rebuild counted (diag: this rank's figures).
+  void update(const LocalDiscretization& d, NodalFields& fields, const MeshfreeConnectivity& c,
+              const ContactSupportStats& diag);
+  // Surface loads (heat fluxes and tractions) act on free surface nodes only: the area and area vector of a
+  // surface node in contact are zero in the state handed to them (buffers kept here).
+  void maskSurface(SurfaceState& s) const;
+
+  long long& seizures() { return seizures_; }      // global, over the run (restart counter)
+  long long overflow() const { return overflow_; }  // global, over the run
+  long long surfaceNodesInContact() const { return surfaceInContact_; }  // global, last rebuild
+  long long crossEntries() const { return crossEntries_; }                // global, last rebuild
+
+ private:
+  std::vector<int> groups_, pointGroup_, nodeGroup_;
+  std::vector<double> velocity_;
+  std::vector<char> surfaceContact_;  // per owned surface node
+  mutable std::vector<double> area_, areaVector_;
+  ContactSupportInput in_;
+  long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0;
+};
+
+}  // namespace hotm
