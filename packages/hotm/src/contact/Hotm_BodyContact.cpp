@@ -10,9 +10,9 @@
 
 namespace hotm {
 
-BodyContact::BodyContact(std::vector<int> groups, const LocalDiscretization& d, NodalFields& fields,
-                         PointFields& points)
-    : groups_(std::move(groups)) {
+BodyContact::BodyContact(std::vector<int> groups, double contactDistance, const LocalDiscretization& d,
+                         NodalFields& fields, PointFields& points)
+    : groups_(std::move(groups)), distance_(contactDistance) {
   points.add({"contact_bodies", kContactSlots, std::vector<double>(kContactSlots, -1.0), kPointOutput | kPointRestart, "-",
               "contact groups (bodies) this point has seized, -1 for a free slot (docs/contact.md)"});
   if (!fields.has("contact_points")) fields.add("contact_points", 1, true, false);
@@ -35,6 +35,7 @@ const ContactSupportInput& BodyContact::input(const LocalDiscretization& d, Noda
   in_.nodeGroup = nodeGroup_.data();
   in_.slots = points.data("contact_bodies");
   in_.capture = capture;
+  in_.contactDistance = distance_;
   if (velocities) {
     fields.updateGhosts("velocity");
     auto v = fields.overlap("velocity").getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -75,6 +76,18 @@ void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, cons
   overflow_ += glob[1];
   surfaceInContact_ = glob[2];
   crossEntries_ = glob[3];
+}
+
+BodyContact::BoundaryScope::BoundaryScope(const BodyContact* c, LocalDiscretization& d) {
+  if (!c || c->surfaceContact_.size() != d.surfaceNode.size()) return;
+  d_ = &d;
+  saved_ = d.surfaceAreaVector;
+  for (std::size_t k = 0; k < c->surfaceContact_.size(); ++k)
+    if (c->surfaceContact_[k]) d.surfaceAreaVector[3 * k] = d.surfaceAreaVector[3 * k + 1] = d.surfaceAreaVector[3 * k + 2] = 0.0;
+}
+
+BodyContact::BoundaryScope::~BoundaryScope() {
+  if (d_) d_->surfaceAreaVector.swap(saved_);
 }
 
 void BodyContact::maskSurface(SurfaceState& s) const {

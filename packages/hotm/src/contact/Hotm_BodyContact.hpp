@@ -20,7 +20,8 @@ class BodyContact {
  public:
   // groups: contact group per body (contactGroups()). Registers "contact_bodies" (points) and "contact_points"
   // (nodes: how many support entries of other bodies' points hold the node; output only).
-  BodyContact(std::vector<int> groups, const LocalDiscretization& d, NodalFields& fields, PointFields& points);
+  BodyContact(std::vector<int> groups, double contactDistance, const LocalDiscretization& d, NodalFields& fields,
+              PointFields& points);
 
   // Collective (ghost updates). The filter's input for this reconnection: node groups and (with velocities)
   // the nodal velocities of the overlap copy; capture = false replays the saved seizures.
@@ -34,6 +35,22 @@ class BodyContact {
   // surface node in contact are zero in the state handed to them (buffers kept here).
   void maskSurface(SurfaceState& s) const;
 
+  // For its lifetime, d's surface area vectors are those of the free surface: zero on nodes in contact. The
+  // integration corrections (thermal and mechanical) enforce sum_p V_p grad N_a = b_a; where the supports bridge
+  // two facing surfaces, N_a spans both and their area vectors cancel, so b_a = 0 (measured: with the plain b_a a
+  // hot and a cold block in contact drifted apart, 400/300 K -> 412/288 K in 36 us, instead of meeting at 350 K).
+  class BoundaryScope {
+   public:
+    BoundaryScope(const BodyContact* c, LocalDiscretization& d);
+    ~BoundaryScope();
+    BoundaryScope(const BoundaryScope&) = delete;
+    BoundaryScope& operator=(const BoundaryScope&) = delete;
+
+   private:
+    LocalDiscretization* d_ = nullptr;
+    std::vector<double> saved_;
+  };
+
   long long& seizures() { return seizures_; }      // global, over the run (restart counter)
   long long overflow() const { return overflow_; }  // global, over the run
   long long surfaceNodesInContact() const { return surfaceInContact_; }  // global, last rebuild
@@ -45,6 +62,7 @@ class BodyContact {
   std::vector<char> surfaceContact_;  // per owned surface node
   mutable std::vector<double> area_, areaVector_;
   ContactSupportInput in_;
+  double distance_ = 0.5;
   long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "contact/Hotm_ContactSupports.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -44,6 +45,8 @@ ContactSupportStats filterContactSupports(const ContactSupportInput& in, const d
       }
       if (wsum > 0)
         for (double& c : vp) c /= wsum;
+      const double delta = in.contactDistance * spacing[q], delta2 = delta * delta;
+      const bool anyDistance = !(delta < std::numeric_limits<double>::max());
       for (std::int64_t e = begin; e < end; ++e) {
         const std::int32_t a = lists.indices[e];
         const int g = in.nodeGroup[a];
@@ -51,6 +54,15 @@ ContactSupportStats filterContactSupports(const ContactSupportInput& in, const d
         double s = 0;  // eq. 28
         for (int c = 0; c < 3; ++c) s += (in.nodeVelocity[3 * a + c] - vp[c]) * (xp[c] - nodes[3 * a + c]);
         if (!(s > 0)) continue;
+        bool touching = anyDistance;  // node a within delta of a node of p's own body in the radius
+        for (std::int64_t f = begin; f < end && !touching; ++f) {
+          const std::int32_t b = lists.indices[f];
+          if (in.nodeGroup[b] != own) continue;
+          double d2 = 0;
+          for (int c = 0; c < 3; ++c) d2 += (nodes[3 * a + c] - nodes[3 * b + c]) * (nodes[3 * a + c] - nodes[3 * b + c]);
+          touching = d2 < delta2;
+        }
+        if (!touching) continue;
         int k = 0;
         while (k < kContactSlots && slot[k] >= 0) ++k;
         if (k == kContactSlots) {

@@ -4,7 +4,9 @@
 // A material point's support holds the nodes of its own body and, within the same cut-off radius, the nodes of
 // the bodies it has seized. A point p seizes body B when some node a of B in its radius approaches it (eq. 28):
 //     (v_a - v_p) . (x_p - x_a) > 0,
-// and keeps B from then on (seizing). The capture is recorded per point and body, not per point and node: once
+// and some node of B in the radius lies within the contact distance delta = "Contact Distance" x h_p of a node of
+// p's own body in the radius (the two meshes touch there: without it a point would seize a body a whole support
+// radius, 2.8 h, away, and the bodies would stick that far apart), and keeps B from then on (seizing). The capture is recorded per point and body, not per point and node: once
 // p touches B it takes every node of B within its radius, so its support is the plain radius search over its own
 // body and the bodies it touched (a support holding only the approaching half of B's nearby nodes would be
 // lopsided; in a head-on approach all of them approach anyway). The point velocity v_p is the mean of its own
@@ -31,6 +33,7 @@ struct ContactSupportInput {
   const double* nodeVelocity = nullptr; // 3 per node (m/s); null: nothing approaches
   double* slots = nullptr;              // kContactSlots per point: seized groups, -1 free (in/out)
   bool capture = true;                  // false: keep the slots as they are (restart replay, support retries)
+  double contactDistance = 0.5;         // delta / h (-); infinity: eq. 28 within the radius alone
 };
 
 struct ContactSupportStats {

@@ -620,7 +620,7 @@ void Simulation::setup() {
                            " (the output's body_id)");
     }
     if (std::any_of(groups.begin(), groups.end(), [&](int g) { return g != groups[0]; }))
-      contact_ = std::make_unique<BodyContact>(groups, disc_, *fields_, points_);
+      contact_ = std::make_unique<BodyContact>(groups, mp.contactDistance, disc_, *fields_, points_);
   }
   reconnect(0, true);
   if (mech_) {
@@ -1071,7 +1071,10 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     loads.surfaceHeat = [&](const double* To, double* q, double* dq) { surfaceHeat(w1, w0, To, q, dq); };
     loads.pointHeat = pointHeat.empty() ? nullptr : pointHeat.data();
     loads.fixedTemperature = fixedT.empty() ? nullptr : fixedT.data();
-    const ThermalStepResult r = thermal_->step(hh, disc_, *connectivity_, pointMaterial_, Tn, T, loads);
+    const ThermalStepResult r = [&] {
+      BodyContact::BoundaryScope free(contact_.get(), disc_);  // b_a = 0 on nodes in contact
+      return thermal_->step(hh, disc_, *connectivity_, pointMaterial_, Tn, T, loads);
+    }();
     thermalTimes_[0] += r.patternSeconds;
     thermalTimes_[1] += r.assemblySeconds;
     thermalTimes_[2] += r.solveSeconds;
@@ -2533,7 +2536,10 @@ void Simulation::restoreCheckpoint() {
   reconnect(stepNow_, true);
   if (mech_) correctGradients();
   replaying_ = false;
-  if (thermal_) thermal_->finishRestart(disc_, *connectivity_);
+  if (thermal_) {
+    BodyContact::BoundaryScope free(contact_.get(), disc_);
+    thermal_->finishRestart(disc_, *connectivity_);
+  }
   updateLoadGeometry(std::numeric_limits<double>::quiet_NaN());
   // The replay moved counters and the ghost layer's reference (and may move state a module registers later):
   // everything registered comes back as saved.

@@ -31,6 +31,12 @@ ParameterSchema MeshfreeParameters::schema() {
               "point's radius approaches the point (paper eq. 28); kept from then on. Welded: every node within the "
               "radius, whatever its body (bodies closer than a support radius conduct heat and stick from step 0).")
       .oneOf({"Seizing", "Welded"});
+  s.addDouble("Contact Distance", 0.5,
+              "With Contact = Seizing: a point seizes another body only where that body's nodes in its radius come "
+              "closer than this to its own body's nodes (the meshes touch), in units of the point's spacing h; at "
+              "least the gap the meshes were made with (docs/contact.md). 1e300: the paper's eq. 28 within the "
+              "support radius alone.", "-")
+      .greaterThan(0);
   {
     ParamSpec& w = s.addDoubleArray("Welded Body Pairs",
                                     "Pairs of body ids (b0 b1 b0' b1' ...; integers, the point field body_id) that share "
@@ -60,6 +66,7 @@ MeshfreeParameters MeshfreeParameters::fromList(const Teuchos::ParameterList& p)
   m.supportRetries = p.get<int>("Support Retries");
   m.ghostSkin = p.get<double>("Ghost Skin");
   m.contact = p.get<std::string>("Contact") == "Seizing";
+  m.contactDistance = p.get<double>("Contact Distance");
   if (p.isParameter("Welded Body Pairs"))
     for (double v : p.get<Teuchos::Array<double>>("Welded Body Pairs")) m.weldedPairs.push_back(static_cast<long long>(v));
   return m;

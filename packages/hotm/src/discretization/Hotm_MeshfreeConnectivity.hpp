@@ -30,6 +30,7 @@ struct MeshfreeParameters {
   double ghostSkin = 1.0;      // in units of the largest h: ghosts are rebuilt when a node moved half of it
   bool contact = true;         // "Contact" = "Seizing": body-aware supports (contact/Hotm_ContactSupports)
   std::vector<long long> weldedPairs;  // "Welded Body Pairs": bodies that share supports from the start
+  double contactDistance = 0.5;        // "Contact Distance" (in units of the point's h)
   static ParameterSchema schema();
   static MeshfreeParameters fromList(const Teuchos::ParameterList& validated);
 };
