@@ -485,6 +485,20 @@ cases.update({
     "curvature_neighbourhood_below_spacing": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Tractions \\-> Tension\n  parameter: Curvature Neighbourhood\n  problem:   1e\\-05 m is smaller than the surface node spacing \\(3\\.604e\\-05 m, the mean distance to the nearest surface node\\)\n  allowed:   at least the node spacing; about twice it \\(7\\.208e\\-05 m\\) is best", tension('<Parameter name="Surface Tension" type="double" value="1.5"/><Parameter name="Curvature Neighbourhood" type="double" value="1e-5"/>')),
 })
 
+# --- Contact (issue 17 item 4; docs/contact.md): welded body pairs must name bodies of the mesh, in pairs.
+def welded(pairs):
+    return sub('<ParameterList name="Time">', '<ParameterList name="Meshfree"><Parameter name="Welded Body Pairs" type="Array(double)" value="'
+               + pairs + '"/></ParameterList>\n  <ParameterList name="Time">', second_box("{2e-4, 0, 0}", "{3e-4, 1e-4, 1e-4}"))
+
+cases.update({
+    "contact_welded_body_missing": (2, msg("input", "HOTM -> Meshfree", "Welded Body Pairs",
+                                           "pair 1 names body 5, but the mesh has 2 bodies (0..1)",
+                                           "pairs of two different body ids in 0..1 (the output's body_id)"), welded("{0, 5}")),
+    "contact_welded_pairs_odd": (2, msg("input", "HOTM -> Meshfree", "Welded Body Pairs",
+                                        "\"Welded Body Pairs\" has 3 entries, not a list of pairs",
+                                        "a value of type Array(double)"), welded("{0, 1, 1}")),
+})
+
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".xml"), "w") as f:
