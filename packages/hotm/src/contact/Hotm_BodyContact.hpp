@@ -19,7 +19,8 @@ class MeshfreeConnectivity;
 class BodyContact {
  public:
   // groups: contact group per body (contactGroups()). Registers "contact_bodies" (points) and "contact_points"
-  // (nodes: how many support entries of other bodies' points hold the node; output only).
+  // (nodes: in how many (point, node pair) the node touches another body, within the contact distance of a node
+  // of that body in the point's support; > 0: in contact; output only).
   BodyContact(std::vector<int> groups, double contactDistance, const LocalDiscretization& d, NodalFields& fields,
               PointFields& points);
 
@@ -31,9 +32,13 @@ class BodyContact {
   // this rebuild counted (diag: this rank's figures).
   void update(const LocalDiscretization& d, NodalFields& fields, const MeshfreeConnectivity& c,
               const ContactSupportStats& diag);
-  // Surface loads (heat fluxes and tractions) act on free surface nodes only: the area and area vector of a
-  // surface node in contact are zero in the state handed to them (buffers kept here).
-  void maskSurface(SurfaceState& s) const;
+  // Surface loads act on free surface nodes only: the area and area vector of a surface node in contact are zero
+  // in the state handed to them (buffers kept here; s.area may already be the other mask's buffer). held =
+  // false (heat fluxes): touching nodes (contact_points > 0). held = true (tractions): also the nodes that a
+  // point of another body holds in its support: the supports bridge the gap there, so for the mechanics the
+  // merged body's free surface is where no other body's support reaches (the facing surfaces of two drops
+  // under surface tension otherwise push them apart: measured, the neck stalled).
+  void maskSurface(SurfaceState& s, bool held) const;
 
   // For its lifetime, d's surface area vectors are those of the free surface: zero on nodes in contact. The
   // integration corrections (thermal and mechanical) enforce sum_p V_p grad N_a = b_a; where the supports bridge
@@ -59,11 +64,11 @@ class BodyContact {
  private:
   std::vector<int> groups_, pointGroup_, nodeGroup_;
   std::vector<double> velocity_;
-  std::vector<char> surfaceContact_;  // per owned surface node
-  mutable std::vector<double> area_, areaVector_;
+  std::vector<char> surfaceContact_, surfaceHeld_, held_;  // per owned surface node; held_: per overlap node
+  mutable std::vector<double> area_[2], areaVector_[2];
   ContactSupportInput in_;
   double distance_ = 0.5;
-  long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0;
+  long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0, localHeld_ = 0;
 };
 
 }  // namespace hotm

@@ -861,7 +861,7 @@ SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions, 
   ss.nodeSetNames = &disc_.nodeSetNames;
   ss.time = t;
   ss.stepStart = tStart;
-  if (contact_) contact_->maskSurface(ss);  // no surface load on a node in contact
+  if (contact_) contact_->maskSurface(ss, false);  // no heat flux on a node in contact
   return ss;
 }
 
@@ -880,6 +880,7 @@ void Simulation::surfaceHeat(double t, double tStart, const double* ownedT, doub
 
 SurfaceState Simulation::tractionState(std::vector<double>& positions) {
   SurfaceState ss = surfaceState(tNow_, positions, tNow_);
+  if (contact_) contact_->maskSurface(ss, true);  // no traction where another body's supports bridge the gap
   const std::size_t ns = disc_.surfaceNode.size();
   surf_.T.resize(ns);
   surf_.fl.resize(ns);
