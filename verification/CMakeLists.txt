@@ -70,3 +70,12 @@ add_test(NAME analytic_selftest
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(analytic_selftest PROPERTIES LABELS "verification;analytic" TIMEOUT 600
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# The droplet suite's contact case (f, docs/contact.md) at the CI level on 1 and 2 ranks: its own test so that
+# the droplet cases' list above stays as it is (the long level runs it with the suite).
+add_test(NAME verify_droplet_contact
+  COMMAND ${_hotm_verify} --suite droplet --level ci --ranks 1,2 --cases f
+          --hotm $<TARGET_FILE:hotm_exe> --mpiexec "${HOTM_VERIFY_MPIEXEC}"
+          --output ${CMAKE_CURRENT_BINARY_DIR}/results/droplet_contact_ci)
+set_tests_properties(verify_droplet_contact PROPERTIES LABELS "verification" PROCESSORS 2 TIMEOUT 900
+  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
