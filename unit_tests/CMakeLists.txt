@@ -159,3 +159,11 @@ foreach(np 1 2)
 endforeach()
 set_tests_properties(restart_mechanics_np1 PROPERTIES LABELS "runs;restart;mechanics;np1" TIMEOUT 600)
 set_tests_properties(restart_mechanics_np2 PROPERTIES LABELS "runs;restart;mechanics;mpi;np2" PROCESSORS 2 TIMEOUT 900)
+# Seizing contact (docs/contact.md): a restart after the bodies have seized is bit-identical on the same ranks.
+foreach(np 1 2)
+  add_test(NAME restart_contact_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py contact ${np} same
+            $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+endforeach()
+set_tests_properties(restart_contact_np1 PROPERTIES LABELS "runs;restart;contact;np1" TIMEOUT 600)
+set_tests_properties(restart_contact_np2 PROPERTIES LABELS "runs;restart;contact;mpi;np2" PROCESSORS 2 TIMEOUT 900)

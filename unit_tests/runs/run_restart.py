@@ -15,7 +15,7 @@ with `hotm --restart` against the same run done in one go:
   refuse   a changed solver tolerance and a directory without checkpoints: exit 2, the entry named, nothing written;
   ranks    (np 2) stopped on 1 rank, continued on 2: every temperature within the tolerance of docs/restart.md of
            the 2-rank run done in one go.
-usage: run_restart.py <thermal|mechanics> <np> <cases,...> <hotm> <source dir> [mpiexec and flags...]"""
+usage: run_restart.py <thermal|mechanics|contact> <np> <cases,...> <hotm> <source dir> [mpiexec and flags...]"""
 import csv, os, re, shutil, signal, subprocess, struct, sys, tempfile, time
 
 kind, np_, cases, hotm, src = sys.argv[1], int(sys.argv[2]), sys.argv[3].split(","), sys.argv[4], sys.argv[5]
@@ -38,6 +38,12 @@ if kind == "thermal":
     text = open(os.path.join(src, "unit_tests/runs/restart/laser_powder_coarse.xml")).read()
     text = text.replace("MATERIAL_FILE", os.path.join(src, "xml_inputs/materials/Ti-6Al-4V.xml"))
     stop_after = 12
+elif kind == "contact":
+    # Seizing contact (docs/contact.md): a hot block hits a cold one and sticks, 188 explicit steps with a
+    # thermal step every 1 us; stopped after the first seizures, so the restart replays seized supports from the
+    # saved contact_bodies.
+    text = open(os.path.join(src, "unit_tests/runs/restart/contact_blocks.xml")).read()
+    stop_after = 140  # the first seizure is at step 114
 else:
     # xml_inputs/examples/melting_block_slump.xml, coarse (4 x 4 x 4 elements) and 20 us long: about 105 explicit
     # steps with the phase-aware stress model (internal variables with t_n copies), the corrected gradients and a

@@ -30,7 +30,8 @@ R_EQ = 2.0 ** (1.0 / 3.0) * R
 D_INF = 0.75 * R_EQ  # two hemispheres' centroids in the coalesced sphere (s = 3 R/8 each)
 
 DESCRIPTION = f"""\
-Two pairs of bodies in one run, 500 um apart.
+Two pairs of bodies in one run, 500 um apart (the drops at the long level only: they cost three quarters of
+the run).
 
 **Blocks.** Two {L * 1e6:g} um cubes of an elastic solid (rho {RHO_S:g} kg/m^3, K {BULK_S:g} Pa, nu {NU_S:g}; c {C_S:g}
 J/(kg K), k {K_S:g} W/(m K)), {GAP * 1e6:g} um apart along x (less than a support radius, about 2.8 h = 110 um: the
@@ -55,7 +56,7 @@ mu {MU:g} Pa s), 0.1 h apart, each moving at {V_DROP:g} m/s towards the other.
 
 PARAMETERS = {"blocks": f"{L * 1e6:g} um, gap {GAP * 1e6:g} um, h {H_BLOCK * 1e6:g} um, v0 {V0:g} m/s",
               "drops": f"R {R * 1e6:g} um, h 33.3 um, mu {MU:g} Pa s, K {BULK_L:g} Pa",
-              "final time": f"CI {T_END['ci'] * 1e6:g} us, long {T_END['long'] * 1e6:g} us",
+              "final time": f"CI {T_END['ci'] * 1e6:g} us (blocks), long {T_END['long'] * 1e6:g} us (blocks and drops)",
               "Contact": "Seizing, Contact Distance 0.5 h"}
 
 JUSTIFICATION = f"""\
@@ -83,8 +84,10 @@ JUSTIFICATION = f"""\
   the no-exchange value.
 - Rank agreement (1e-5 for this case): seizing is a threshold decision (the sign of eq. 28, the contact
   distance); sums in another order on two ranks (1e-16) can move a seizure by one step, which changes the state
-  by a share of one step's motion. Measured: 2.3e-6 (the blocks' separation speed), 2.5e-8 (momentum), 1.2e-9
-  (volume), 2.5e-10 (the temperature field); 1e-5 leaves a factor 4 (not derived from first principles).
+  by a share of one step's motion. Measured: blocks alone (CI) 2.6e-8 (separation speed), 4e-11 (the
+  temperature field); with the drops in the same run (25 us, another partition) 2.3e-6 (the blocks' separation
+  speed), 2.5e-8 (momentum), 1.2e-9 (volume). 1e-5 leaves a factor 4 over the worst (not derived from first
+  principles).
 - `drop_volume` (0.01, the issue's): the drops are weakly compressible; the Laplace pressure 2 sigma / R = {2 * dc.SIGMA / R:.0f}
   Pa compresses them by p / K = {2 * dc.SIGMA / R / BULK_L:.1e}; the rest is the volume error of the OTM update.
 - `coalescence_progress`: not asserted. The drops stick and their neck grows, but the curvature fit sees each
@@ -117,10 +120,17 @@ def write_input(h, run_dir, path):
                 f'{p("Initial Temperature", "double", T)}{p("Initial Velocity", "Array(double)", [v, 0.0, 0.0])}</ParameterList>')
 
     cx = R + 0.5 * gap_drop
+    drops = _LEVEL[0] == "long"  # the drops cost three quarters of the run: long only
+    drops_geo = f'{ball("DropL", -cx)}{ball("DropR", cx)}' if drops else ""
+    drops_reg = (f'{region("DropL", "Liquid", "Liquid", 2000.0, V_DROP)}{region("DropR", "Liquid", "Liquid", 2000.0, -V_DROP)}'
+                 if drops else "")
+    tractions = (f'<ParameterList name="Tractions"><ParameterList name="Surface Tension">{p("Type", "string", "Surface Tension")}'
+                 f'{p("Surface Tension", "double", dc.SIGMA)}{p("Curvature Neighbourhood", "double", 2 * h_drop)}'
+                 '</ParameterList></ParameterList>' if drops else "")
     xml = f"""<!-- case f_contact (written by verification/droplet/f_contact/case.py) -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">{box("A", [0.0, 0.0, 0.0], [L, L, L])}{box("B", [L + GAP, 0.0, 0.0], [2 * L + GAP, L, L])}
-    {ball("DropL", -cx)}{ball("DropR", cx)}</ParameterList>
+    {drops_geo}</ParameterList>
   <ParameterList name="Materials">
     <ParameterList name="Solid">{p("Type", "string", "Constant Properties")}{p("Density", "double", RHO_S)}{p("Specific Heat", "double", C_S)}{p("Thermal Conductivity", "double", K_S)}</ParameterList>
     <ParameterList name="Liquid">{p("Type", "string", "Constant Properties")}{p("Density", "double", dc.RHO)}{p("Specific Heat", "double", 700.0)}{p("Thermal Conductivity", "double", 30.0)}{p("Melting Temperature", "double", 1900.0)}</ParameterList>
@@ -130,9 +140,9 @@ def write_input(h, run_dir, path):
     <ParameterList name="Liquid">{p("Type", "string", "Newtonian Liquid")}{p("Bulk Modulus", "double", BULK_L)}{p("Viscosity", "double", MU)}</ParameterList>
   </ParameterList>
   <ParameterList name="Regions">{region("A", "Solid", "Elastic", T_HOT, V0)}{region("B", "Solid", "Elastic", T_COLD, 0.0)}
-    {region("DropL", "Liquid", "Liquid", 2000.0, V_DROP)}{region("DropR", "Liquid", "Liquid", 2000.0, -V_DROP)}</ParameterList>
+    {drops_reg}</ParameterList>
   <ParameterList name="Mechanics">{p("Artificial Viscosity", "bool", False)}{p("Momentum Relumping", "bool", True)}</ParameterList>
-  <ParameterList name="Tractions"><ParameterList name="Surface Tension">{p("Type", "string", "Surface Tension")}{p("Surface Tension", "double", dc.SIGMA)}{p("Curvature Neighbourhood", "double", 2 * h_drop)}</ParameterList></ParameterList>
+  {tractions}
   <ParameterList name="Thermal Solver"/>
   <ParameterList name="Time">{p("Final Time", "double", t_end)}{p("Time Step", "double", 1.0e-6)}</ParameterList>
   <ParameterList name="Output">{p("Run Directory", "string", run_dir)}{p("Time History Interval", "int", 20)}
@@ -163,7 +173,7 @@ def _body_ids(m):
             ids["DropL" if c[0] < 0 else "DropR"] = k
         else:
             ids["A" if c[0] < L + 0.5 * GAP else "B"] = k
-    if sorted(ids) != ["A", "B", "DropL", "DropR"]:
+    if sorted(ids) not in (["A", "B"], ["A", "B", "DropL", "DropR"]):
         raise RuntimeError(f"could not tell the four bodies apart: {ids}")
     return ids
 
@@ -198,28 +208,31 @@ def evaluate(run_dir, h):
         vrel.append(vb - va)
         ab = (bn == ids["A"]) | (bn == ids["B"])
         px.append(float((mn[ab] * vn[ab, 0]).sum()))
-        l, r = bp == ids["DropL"], bp == ids["DropR"]
-        cl = (w[l, None] * xp[l]).sum(axis=0) / w[l].sum()
-        cr = (w[r, None] * xp[r]).sum(axis=0) / w[r].sum()
-        dist.append(float(np.linalg.norm(cr - cl)))
-        vol.append(V[l].sum() + V[r].sum())
+        if "DropL" in ids:
+            l, r = bp == ids["DropL"], bp == ids["DropR"]
+            cl = (w[l, None] * xp[l]).sum(axis=0) / w[l].sum()
+            cr = (w[r, None] * xp[r]).sum(axis=0) / w[r].sum()
+            dist.append(float(np.linalg.norm(cr - cl)))
+            vol.append(V[l].sum() + V[r].sum())
     ts, TA, TB, gap = np.array(ts), np.array(TA), np.array(TB), np.array(gap)
     apart = np.where(gap > 0.5 * np.array(hmax))[0]  # seizing needs two nodes within 0.5 h of a point
     if len(apart) < 2 or apart[-1] == ns - 1:
         raise RuntimeError(f"the blocks were never apart and then in contact (gaps {gap})")
     before = TA[apart[-1]]
     sep = abs(float(np.mean(vrel[-5:]))) / V0
-    progress = (dist[0] - dist[-1]) / (dist[0] - D_INF)
     profile = dict(x=ts * 1e6, y=TA, x_ref=ts * 1e6, y_ref=np.full_like(ts, T_EQ), xlabel="t (us)",
                    ylabel="mean temperature of block A (K)", title="hot block meets cold block", label="HOTM",
                    label_ref="(T_hot + T_cold) / 2")
-    return [
+    out = [
         dict(quantity="momentum_x", value=px[-1] / px[0], reference=1.0, tolerance=1e-12, asserted_at="every"),
         dict(quantity="separation_speed", value=sep, reference=0.0, rel_error=sep, signed_error=sep, tolerance=0.05),
         dict(quantity="insulated_before_contact", value=before, reference=T_HOT, tolerance=1e-12, asserted_at="every"),
         dict(quantity="solid_energy", value=E[-1] / E[0], reference=1.0, tolerance=2e-6, asserted_at="every"),
         dict(quantity="equilibrium_T_hot", value=TA[-1], reference=T_EQ, tolerance=1e-3, profile=profile),
         dict(quantity="equilibrium_T_cold", value=TB[-1], reference=T_EQ, tolerance=1e-3),
-        dict(quantity="drop_volume", value=vol[-1] / vol[0], reference=1.0, tolerance=0.01, asserted_at="every"),
-        dict(quantity="coalescence_progress", value=progress, reference=1.0, tolerance=None),
     ]
+    if dist:
+        progress = (dist[0] - dist[-1]) / (dist[0] - D_INF)
+        out += [dict(quantity="drop_volume", value=vol[-1] / vol[0], reference=1.0, tolerance=0.01, asserted_at="every"),
+                dict(quantity="coalescence_progress", value=progress, reference=1.0, tolerance=None)]
+    return out
