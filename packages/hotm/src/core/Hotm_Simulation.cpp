@@ -1634,7 +1634,7 @@ void Simulation::moveSurfaceGeometry() {
   }
 }
 
-void Simulation::lumpMomentum(double dt) {
+void Simulation::lumpMomentum(double /*dt: v_p comes from reconnectStage*/) {
   // Eq. 29: l_a = sum_p N_a(x_p,n+1) m_p v_p on the new connectivity (v_p: eq. 27, from reconnectStage),
   // v_a = l_a / m_a. Sums to the points' momentum exactly (partition of unity), which is the nodes' before the
   // step. With body-aware supports this is the contact force (eqs. 29-31): a point that seized another body's
