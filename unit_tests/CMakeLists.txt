@@ -171,3 +171,11 @@ add_test(NAME powder_bed_paper_4_2_example
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/powder/run_paper_bed_example.py $<TARGET_FILE:hotm_powder>
           ${PROJECT_SOURCE_DIR}/xml_inputs/examples/powder_bed_paper_4_2.xml)
 set_tests_properties(powder_bed_paper_4_2_example PROPERTIES LABELS "runs;np1;powder")
+# Seizing contact (docs/contact.md): a restart after the bodies have seized is bit-identical on the same ranks.
+foreach(np 1 2)
+  add_test(NAME restart_contact_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_restart.py contact ${np} same
+            $<TARGET_FILE:hotm_exe> ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+endforeach()
+set_tests_properties(restart_contact_np1 PROPERTIES LABELS "runs;restart;contact;np1" TIMEOUT 600)
+set_tests_properties(restart_contact_np2 PROPERTIES LABELS "runs;restart;contact;mpi;np2" PROCESSORS 2 TIMEOUT 900)
