@@ -56,14 +56,23 @@ struct Row {
   }
 };
 
-TEST(ContactSupports, OtherBodyAtRestIsLeftOut) {
-  Row r(0.3, 0.0);  // 0.3 from the nearest own node: touching, but nothing moves
+TEST(ContactSupports, OtherBodyAtRestBeyondTheContactDistanceIsLeftOut) {
+  Row r(0.6, 0.0);  // 0.6 h from the nearest own node (contact distance 0.5 h), nothing moves
   const auto st = r.filter();
   EXPECT_EQ(st.captures, 0);
   EXPECT_EQ(r.lists.offsets[1], 2);
   EXPECT_EQ(r.lists.indices[0], 0);
   EXPECT_EQ(r.lists.indices[1], 1);
   EXPECT_EQ(r.slots[0], -1.0);
+}
+
+// Touching at rest (a bed resting on its substrate, a run without mechanics): eq. 28's equality seizes.
+TEST(ContactSupports, OtherBodyTouchingAtRestIsSeized) {
+  Row r(0.3, 0.0);
+  const auto st = r.filter();
+  EXPECT_EQ(st.captures, 1);
+  EXPECT_EQ(r.lists.offsets[1], 4);
+  EXPECT_EQ(r.slots[0], 1.0);
 }
 
 TEST(ContactSupports, ApproachingAndTouchingBodyIsSeizedWithAllItsNodes) {
@@ -157,7 +166,8 @@ TEST(ContactGroups, WeldedPairsJoinBodies) {
 }
 
 // Two 100 um cubes 10 um apart (element size 40 um: the support radius, about 2.8 h, reaches across the gap).
-std::string twoBlocks(const std::string& contact) {
+// Two blocks of 100 um, h = 40 um, the second starting at x = lowerB (m).
+std::string twoBlocks(const std::string& contact, double lowerB) {
   return R"X(<ParameterList name="HOTM">
   <ParameterList name="Geometry">
     <ParameterList name="A"><Parameter name="Type" type="string" value="Box"/>
@@ -165,8 +175,8 @@ std::string twoBlocks(const std::string& contact) {
       <Parameter name="Upper Corner" type="Array(double)" value="{1e-4, 1e-4, 1e-4}"/>
       <Parameter name="Element Size" type="double" value="4e-5"/></ParameterList>
     <ParameterList name="B"><Parameter name="Type" type="string" value="Box"/>
-      <Parameter name="Lower Corner" type="Array(double)" value="{1.1e-4, 0, 0}"/>
-      <Parameter name="Upper Corner" type="Array(double)" value="{2.1e-4, 1e-4, 1e-4}"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{)X" + std::to_string(lowerB) + R"X(, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{)X" + std::to_string(lowerB + 1e-4) + R"X(, 1e-4, 1e-4}"/>
       <Parameter name="Element Size" type="double" value="4e-5"/></ParameterList>
   </ParameterList>
   <ParameterList name="Materials"><ParameterList name="Steel"><Parameter name="Type" type="string" value="Constant Properties"/>
@@ -196,8 +206,8 @@ double supportEntries(const hotm::Simulation& sim, int body) {
   return g;
 }
 
-std::unique_ptr<hotm::Simulation> setUp(const std::string& contact) {
-  const std::string text = twoBlocks(contact);
+std::unique_ptr<hotm::Simulation> setUp(const std::string& contact, double lowerB = 1.3e-4) {
+  const std::string text = twoBlocks(contact, lowerB);
   auto sim = std::make_unique<hotm::Simulation>(hotm::parseInputText(text, "ut_ContactSupports.xml"),
                                                 "ut_ContactSupports.xml", text, Tpetra::getDefaultComm());
   sim->setQuiet(true);
@@ -218,6 +228,13 @@ TEST(ContactSupports, BodiesAtRestShareNoNodesWhateverTheRanks) {
   EXPECT_FALSE(welded->pointFields().has("contact_bodies"));
   const double* slots = seizing->pointFields().data("contact_bodies");
   for (std::size_t i = 0; i < kContactSlots * seizing->discretization().mpBody.size(); ++i) EXPECT_EQ(slots[i], -1.0);
+  // 10 um apart (below the contact distance, 20 um) at rest, they touch: points near the gap seize.
+  const auto touching = setUp("", 1.1e-4);
+  const double* ts = touching->pointFields().data("contact_bodies");
+  int seized = 0, all = 0;
+  for (std::size_t i = 0; i < kContactSlots * touching->discretization().mpBody.size(); ++i) seized += ts[i] >= 0;
+  Teuchos::reduceAll(*Tpetra::getDefaultComm(), Teuchos::REDUCE_SUM, seized, Teuchos::outArg(all));
+  EXPECT_GT(all, 0);
   // Welded by pair: the same supports as Welded.
   const auto pair = setUp(R"X(<Parameter name="Welded Body Pairs" type="Array(double)" value="{1, 0}"/>)X");
   EXPECT_EQ(supportEntries(*pair, 0), wa);

@@ -43,6 +43,9 @@ const ContactSupportInput& BodyContact::input(const LocalDiscretization& d, Noda
     for (LO i = 0; i < nl; ++i)
       for (int c = 0; c < 3; ++c) velocity_[3 * i + c] = v(i, c);
     in_.nodeVelocity = velocity_.data();
+  } else {  // no mechanics: every body at rest, so touching bodies seize each other (the test's equality)
+    velocity_.assign(3 * static_cast<std::size_t>(nl), 0.0);
+    in_.nodeVelocity = velocity_.data();
   }
   return in_;
 }

@@ -24,7 +24,7 @@ class BodyContact {
   BodyContact(std::vector<int> groups, double contactDistance, const LocalDiscretization& d, NodalFields& fields,
               PointFields& points);
 
-  // Collective (ghost updates). The filter's input for this reconnection: node groups and (with velocities)
+  // Collective (ghost updates). The filter's input for this reconnection: node groups and (with velocities; zero without)
   // the nodal velocities of the overlap copy; capture = false replays the saved seizures.
   const ContactSupportInput& input(const LocalDiscretization& d, NodalFields& fields, PointFields& points,
                                    bool velocities, bool capture);

@@ -53,7 +53,7 @@ ContactSupportStats filterContactSupports(const ContactSupportInput& in, const d
         if (g == own || seized(slot, g)) continue;
         double s = 0;  // eq. 28
         for (int c = 0; c < 3; ++c) s += (in.nodeVelocity[3 * a + c] - vp[c]) * (xp[c] - nodes[3 * a + c]);
-        if (!(s > 0)) continue;
+        if (!(s >= 0)) continue;  // approaching, or at rest relative to p (see the header)
         bool touching = anyDistance;  // node a within delta of a node of p's own body in the radius
         for (std::int64_t f = begin; f < end && !touching; ++f) {
           const std::int32_t b = lists.indices[f];

@@ -2,8 +2,11 @@
 // Body-aware supports: the OTM seizing contact of the paper's sec. 3.2 (eqs. 27-31; docs/contact.md).
 //
 // A material point's support holds the nodes of its own body and, within the same cut-off radius, the nodes of
-// the bodies it has seized. A point p seizes body B when some node a of B in its radius approaches it (eq. 28):
-//     (v_a - v_p) . (x_p - x_a) > 0,
+// the bodies it has seized. A point p seizes body B when some node a of B in its radius approaches it (eq. 28) or
+// is at rest relative to it:
+//     (v_a - v_p) . (x_p - x_a) >= 0
+// (the paper's strict inequality would leave bodies that touch at rest apart for ever: a powder bed resting on its
+// substrate before the laser arrives, every run without mechanics, where all velocities are zero),
 // and some node of B in the radius lies within the contact distance delta = "Contact Distance" x h_p of a node of
 // p's own body in the radius (the two meshes touch there: without it a point would seize a body a whole support
 // radius, 2.8 h, away, and the bodies would stick that far apart), and keeps B from then on (seizing). The capture is recorded per point and body, not per point and node: once

@@ -725,7 +725,7 @@ void Simulation::reconnect(long long step, bool force) {
     if (replaying_) lambda.assign(w, w + n3);
     else if (lambda.size() == n3) std::copy(lambda.begin(), lambda.end(), w);
     else std::fill(w, w + n3, 0.0);
-    // Body-aware supports: seizures from the nodal velocities (mechanics only); a restart replays the saved ones.
+    // Body-aware supports: seizures from the nodal velocities (all at rest without mechanics); a restart replays the saved ones.
     const ContactSupportInput* ci = contact_ ? &contact_->input(disc_, *fields_, points_, mech_ != nullptr, !replaying_) : nullptr;
     diag = connectivity_->rebuild(disc_.mpX.data(), disc_.mpSpacing.data(), disc_.mpGid.data(), disc_.mpGid.size(),
                                   overlapX_.data(), disc_.nodeGid.data(), static_cast<std::size_t>(nl), ci);
