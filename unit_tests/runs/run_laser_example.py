@@ -2,13 +2,25 @@
 """The main job's input, shortened to its first 40 us, on 1 and on 2 ranks: it must run, close its energy balance
 (backward Euler: heat input = enthalpy change), stay below 5000 K (evaporation bounds the surface temperature),
 write the melt-pool metrics, and give the same metrics on both rank counts.
-usage: run_laser_example.py <example.xml> <hotm> <mpiexec> [mpi flags...]"""
+The main job is thermo-mechanical; with --thermal-only (the CI test) its Mechanics, Tractions and Stress Models
+lists are taken out, so that this checks its thermal part and metrics in seconds: with the mechanics, 40 us are
+~1,300 explicit steps per run, minutes each on 2 cores (docs/main_job.md).
+usage: run_laser_example.py [--thermal-only] <example.xml> <hotm> <mpiexec> [mpi flags...]"""
 import csv, os, re, subprocess, sys, tempfile
 
-example, hotm, mpiexec, flags = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+args = sys.argv[1:]
+thermal_only = args[0] == "--thermal-only"
+if thermal_only:
+    args = args[1:]
+example, hotm, mpiexec, flags = args[0], args[1], args[2], args[3:]
 text = open(example).read()
 text, n = re.subn(r'(<Parameter name="Final Time" type="double" value=")[^"]*', r'\g<1>4e-5', text)
 assert n == 1, "the example has no Final Time to shorten"
+if thermal_only:
+    for name in ("Mechanics", "Tractions", "Stress Models"):
+        text, n = re.subn(r'\n *<ParameterList name="' + name + r'">.*?\n  </ParameterList>', "", text, count=1, flags=re.S)
+        assert n == 1, f"the example has no top-level {name} list to take out"
+    text = re.sub(r'<Parameter name="Stress Model" type="string" value="[^"]*"/>', "", text)
 # The copy runs elsewhere: relative file names (the material file) are resolved against the example's directory.
 here = os.path.dirname(os.path.abspath(example))
 text = re.sub(r'(<Parameter name="File" type="string" value=")([^"/][^"]*)',
