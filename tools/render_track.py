@@ -1,9 +1,10 @@
 """Renders the melt track of a HOTM run headless with ParaView (pvpython) to a PNG: the material points at one
 output time, the half y > 0 cut away along the scan axis so that the cross-section through the track shows how
 far the particles have flowed into the substrate, coloured by temperature (K), and a second view of the cut face
-coloured by the liquid fraction (phase). The material points are drawn as points (HOTM writes point sets; no
+coloured by the liquid fraction (<out>_section.png). The material points are drawn as points (HOTM writes point sets; no
 cells are reconstructed), so the picture shows the discretization as it is.
-usage: pvpython tools/render_track.py <run>/fields.xmf <out.png> [--time T] [--tmax K]
+usage: xvfb-run -a pvpython tools/render_track.py <run>/fields.xmf <out.png> [--time T] [--tmax K]
+  (Debian's ParaView renders through X: without a display, run it under xvfb-run, package xvfb)
   --time T: the output time to draw (s; default the last one); --tmax: the top of the colour scale (K, default
   3315, Ti-6Al-4V's boiling temperature in the main job)."""
 import argparse
@@ -58,7 +59,7 @@ clip.Invert = 1
 clip.Crinkleclip = 1
 
 
-def view(field, lo, hi, title, camera_pos, label):
+def view(field, lo, hi, title, camera_pos, label, scale):
     v = CreateView("RenderView")
     v.ViewSize = [1400, 620]
     v.Background = [1, 1, 1]
@@ -87,21 +88,25 @@ def view(field, lo, hi, title, camera_pos, label):
     td.Color = [0, 0, 0]
     td.FontSize = 14
     td.WindowLocation = "Upper Left Corner"
-    v.CameraFocalPoint = [0.0, 0.0, 0.0]
-    v.CameraPosition = camera_pos
+    Render(v)  # the first render resets the camera: set it afterwards
+    b = grid.GetBounds()
+    centre = [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])]
+    v.CameraFocalPoint = centre
+    v.CameraPosition = [centre[i] + camera_pos[i] for i in range(3)]
     v.CameraViewUp = [0.0, 0.0, 1.0]
-    v.ResetCamera(False)
     v.CameraParallelProjection = 1
+    # Half the view's height (m): the run's x extent fills the width (aspect 1400 / 620), with a margin.
+    v.CameraParallelScale = scale * (b[1] - b[0])
     Render(v)
     return v
 
 
 label = f"t = {1e6 * t:.1f} us"
 v1 = view("temperature", 293.15, args.tmax, "temperature (K)", [-300e-6, -500e-6, 260e-6],
-          label + ": material points, half y > 0 cut away")
+          label + ": material points, half y > 0 cut away", 0.36)
 out1 = args.png
 SaveScreenshot(out1, v1, ImageResolution=[1400, 620])
-v2 = view("phase", 0.0, 1.0, "liquid fraction", [0.0, -600e-6, 0.0], label + ": the cut face y = 0 (scan axis)")
+v2 = view("liquid_fraction" if grid.GetPointData().HasArray("liquid_fraction") else "phase", 0.0, 1.0, "liquid fraction", [0.0, -600e-6, 0.0], label + ": the cut face y = 0 (scan axis)", 0.28)
 root, ext = os.path.splitext(args.png)
 out2 = root + "_section" + ext
 SaveScreenshot(out2, v2, ImageResolution=[1400, 620])
