@@ -109,10 +109,9 @@ foreach(variant Assembled:assembled_operator:energy_balance.xml:energy_run
   set_tests_properties(thermal_${name}_np2 PROPERTIES LABELS "thermal;mpi;np2" PROCESSORS 2)
 endforeach()
 
-# The main job's input (xml_inputs/examples/laser_track_on_powder.xml), shortened, on 1 and 2 ranks: its thermal
-# part (the mechanics taken out: with it, 40 us are ~1,300 explicit steps per run).
+# The main job's input (xml_inputs/examples/laser_track_on_powder.xml), shortened, on 1 and 2 ranks.
 add_test(NAME laser_example_np1_np2
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py --thermal-only
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py
           ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder.xml $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROCESSORS 2)
 

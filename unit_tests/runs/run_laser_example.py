@@ -2,9 +2,9 @@
 """The main job's input, shortened to its first 40 us, on 1 and on 2 ranks: it must run, close its energy balance
 (backward Euler: heat input = enthalpy change), stay below 5000 K (evaporation bounds the surface temperature),
 write the melt-pool metrics, and give the same metrics on both rank counts.
-The main job is thermo-mechanical; with --thermal-only (the CI test) its Mechanics, Tractions and Stress Models
-lists are taken out, so that this checks its thermal part and metrics in seconds: with the mechanics, 40 us are
-~1,300 explicit steps per run, minutes each on 2 cores (docs/main_job.md).
+For a thermo-mechanical input (xml_inputs/examples/laser_track_melt.xml, the main job's successor), --thermal-only
+takes out its Mechanics, Tractions and Stress Models lists, so that this checks its thermal part and metrics in
+seconds: with the mechanics, 40 us are ~1,300 explicit steps per run, minutes each on 2 cores (docs/main_job.md).
 usage: run_laser_example.py [--thermal-only] <example.xml> <hotm> <mpiexec> [mpi flags...]"""
 import csv, os, re, subprocess, sys, tempfile
 

@@ -1,8 +1,7 @@
-<!-- The thermal-only laser example (laser_track_on_powder.xml before it gained mechanics, docs/main_job.md) with
-     its bed from the "Powder Bed" geometry: the same five particles, read from laser_track_particles.csv, each
-     meshed as a body of its own, on a substrate graded from 6 um at its top to 12 um (that example's substrate was
-     a uniform 8 um Box, 240 x 160 x 50 um). Everything else is as that example was: heat conduction only, the same
-     process, material, evaporation and loads (laser_track_on_powder.xml's comment describes them). The particles
+<!-- The laser example (laser_track_on_powder.xml) with its bed from the "Powder Bed" geometry: the same five
+     particles, read from laser_track_particles.csv, each meshed as a body of its own, on a substrate graded from
+     6 um at its top to 12 um (the example's own substrate is a uniform 8 um Box). Everything else is the example's:
+     its comment describes the process, the material, the evaporation and what to open in ParaView. The particles
      lie 1 um above the substrate, more than the contact gap, so none is cut. -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">
