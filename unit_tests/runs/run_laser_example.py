@@ -38,7 +38,7 @@ results = {}
 with tempfile.TemporaryDirectory() as work:
     for np_ in (1, 2):
         xml = os.path.join(work, f"laser_np{np_}.xml")
-        open(xml, "w").write(text.replace('value="laser_track_on_powder"', f'value="laser_np{np_}"'))
+        open(xml, "w").write(re.sub(r'(<Parameter name="Run Directory" type="string" value=")[^"]*', rf'\g<1>laser_np{np_}', text))
         cmd = [mpiexec, *flags, "-np", str(np_), hotm, xml]
         run = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
         check(run.returncode == 0, f"np{np_}: exit code {run.returncode}")
