@@ -1,6 +1,10 @@
 #pragma once
-// Wall-clock time per named phase of a run (setup, geometry, partition, step, output...), for the summary.
-#include <chrono>
+// Time per named phase of a run (setup, geometry, partition, step, output...), for the summary. Wall-clock time,
+// or with the environment variable HOTM_PHASE_CLOCK=cpu the calling thread's CPU time (benchmarks on a machine
+// shared with other jobs, where wall time counts their share too).
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,15 +13,29 @@ namespace hotm {
 
 class PhaseTimer {
  public:
+  // Seconds on the phase clock (wall or thread CPU time, see above).
+  static double now() {
+    static const bool cpu = [] {
+      const char* e = std::getenv("HOTM_PHASE_CLOCK");
+      return e != nullptr && std::strcmp(e, "cpu") == 0;
+    }();
+    timespec ts;
+    clock_gettime(cpu ? CLOCK_THREAD_CPUTIME_ID : CLOCK_MONOTONIC, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+  static const char* clockName() {
+    const char* e = std::getenv("HOTM_PHASE_CLOCK");
+    return e != nullptr && std::strcmp(e, "cpu") == 0 ? "thread CPU time" : "wall time";
+  }
   class Scope {
    public:
-    Scope(PhaseTimer& t, const std::string& name) : t_(t), name_(name), start_(std::chrono::steady_clock::now()) {}
-    ~Scope() { t_.add(name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()); }
+    Scope(PhaseTimer& t, const std::string& name) : t_(t), name_(name), start_(now()) {}
+    ~Scope() { t_.add(name_, now() - start_); }
 
    private:
     PhaseTimer& t_;
     std::string name_;
-    std::chrono::steady_clock::time_point start_;
+    double start_;
   };
   void add(const std::string& name, double seconds) {
     if (!totals_.count(name)) order_.push_back(name);

@@ -615,11 +615,7 @@ void Simulation::setup() {
     setupMechanics();
     points_.addView({"mechanical_heat", 1, {}, kPointRestart, "J", "dissipated energy since the last thermal step"},
                     &mechHeat_);
-    fields_->addState({"mechanics_correction_warm_start", 3,
-                       [this](std::vector<double>& out) {
-                         if (mechWarmIn_.size() == out.size()) out = mechWarmIn_;
-                       },
-                       [this](const std::vector<double>& in) { mechWarmIn_ = in; }});
+    registerCorrectionRestart();
   }
   updateLoadGeometry(0);
   if (meltPool_) {
@@ -1437,46 +1433,80 @@ void Simulation::nodalMomenta(double out[6]) {
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 6, loc, out);
 }
 
+void Simulation::registerCorrectionRestart() {
+  // The correction's warm start before its last call and its kept coarse level after it: a restart redoes that
+  // call from them (correctGradients), bit for bit.
+  fields_->addState({"mechanics_correction_warm_start", 3,
+                     [this](std::vector<double>& out) {
+                       if (mechWarmIn_.size() == out.size()) out = mechWarmIn_;
+                     },
+                     [this](const std::vector<double>& in) { mechWarmIn_ = in; }});
+  fields_->addState({"mechanics_correction_coarse", SymmetricCorrection::kCoarseNodal,
+                     [this](std::vector<double>& out) {
+                       std::vector<double> global;
+                       if (mechCorrection_) mechCorrection_->saveCoarse(global, out);
+                       else std::fill(out.begin(), out.end(), 0.0);
+                     },
+                     [this](const std::vector<double>& in) { mechCoarseNodal_ = in; }});
+  restart_.addDoubles("mechanics_correction_coarse", &mechCoarseGlobal_);
+  restart_.addCount("correction_connectivities", &correctionCalls_);
+  restart_.addCount("correction_coarse_builds", &correctionCoarseBuilds_);
+  restart_.addDouble("correction_largest_defect", &correctionMaxDefect_);
+}
+
 void Simulation::correctGradients() {
   // The symmetric correction of the current connectivity (Mechanics/Corrected Gradients), used by the next
-  // kinematic update and by the forces. Its CG is preconditioned by the two-level (Jacobi + piecewise-linear
-  // coarse) preconditioner; where that stalls (seen on a box of 4 x 3 x 2 elements under a homogeneous
-  // deformation: 2000 iterations at a residual of 4e-4 from the first moved step, then the run exploded, while
-  // Jacobi alone converged in 18) the solve is redone with Jacobi alone, which then serves the rest of the run.
+  // kinematic update and by the forces. It reuses the last xi while its defect stays below Correction Reuse
+  // Tolerance and solves otherwise. Its CG is preconditioned by the two-level (Jacobi + piecewise-linear coarse)
+  // preconditioner; where that stalls (seen on a box of 4 x 3 x 2 elements under a homogeneous deformation: 2000
+  // iterations at a residual of 4e-4 from the first moved step, then the run exploded, while Jacobi alone
+  // converged in 18) the solve is redone with Jacobi alone, which then serves the rest of the run.
   if (!mech_->settings().correctedGradients) return;
   PhaseTimer::Scope scope(timer_, "gradient correction");
-  const double tol = mech_->settings().correctionTolerance;
+  const double tol = mech_->settings().correctionTolerance, reuse = mech_->settings().correctionReuseTolerance;
   const std::size_t no = static_cast<std::size_t>(disc_.numOwnedNodes);
-  // The warm start before the solve is restart state (a restart redoes this solve from it).
+  // The warm start before the call is restart state (a restart redoes this call from it), and so is the kept
+  // coarse level after it (the call used it as it is then, or built it).
   const auto solve = [&](SymmetricCorrection& corr) {
     WarmStart& warm = corr.warmStart();
     if (replaying_) {
       warm.gid.assign(disc_.nodeGid.begin(), disc_.nodeGid.begin() + static_cast<std::ptrdiff_t>(no));
       warm.x = mechWarmIn_;
+      if (&corr == mechCorrection_.get()) corr.loadCoarse(disc_, mechCoarseGlobal_, mechCoarseNodal_);
     } else {
       mechWarmIn_ = warm.x.size() == 3 * no ? warm.x : std::vector<double>(3 * no, 0.0);
     }
-    return corr.compute(disc_, *connectivity_);
+    const SymmetricCorrectionStats st = corr.compute(disc_, *connectivity_, replaying_);
+    if (st.coarseBuilt) ++correctionCoarseBuilds_;
+    if (&corr == mechCorrection_.get() && corr.coarseVersion() != mechCoarseVersion_) {
+      std::vector<double> nodal;
+      corr.saveCoarse(mechCoarseGlobal_, nodal);
+      mechCoarseVersion_ = corr.coarseVersion();
+    }
+    return st;
   };
   SymmetricCorrectionStats cs;
-  ++correctionSolves_;
+  ++correctionCalls_;
   if (correctionFallbacks_ == 0) {
-    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(tol, 2000);
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(tol, 2000, true, 4.0, 1500, reuse);
     cs = solve(*mechCorrection_);
     correctionIterations_ += cs.iterations;
+    if (cs.solved) ++correctionSolves_;
     activeCorrection_ = mechCorrection_.get();
   }
   if (correctionFallbacks_ > 0 || !cs.converged) {
     if (correctionFallbacks_ == 0)
       log_.line("note: the gradient correction's two-level CG did not converge (residual " + sci(cs.finalResidual, 3) +
                 " after " + std::to_string(cs.iterations) + " iterations); Jacobi-preconditioned CG from now on");
-    if (!jacobiCorrection_) jacobiCorrection_ = std::make_unique<SymmetricCorrection>(tol, 5000, false);
+    if (!jacobiCorrection_) jacobiCorrection_ = std::make_unique<SymmetricCorrection>(tol, 5000, false, 4.0, 1500, reuse);
     cs = solve(*jacobiCorrection_);
     correctionIterations_ += cs.iterations;
+    if (cs.solved) ++correctionSolves_;
     ++correctionFallbacks_;
     activeCorrection_ = jacobiCorrection_.get();
   }
   if (!cs.converged) ++correctionUnconverged_;
+  correctionMaxDefect_ = std::max(correctionMaxDefect_, cs.finalResidual);
 }
 
 const double* Simulation::forceGradients() const {
@@ -2205,9 +2235,12 @@ RunSummary Simulation::runLoop() {
     log_.line("mechanics: stored energy " + sci(mq[0], 6) + " J, dissipated " + sci(mq[1], 6) + " J, gravity potential " +
               sci(mq[2], 6) + " J, traction work " + sci(mq[3], 6) + " J; balance KE + W + potential + dissipated - work " +
               sci(g[5] + mq[0] + mq[2] + mq[1] - mq[3], 6) + " J (initial " + sci(initialMechBalance_, 6) + " J)");
-    if (correctionSolves_ > 0)
-      log_.line("  gradient correction: " + std::to_string(correctionSolves_) + " solves, " +
-                fixed(double(correctionIterations_) / double(correctionSolves_), 1) + " CG iterations per solve, " +
+    if (correctionCalls_ > 0)
+      log_.line("  gradient correction: " + std::to_string(correctionCalls_) + " connectivities, " +
+                std::to_string(correctionSolves_) + " solves, " +
+                fixed(double(correctionIterations_) / double(std::max(1LL, correctionSolves_)), 1) +
+                " CG iterations per solve, " + std::to_string(correctionCoarseBuilds_) + " coarse levels built, largest defect used " +
+                sci(correctionMaxDefect_) + ", " +
                 std::to_string(correctionUnconverged_) + " not converged to Correction Tolerance, " +
                 std::to_string(correctionFallbacks_) + " with Jacobi-preconditioned CG");
     long long left = 0;
@@ -2243,7 +2276,7 @@ RunSummary Simulation::runLoop() {
               fixed(us * thermalTimes_[0], 3) + ", assembly " + fixed(us * thermalTimes_[1], 3) + ", solve " +
               fixed(us * thermalTimes_[2], 3) + ", residual " + fixed(us * thermalTimes_[3], 3));
   }
-  log_.line("time per phase (rank 0):");
+  log_.line(std::string("time per phase (rank 0, ") + PhaseTimer::clockName() + "):");
   for (const auto& n : timer_.names()) log_.line("  " + n + ": " + fixed(timer_.total(n), 3) + " s");
   if (step > 0 && disc_.numGlobalPoints > 0) {
     // Rank 0's times times the rank count: core-microseconds if the ranks are balanced. The connectivity is built

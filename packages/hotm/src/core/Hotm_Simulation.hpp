@@ -179,7 +179,8 @@ class Simulation {
   std::vector<double> bcVelocity_;
   double nextMechDt_ = 0, tThermal_ = 0, dissipated_ = 0, tractionWork_ = 0, mechHeatIntegral_ = 0;
   long long sinceThermal_ = 0, plannedSteps_ = 0, correctionIterations_ = 0, correctionSolves_ = 0,
-            correctionUnconverged_ = 0;
+            correctionUnconverged_ = 0, correctionCalls_ = 0, correctionCoarseBuilds_ = 0;
+  double correctionMaxDefect_ = 0;  // the largest divergence-theorem defect the corrected gradients were used with
   double tNow_ = 0, initialMechBalance_ = 0;
   std::unique_ptr<class SymmetricCorrection> mechCorrection_, jacobiCorrection_;  // two-level CG, its fallback
   const SymmetricCorrection* activeCorrection_ = nullptr;  // whose gradients the forces and dF use
@@ -208,6 +209,9 @@ class Simulation {
   std::vector<long long> lastOutputStep_;
   std::vector<std::string> writerStates_;         // restart: each writer's state from the checkpoint
   std::vector<double> mechWarmIn_;                // the mechanics correction's warm start before its last solve
+  std::vector<double> mechCoarseGlobal_, mechCoarseNodal_;  // its kept coarse level (restart state)
+  long long mechCoarseVersion_ = -1;              // the coarse level's version mechCoarseGlobal_ holds
+  void registerCorrectionRestart();               // the correction's restart state
   std::vector<GO> surfaceNodeGid_;                // global id of each owned surface node (checkpoint set)
 };
 

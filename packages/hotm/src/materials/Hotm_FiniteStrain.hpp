@@ -30,8 +30,24 @@ inline Spectral spectral(const Mat3& S) {
 inline Mat3 compose(const Spectral& s, const Vec3& f) { return s.vectors * f.asDiagonal() * s.vectors.transpose(); }
 
 // Spatial Hencky strain e = 1/2 log(A A^T) (eq. 35 in its spatial form; same eigenvalues as 1/2 log(A^T A)).
+// Near the identity (the step's incremental dF: |A A^T - I| <= 1/16) by the series log(I + X) = sum_k (-1)^(k+1)
+// X^k / k, summed until the remainder bound |X|^(k+1) / ((k+1)(1 - |X|)) (Frobenius norm) is below 1e-17 |X|,
+// i.e. to round-off, at most 14 terms; elsewhere by the spectral decomposition (several times dearer).
 inline Mat3 henckyStrain(const Mat3& A) {
-  const Spectral s = spectral(A * A.transpose());
+  const Mat3 B = A * A.transpose();
+  const Mat3 X = B - Mat3::Identity();
+  const double x = X.norm();
+  if (x <= 1.0 / 16.0) {
+    Mat3 sum = X, power = X;
+    double bound = x;  // |X|^k
+    for (int k = 2; x * bound > 1e-17 * x * (k * (1.0 - x)); ++k) {
+      power = power * X;
+      bound *= x;
+      sum += ((k % 2 == 0) ? -1.0 / k : 1.0 / k) * power;
+    }
+    return 0.25 * (sum + sum.transpose());  // 1/2 log(B), symmetric to round-off
+  }
+  const Spectral s = spectral(B);
   return compose(s, (0.5 * s.values.array().log()).matrix());
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "materials/Hotm_FiniteStrain.hpp"
 #include "materials/Hotm_StressModel.hpp"
 #include "parallel/Hotm_Distribution.hpp"
 
@@ -49,9 +50,18 @@ ParameterSchema MechanicsSettings::schema() {
             "Internal forces with the symmetric integration correction's gradients, which pass the mechanical patch "
             "test (a uniform stress loads only boundary nodes); false: the plain LME gradients.");
   s.addDouble("Correction Tolerance", 1e-4,
-              "Relative tolerance of the symmetric correction's CG solve (warm-started from the last step; a step whose "
-              "residual is already below it costs no iteration). The mechanical patch test holds to about this "
-              "fraction: a uniform stress loads interior nodes by ~tolerance times the boundary nodes' force.", "-")
+              "Relative tolerance of the symmetric correction's CG solve, |r - L xi| / |r| (warm-started from the last "
+              "solution), when one is needed (see Correction Reuse Tolerance).", "-")
+      .positive()
+      .lessThan(1.0);
+  s.addDouble("Correction Reuse Tolerance", 1e-4,
+              "On each new connectivity the corrected gradients are first formed with the last solution xi, and CG runs "
+              "only if their divergence-theorem defect |r - L xi| / |r| exceeds this (values below Correction Tolerance "
+              "count as it). The mechanical patch test holds to about the defect used: a uniform stress loads interior "
+              "nodes by ~defect times what the plain LME gradients would; the run log reports the largest defect used. "
+              "The defect grows about in proportion to the node motion since the last solve over h; 1e-2 solves about "
+              "three times less often on the mechanics benchmark (docs/mechanics.md, Speed).",
+              "-")
       .positive()
       .lessThan(1.0);
   s.addBool("Momentum Relumping", false,
@@ -107,6 +117,7 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   m.relumpMomentum = p.get<bool>("Momentum Relumping");
   m.surfaceGeometry = p.get<std::string>("Surface Geometry");
   m.correctionTolerance = p.get<double>("Correction Tolerance");
+  m.correctionReuseTolerance = p.get<double>("Correction Reuse Tolerance");
   return m;
 }
 
@@ -137,22 +148,6 @@ void ExplicitMechanics::setup(const LocalDiscretization& d, PointFields& pf,
   }
 }
 
-namespace {
-// log(dF dF^T) / 2 = the incremental logarithmic (Hencky) strain, symmetric; its rate is d (eq. 34).
-void halfLogLeftStretch(const double* dF, double out[9]) {
-  Eigen::Matrix3d A;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) A(i, j) = dF[3 * i + j];
-  const Eigen::Matrix3d B = A * A.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(B);
-  Eigen::Vector3d l = es.eigenvalues();
-  for (int k = 0; k < 3; ++k) l(k) = 0.5 * std::log(std::max(l(k), 1e-300));
-  const Eigen::Matrix3d L = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out[3 * i + j] = L(i, j);
-}
-}  // namespace
 
 StressReport ExplicitMechanics::updateStress(const LocalDiscretization& d, PointFields& pf, const double* dF, double dt) {
   double* sigma = pf.data("stress");
@@ -204,8 +199,8 @@ StressReport ExplicitMechanics::updateStress(const LocalDiscretization& d, Point
       if (du < 0) {
         const double dnu = std::max(0.0, 0.75 * h * d.mpDensity[p] * (s_.c1 * c[p] - s_.c2 * du) - nu[p]);
         if (dnu > 0) {
-          double e[9];
-          halfLogLeftStretch(f, e);
+          double e[9];  // log(dF dF^T) / 2, the incremental Hencky strain; its rate is d (eq. 34)
+          strain::store(strain::henckyStrain(strain::load(f)), e);
           double dd = 0;
           for (int k = 0; k < 9; ++k) {
             sigma[9 * p + k] += 2.0 * dnu * e[k] / dt;

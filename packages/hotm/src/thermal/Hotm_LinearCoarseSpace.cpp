@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -270,12 +271,79 @@ void LinearAggregationCoarseSpace::build(const LocalDiscretization& d, const Mes
       Q(r, j) = Q(r, j) / nrm;  // nrm >= 1: every column keeps a unit entry per aggregate
     }
   }
-  Eigen::SparseMatrix<double> A(nc, nc);
-  A.setFromTriplets(entries.begin(), entries.end());
-  factor_.compute(A);
+  matrix_.resize(nc, nc);
+  matrix_.setFromTriplets(entries.begin(), entries.end());
+  matrix_.makeCompressed();
+  factor();
+}
+
+void LinearAggregationCoarseSpace::factor() {
+  factor_.compute(matrix_);
   if (factor_.info() != Eigen::Success)
-    throw std::runtime_error("coarse space: the factorization of the " + std::to_string(nc) +
+    throw std::runtime_error("coarse space: the factorization of the " + std::to_string(matrix_.rows()) +
                              "-function piecewise-linear coarse operator failed");
+}
+
+void LinearAggregationCoarseSpace::save(std::vector<double>& global, std::vector<double>& nodal) const {
+  // Integers as doubles: exact below 2^53.
+  const int nc = static_cast<int>(matrix_.rows());
+  const std::int64_t nnz = matrix_.nonZeros();
+  global.insert(global.end(), {double(na_), H_, double(numComponents_), double(nnz)});
+  global.insert(global.end(), component_.begin(), component_.end());
+  global.insert(global.end(), pinned_.begin(), pinned_.end());
+  global.insert(global.end(), null_.begin(), null_.end());
+  global.insert(global.end(), matrix_.outerIndexPtr(), matrix_.outerIndexPtr() + nc + 1);
+  global.insert(global.end(), matrix_.innerIndexPtr(), matrix_.innerIndexPtr() + nnz);
+  global.insert(global.end(), matrix_.valuePtr(), matrix_.valuePtr() + nnz);
+  const std::size_t no = ownedAggregate_.size();
+  nodal.resize(4 * no);
+  for (std::size_t a = 0; a < no; ++a) {
+    nodal[4 * a] = ownedAggregate_[a];
+    for (int k = 0; k < 3; ++k) nodal[4 * a + 1 + k] = ownedPhi_[3 * a + k];
+  }
+}
+
+void LinearAggregationCoarseSpace::load(const LocalDiscretization& d, const std::vector<double>& global, std::size_t offset,
+                                        const std::vector<double>& nodal) {
+  comm_ = d.comm;
+  const auto take = [&](std::size_t n) {
+    if (offset + n > global.size()) throw std::runtime_error("coarse space: restart state too short");
+    const double* at = global.data() + offset;
+    offset += n;
+    return at;
+  };
+  const double* g = take(4);
+  na_ = static_cast<int>(g[0]);
+  H_ = g[1];
+  numComponents_ = static_cast<int>(g[2]);
+  const std::int64_t nnz = static_cast<std::int64_t>(g[3]);
+  const int nc = 4 * na_;
+  g = take(na_);
+  component_.assign(g, g + na_);
+  g = take(na_);
+  pinned_.assign(g, g + na_);
+  g = take(4 * static_cast<std::size_t>(nc));
+  null_.assign(g, g + 4 * static_cast<std::size_t>(nc));
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(nnz));
+  const double* outer = take(static_cast<std::size_t>(nc) + 1);
+  const double* inner = take(static_cast<std::size_t>(nnz));
+  const double* value = take(static_cast<std::size_t>(nnz));
+  for (int col = 0; col < nc; ++col)
+    for (std::int64_t e = static_cast<std::int64_t>(outer[col]); e < static_cast<std::int64_t>(outer[col + 1]); ++e)
+      entries.emplace_back(static_cast<int>(inner[e]), col, value[e]);
+  matrix_.resize(nc, nc);
+  matrix_.setFromTriplets(entries.begin(), entries.end());
+  matrix_.makeCompressed();
+  const std::size_t no = static_cast<std::size_t>(d.numOwnedNodes);
+  if (nodal.size() != 4 * no) throw std::runtime_error("coarse space: restart state of another node count");
+  ownedAggregate_.resize(no);
+  ownedPhi_.resize(3 * no);
+  for (std::size_t a = 0; a < no; ++a) {
+    ownedAggregate_[a] = static_cast<int>(nodal[4 * a]);
+    for (int k = 0; k < 3; ++k) ownedPhi_[3 * a + k] = nodal[4 * a + 1 + k];
+  }
+  factor();
 }
 
 void LinearAggregationCoarseSpace::apply(const mv_t& R, mv_t& Z) const {

@@ -44,9 +44,15 @@ class LinearAggregationCoarseSpace {
   // Collective. Z += P A_c^-1 P^T R, column by column (R, Z on the owned node map, the same number of columns).
   void apply(const mv_t& R, mv_t& Z) const;
   int numAggregates() const { return na_; }
+  // Restart state: appends to `global` (rank-independent: sizes, components, pins, null basis and the factored
+  // matrix) and sets `nodal` to 4 values per owned node (aggregate, phi); load reads `global` from `offset` and
+  // factors the same matrix again, which gives the same factor bit for bit.
+  void save(std::vector<double>& global, std::vector<double>& nodal) const;
+  void load(const LocalDiscretization& d, const std::vector<double>& global, std::size_t offset, const std::vector<double>& nodal);
   double cellSize() const { return H_; }
 
  private:
+  void factor();  // factor_ of matrix_
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   int na_ = 0;
   double H_ = 0;
@@ -56,6 +62,7 @@ class LinearAggregationCoarseSpace {
   int numComponents_ = 0;
   std::vector<double> null_;         // 4 per coarse function: the orthonormal null basis of each component
   std::vector<char> pinned_;         // per aggregate: the one per component whose functions are held at zero
+  Eigen::SparseMatrix<double> matrix_;  // the lower triangle factored (kept for the restart state)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> factor_;
 };
 

@@ -18,9 +18,13 @@
 // symmetric positive semi-definite (per point: diag(N)^1/2 (I - Q_p) diag(N)^1/2, Q_p the projector on the
 // point's constants and linear functions), whose null space holds the linear fields; r is orthogonal to them
 // (sum_a r_a = 0 and sum_a r_a x_a^T = 0, both exact), so it is consistent. Solved by preconditioned CG,
-// three right-hand sides at once, once per connectivity. L acts like a fourth-order operator (Jacobi-CG needs
-// O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on aggregates
-// (thermal/Hotm_LinearCoarseSpace). docs/thermal.md derives it.
+// three right-hand sides at once. The defect of the last xi on a new connectivity, R = r - L xi =
+// b - sum_p V_p G^_a, comes with forming G^ (no operator application): xi is reused while it stays below a reuse
+// tolerance, and CG (warm-started from xi) runs to the solve tolerance once it exceeds it. G^ keeps (i) and (ii)
+// exactly for any xi; only (iii), the patch test, holds to the defect. L acts like a fourth-order operator
+// (Jacobi-CG needs O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on
+// aggregates (thermal/Hotm_LinearCoarseSpace), kept across solves while CG converges at least half as fast as on
+// the first solve with it. docs/thermal.md derives it; docs/mechanics.md (Speed) measures the reuse.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -35,36 +39,62 @@ class MeshfreeConnectivity;
 class LinearAggregationCoarseSpace;
 
 struct SymmetricCorrectionStats {
-  int iterations = 0;        // CG iterations
-  int aggregates = 0;        // coarse-level aggregates (0: Jacobi alone)
-  double coarseSeconds = 0;  // building the coarse level (s)
-  double finalResidual = 0;  // max over components of |r - L xi| / |r|
-  bool converged = false;
+  int iterations = 0;          // CG iterations
+  int aggregates = 0;          // coarse-level aggregates (0: Jacobi alone)
+  bool coarseBuilt = false;    // whether this call built the coarse level (else the kept one served, or none)
+  double coarseSeconds = 0;    // building it (s)
+  double initialResidual = 0;  // max over components of |r - L xi| / |r| with the xi of the last call
+  double finalResidual = 0;    // the same with the xi returned (the divergence-theorem defect of G^)
+  bool solved = false;         // whether CG ran (initialResidual above the reuse tolerance)
+  bool converged = false;      // finalResidual <= the tolerance after a solve, <= the reuse tolerance without
+};
+
+// Per point: xbar_p (3) and C_p^-1 (9, row-major), on the last connectivity.
+struct SymmetricCorrectionFrames {
+  std::vector<double> xbar, cinv;
 };
 
 class SymmetricCorrection {
  public:
-  // twoLevel: CG preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal
-  // spacings (at most maxAggregates); otherwise Jacobi alone.
+  // tolerance: the relative defect |r - L xi| / |r| (per component) a solve goes down to; reuseTolerance (taken
+  // as at least tolerance): the largest defect with which the last xi is reused without a solve. twoLevel: CG
+  // preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal spacings (at
+  // most maxAggregates); otherwise Jacobi alone.
   SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
-                      int maxAggregates = 1500);
+                      int maxAggregates = 1500, double reuseTolerance = 0.0);
   ~SymmetricCorrection();  // both out of line: the coarse level's type is complete only there
-  // Collective. Solves for xi on the connectivity c (current node positions c.nodePositions(), weights
-  // d.mpVolume) and forms the corrected gradients. Starts from the previous xi when the owned nodes are the same.
-  SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c);
+  // Collective. Forms the corrected gradients on the connectivity c (current node positions c.nodePositions(),
+  // weights d.mpVolume) with the last xi (the warm start, zero when the owned nodes changed), and solves for a
+  // new xi only if their defect exceeds the reuse tolerance. replay: a restart redoing the checkpoint's last call
+  // with the coarse level as saved after it (loadCoarse): the kept coarse level is used as it is, neither
+  // rebuilt nor judged.
+  SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c, bool replay = false);
   // G^, 3 per support entry of the connectivity last computed.
   const std::vector<double>& gradients() const { return gradients_; }
-  // The next solve's start (restart saves and restores it).
+  // The next call's start (restart saves and restores it).
   WarmStart& warmStart() { return warm_; }
+  // The kept coarse level and its rebuild criterion, as restart state: `global` the same on every rank, `nodal`
+  // kCoarseNodal values per owned node. Bit for bit: a loaded coarse level preconditions as the saved one did.
+  static constexpr int kCoarseNodal = 4;
+  void saveCoarse(std::vector<double>& global, std::vector<double>& nodal) const;
+  void loadCoarse(const LocalDiscretization& d, const std::vector<double>& global, const std::vector<double>& nodal);
+  // Incremented whenever the coarse level or its criterion changes (the caller re-saves the global part then).
+  long long coarseVersion() const { return coarseVersion_; }
 
  private:
-  double tolerance_;
+  double tolerance_, reuseTolerance_;
   int maxIterations_;
   bool twoLevel_;
   double cellFactor_;
   int maxAggregates_;
-  std::unique_ptr<LinearAggregationCoarseSpace> coarse_;  // built at the first two-level solve
+  std::unique_ptr<LinearAggregationCoarseSpace> coarse_;  // built at the first two-level solve, kept while it works
+  double coarseRate_ = 0;     // CG's log residual reduction per iteration on the first solve with coarse_
+  bool coarseStale_ = false;  // a later solve converged at less than half that rate: rebuild at the next
+  long long coarseVersion_ = 0;
   std::vector<double> gradients_;
+  SymmetricCorrectionFrames frames_;
+  struct Work;  // scratch kept between calls
+  std::unique_ptr<Work> work_;
   WarmStart warm_;  // the last xi (thermal/Hotm_ColumnCg)
 };
 
