@@ -44,7 +44,9 @@ for np in (1, 2):
               "stress update", "forces", "step"]
     for s in stages:
         if s in phases:
-            print(f"   {s:32s} {us * phases[s]:8.3f} core-us per material point per step")
+            # The two "of which" figures come from the connectivity's own timer, always wall time.
+            note = " (wall time)" if s.startswith("of which") and clock and clock.group(1) != "wall time" else ""
+            print(f"   {s:32s} {us * phases[s]:8.3f} core-us per material point per step{note}")
 t1 = res[1][2]["step"]; t2 = res[2][2]["step"]
 print(f"-- 2-rank parallel efficiency (step phase): {t1 / (2 * t2):.3f}  (1 rank {t1:.2f} s, 2 ranks {t2:.2f} s)")
 PY
