@@ -1488,7 +1488,7 @@ void Simulation::correctGradients() {
   SymmetricCorrectionStats cs;
   ++correctionCalls_;
   if (correctionFallbacks_ == 0) {
-    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(tol, 2000, true, 3.0, 1500, reuse);
+    if (!mechCorrection_) mechCorrection_ = std::make_unique<SymmetricCorrection>(tol, 2000, true, 4.0, 1500, reuse);
     cs = solve(*mechCorrection_);
     correctionIterations_ += cs.iterations;
     if (cs.solved) ++correctionSolves_;
@@ -1498,7 +1498,7 @@ void Simulation::correctGradients() {
     if (correctionFallbacks_ == 0)
       log_.line("note: the gradient correction's two-level CG did not converge (residual " + sci(cs.finalResidual, 3) +
                 " after " + std::to_string(cs.iterations) + " iterations); Jacobi-preconditioned CG from now on");
-    if (!jacobiCorrection_) jacobiCorrection_ = std::make_unique<SymmetricCorrection>(tol, 5000, false, 3.0, 1500, reuse);
+    if (!jacobiCorrection_) jacobiCorrection_ = std::make_unique<SymmetricCorrection>(tol, 5000, false, 4.0, 1500, reuse);
     cs = solve(*jacobiCorrection_);
     correctionIterations_ += cs.iterations;
     if (cs.solved) ++correctionSolves_;

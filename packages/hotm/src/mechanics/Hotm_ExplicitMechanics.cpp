@@ -54,13 +54,14 @@ ParameterSchema MechanicsSettings::schema() {
               "solution), when one is needed (see Correction Reuse Tolerance).", "-")
       .positive()
       .lessThan(1.0);
-  s.addDouble("Correction Reuse Tolerance", 1e-4,
+  s.addDouble("Correction Reuse Tolerance",
               "On each new connectivity the corrected gradients are first formed with the last solution xi, and CG runs "
               "only if their divergence-theorem defect |r - L xi| / |r| exceeds this (values below Correction Tolerance "
               "count as it). The mechanical patch test holds to about the defect used: a uniform stress loads interior "
               "nodes by ~defect times what the plain LME gradients would; the run log reports the largest defect used. "
               "The defect grows about in proportion to the node motion since the last solve over h; 1e-2 solves about "
-              "three times less often on the mechanics benchmark (docs/mechanics.md, Speed).",
+              "a third as often on the mechanics benchmark (docs/mechanics.md, Speed). Default: the Correction "
+              "Tolerance.",
               "-")
       .positive()
       .lessThan(1.0);
@@ -117,7 +118,8 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   m.relumpMomentum = p.get<bool>("Momentum Relumping");
   m.surfaceGeometry = p.get<std::string>("Surface Geometry");
   m.correctionTolerance = p.get<double>("Correction Tolerance");
-  m.correctionReuseTolerance = p.get<double>("Correction Reuse Tolerance");
+  m.correctionReuseTolerance = p.isParameter("Correction Reuse Tolerance") ? p.get<double>("Correction Reuse Tolerance")
+                                                                           : m.correctionTolerance;
   return m;
 }
 

@@ -35,7 +35,7 @@ struct MechanicsSettings {
   double maxSpeed = 1e4;                  // m/s: a node faster than this stops the run
   bool correctedGradients = true;
   double correctionTolerance = 1e-4;      // relative CG tolerance of the symmetric correction
-  double correctionReuseTolerance = 1e-4; // relative defect up to which the last correction is reused
+  double correctionReuseTolerance = 1e-4; // relative defect up to which the last xi is reused (default: the tolerance)
   bool relumpMomentum = false;
   std::string surfaceGeometry = "Nanson";  // "Triangles" or "Nanson" (Mechanics/Surface Geometry)
   int thermalEvery = 0;                   // thermal step every N mechanical steps (0: by the thermal interval)

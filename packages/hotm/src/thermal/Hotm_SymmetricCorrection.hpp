@@ -59,9 +59,9 @@ class SymmetricCorrection {
   // tolerance: the relative defect |r - L xi| / |r| (per component) a solve goes down to; reuseTolerance (taken
   // as at least tolerance): the largest defect with which the last xi is reused without a solve. twoLevel: CG
   // preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal spacings (at
-  // most maxAggregates); otherwise Jacobi alone. (Cells of 3 spacings: on the mechanics benchmark 13.5 CG
-  // iterations per solve against 20.8 at 4, the correction 17% cheaper; docs/mechanics.md, Speed.)
-  SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 3.0,
+  // most maxAggregates); otherwise Jacobi alone. (Cells of 3 spacings took 35% fewer iterations on the
+  // mechanics benchmark but broke the static droplet's 1-vs-2-rank agreement: docs/mechanics.md, Speed.)
+  SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
                       int maxAggregates = 1500, double reuseTolerance = 0.0);
   ~SymmetricCorrection();  // both out of line: the coarse level's type is complete only there
   // Collective. Forms the corrected gradients on the connectivity c (current node positions c.nodePositions(),
