@@ -265,3 +265,40 @@ TEST(SymmetricCorrection, TwoLevelIsTranslationInvariant) {
   }
   EXPECT_LE(std::abs(its[1] - its[0]), 3) << its[0] << " iterations at the origin, " << its[1] << " at 1 mm";
 }
+
+// The kept coarse level as restart state: a correction that loads another's saved coarse level and warm start
+// computes the next connectivity bit for bit as that one does (what keeps restarts bit-identical), while one that
+// builds its own coarse level there agrees only to the tolerance.
+TEST(SymmetricCorrection, SavedCoarseLevelReproducesTheNextSolve) {
+  hotm::LocalDiscretization d = hotm::test::kuhnCubeAlone(6);
+  hotm::MeshfreeParameters mp;
+  hotm::MeshfreeConnectivity c1(mp), c2(mp);
+  const std::size_t np = static_cast<std::size_t>(d.numPoints()), nn = static_cast<std::size_t>(d.numOverlapNodes());
+  c1.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, d.nodeX0.data(), d.nodeGid.data(), nn);
+  // The nodes moved by a smooth field of 2% of the spacing.
+  std::vector<double> x2(d.nodeX0);
+  double h = 0;
+  for (double s : d.mpSpacing) h = std::max(h, s);
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int k = 0; k < 3; ++k) x2[3 * a + k] += 0.02 * h * std::sin(3.0 * d.nodeX0[3 * a + (k + 1) % 3] / (6 * h) + k);
+  const auto diag = c2.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, x2.data(), d.nodeGid.data(), nn);
+  ASSERT_LT(diag.failedPoint, 0) << diag.failure;
+  hotm::SymmetricCorrection a(1e-10, 3000);
+  const auto s1 = a.compute(d, c1);
+  ASSERT_TRUE(s1.coarseBuilt);
+  std::vector<double> global, nodal(hotm::SymmetricCorrection::kCoarseNodal * static_cast<std::size_t>(d.numOwnedNodes));
+  a.saveCoarse(global, nodal);
+  hotm::SymmetricCorrection b(1e-10, 3000), fresh(1e-10, 3000);
+  b.warmStart() = a.warmStart();
+  fresh.warmStart() = a.warmStart();
+  b.loadCoarse(d, global, nodal);
+  const auto sa = a.compute(d, c2), sb = b.compute(d, c2), sf = fresh.compute(d, c2);
+  ASSERT_TRUE(sa.solved);
+  EXPECT_FALSE(sa.coarseBuilt);  // kept: it still converges at its first rate
+  EXPECT_FALSE(sb.coarseBuilt);
+  EXPECT_TRUE(sf.coarseBuilt);
+  EXPECT_EQ(sa.iterations, sb.iterations);
+  EXPECT_TRUE(a.gradients() == b.gradients()) << "the loaded coarse level preconditions differently";
+  EXPECT_FALSE(a.gradients() == fresh.gradients()) << "the test cannot tell a loaded coarse level from a new one";
+  EXPECT_TRUE(sa.converged && sf.converged);
+}
