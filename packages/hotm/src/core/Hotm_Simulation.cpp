@@ -1188,7 +1188,6 @@ std::string Simulation::nonFiniteCause(long long residualNode, double w0, double
     for (std::size_t k = 0; k < ns; ++k) Ts[k] = Tv(disc_.surfaceNode[k], 0);
     SurfaceState ss = surfaceState(w1, xs, w0);
     ss.temperature = Ts.data();
-    const PointState ps = pointLoadState(w0, w1);
     for (std::size_t m = 0; m < nm && key == none; ++m) {
       std::fill(q.begin(), q.end(), 0.0);
       std::fill(dq.begin(), dq.end(), 0.0);
