@@ -13,6 +13,7 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/packages/hotm/cmake)
 include(HotmDependencies)
+include(HotmSanitize)   # -DHOTM_SANITIZE=..., -DHOTM_FUZZ=ON (docs/testing.md)
 
 option(HOTM_ENABLE_TESTS "Build unit tests and verification suites" ON)
 
@@ -39,3 +40,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/HOTMConfig.cmake ${CMAKE_CURRENT_BINAR
               packages/hotm/cmake/HotmDependencies.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HOTM)
 install(EXPORT HOTMTargets NAMESPACE HOTM:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HOTM)
+
+# libFuzzer harnesses of the user-controlled input readers (-DHOTM_FUZZ=ON, Clang; docs/testing.md).
+if(HOTM_FUZZ)
+  add_subdirectory(unit_tests/fuzz)
+endif()

@@ -14,3 +14,7 @@ set_target_properties(hotm_powder PROPERTIES OUTPUT_NAME hotm-powder)
 target_link_libraries(hotm_powder PRIVATE hotm)
 install(TARGETS hotm_powder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(hotm_powder PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# mpirun with HOTM's clean stop on SIGTERM/SIGINT/SIGHUP (Open MPI's own answer to them is exit 1; docs/restart.md).
+configure_file(hotm-mpirun ${CMAKE_CURRENT_BINARY_DIR}/hotm-mpirun COPYONLY)
+install(PROGRAMS hotm-mpirun DESTINATION ${CMAKE_INSTALL_BINDIR})

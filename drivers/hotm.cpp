@@ -212,6 +212,7 @@ int main(int argc, char** argv) {
       }
       hotm::Simulation sim(params, input, text, comm, restartDirectory);
       sim.setQuiet(quiet);
+      if (!check) sim.reserveRunDirectory();  // a second run into the same directory stops now, not after meshing
       sim.setup();
       if (check) {
         if (root && !quiet) std::cout << "input '" << input << "' is valid; nothing written (--check)\n";

@@ -87,15 +87,16 @@ int main(int argc, char** argv) {
     const std::string dir = output.get<std::string>("Run Directory");
     const bool overwrite = output.get<bool>("Overwrite", false);
     hotm::checkRunDirectory(dir, overwrite, ctx.child("Output"));
+    // Staged (and locked) before the bed is generated, so that a second run into the same directory stops at
+    // once; swapped in once written (io/Hotm_RunDirectory.hpp).
+    hotm::RunDirectory runDir;
+    const std::string out = runDir.stage(dir, overwrite);
 
     hotm::powder::GenerationReport report;
     const hotm::InputContext gctx = ctx.child("Generator");
     const hotm::powder::ParticleBed bed =
         hotm::powder::generateBed(params->sublist("Generator"), gctx, &report, quiet ? nullptr : &std::cout);
 
-    // Staged beside any previous bed and swapped in once written (io/Hotm_RunDirectory.hpp).
-    hotm::RunDirectory runDir;
-    const std::string out = runDir.stage(dir, overwrite);
     hotm::powder::writeParticleCsv(out + "/particles.csv", bed);
     hotm::powder::writeParticleHdf5(out + "/particles.h5", bed);
     hotm::powder::writeParticleXdmf(out + "/particles.xmf", "particles.h5", bed);

@@ -159,3 +159,13 @@ foreach(np 1 2)
 endforeach()
 set_tests_properties(restart_mechanics_np1 PROPERTIES LABELS "runs;restart;mechanics;np1" TIMEOUT 600)
 set_tests_properties(restart_mechanics_np2 PROPERTIES LABELS "runs;restart;mechanics;mpi;np2" PROCESSORS 2 TIMEOUT 900)
+# SIGTERM/SIGINT to hotm-mpirun (Open MPI's mpirun alone exits 1 on them): exit 7, the log line, readable output,
+# on 1 and 2 ranks; and a second run into a directory a run in set-up holds: exit 5 at once (run_stop_and_lock.py).
+add_test(NAME mpirun_stop_signals
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stop_and_lock.py stop $<TARGET_FILE:hotm_exe>
+          $<TARGET_FILE_DIR:hotm_exe>/hotm-mpirun ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(mpirun_stop_signals PROPERTIES LABELS "runs;restart;mpi;np2" PROCESSORS 2 TIMEOUT 600)
+add_test(NAME run_directory_concurrent
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_stop_and_lock.py lock $<TARGET_FILE:hotm_exe>
+          $<TARGET_FILE_DIR:hotm_exe>/hotm-mpirun ${PROJECT_SOURCE_DIR} ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(run_directory_concurrent PROPERTIES LABELS "runs;io;np1" TIMEOUT 300)

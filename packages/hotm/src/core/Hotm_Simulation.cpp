@@ -1974,6 +1974,14 @@ void Simulation::writeSnapshot(long long step, double t, const std::vector<bool>
   }
 }
 
+void Simulation::reserveRunDirectory() {
+  if (!restartFrom_.empty() || runDirectory_) return;
+  runOnRoot(*comm_, [&] {
+    runDirectory_ = std::make_unique<RunDirectory>();
+    runDirectory_->stage(runDir_, overwrite_);
+  });
+}
+
 RunSummary Simulation::run() {
   try {
     return runLoop();
@@ -2017,8 +2025,12 @@ RunSummary Simulation::runLoop() {
     // first output is written (below).
     std::string writeDir;
     runOnRoot(*comm_, [&] {
-      runDirectory_ = std::make_unique<RunDirectory>();
-      writeDir = runDirectory_->stage(runDir_, overwrite_);
+      if (!runDirectory_) {
+        runDirectory_ = std::make_unique<RunDirectory>();
+        writeDir = runDirectory_->stage(runDir_, overwrite_);
+      } else {
+        writeDir = runDirectory_->writePath();  // staged by reserveRunDirectory()
+      }
     });
     broadcastString(*comm_, writeDir);
     runDir_ = writeDir;

@@ -56,6 +56,10 @@ class Simulation {
              Teuchos::RCP<const Teuchos::Comm<int>> comm, const std::string& restartDirectory = "");
   ~Simulation();
 
+  // Locks the run directory now (stages the new run beside it, rank 0), before the set-up meshes, so that a
+  // second run into the same directory stops at once (exit 5). Not for --check (it writes nothing); a run that
+  // did not call it stages in run(). Nothing for a restart (run() locks the directory it continues).
+  void reserveRunDirectory();
   void setup();
   RunSummary run();
 
