@@ -485,6 +485,33 @@ cases.update({
     "curvature_neighbourhood_below_spacing": (2, "hotm: input error in '@INPUT@'\n  list:      HOTM \\-> Tractions \\-> Tension\n  parameter: Curvature Neighbourhood\n  problem:   1e\\-05 m is smaller than the surface node spacing \\(3\\.604e\\-05 m, the mean distance to the nearest surface node\\)\n  allowed:   at least the node spacing; about twice it \\(7\\.208e\\-05 m\\) is best", tension('<Parameter name="Surface Tension" type="double" value="1.5"/><Parameter name="Curvature Neighbourhood" type="double" value="1e-5"/>')),
 })
 
+# --- Issue 19, second part (robust2): overlapping bodies within one geometry source (a Gmsh file with two
+# volumes meshed apart: each is a body of its own, and they overlap).
+TWO_VOLUMES_MESH = "meshes/two_volumes_overlapping.msh"
+TWO_VOLUMES = ("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"Block\"\n$EndPhysicalNames\n$Entities\n0 0 0 2\n"
+               "1 0 0 0 1e-4 1e-4 1e-4 1 1 0\n2 5e-6 5e-6 5e-6 1.05e-4 1.05e-4 1.05e-4 1 1 0\n$EndEntities\n"
+               "$Nodes\n2 8 1 8\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1e-4 0 0\n0 1e-4 0\n0 0 1e-4\n"
+               "3 2 0 4\n5\n6\n7\n8\n5e-6 5e-6 5e-6\n1.05e-4 5e-6 5e-6\n5e-6 1.05e-4 5e-6\n5e-6 5e-6 1.05e-4\n$EndNodes\n"
+               "$Elements\n2 2 1 2\n3 1 4 1\n1 1 2 3 4\n3 2 4 1\n2 5 6 7 8\n$EndElements\n")
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), TWO_VOLUMES_MESH), "w") as f:
+    f.write(TWO_VOLUMES)
+# Found by fuzzing (unit_tests/fuzz, fuzz_scan_path): a scan-path CSV whose segment is too long for its time to be
+# a finite number (the beam position was then read past the path's segments).
+HUGE_PATH_CSV = "scan_path_huge.csv"
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), HUGE_PATH_CSV), "w") as f:
+    f.write("x,y,z,speed,laser_on\n0,0,0,,\n1e200,0,0,1,1\n")
+CSV_LASER = (HATCH[:HATCH.index('<Parameter name="Path Type"')] + '<Parameter name="Path Type" type="string" value="CSV File"/>'
+             '<Parameter name="Path File" type="string" value="' + HUGE_PATH_CSV + '"/></ParameterList></ParameterList>')
+cases.update({
+    "overlap_two_volumes_one_file": (2, overlap_err(
+        "the geometry 'Block' has overlapping bodies, its body 1 of 2 (region 'Block') and body 2 of 2 (region 'Block'): "
+        "1 of 1 tetrahedra of 'body 2' (about 1.66667e-13 m^3) reach into 'body 1'; their common volume would be counted "
+        "twice (mass, heat capacity)"), gmsh(TWO_VOLUMES_MESH)),
+    "scan_path_csv_time_not_finite": (2, msg("input", "HOTM -> Heat Fluxes -> Laser", "Path File", "'Path File' '@DIR@/" + HUGE_PATH_CSV + "' line 3: "
+                                      "the move from the previous waypoint takes a time that is not a finite number (a coordinate or the speed is out of any plausible range)",
+                                      "a value of type string, not empty"), sub('<ParameterList name="Time">', THERMAL + CSV_LASER + '\n  <ParameterList name="Time">')),
+})
+
 here = os.path.dirname(os.path.abspath(__file__))
 for name, (code, msg, text) in cases.items():
     with open(os.path.join(here, name + ".xml"), "w") as f:

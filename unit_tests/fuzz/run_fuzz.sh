@@ -28,7 +28,7 @@ for h in $harnesses; do
       -artifact_prefix="$art/" -print_final_stats=1 > "$build/fuzz_$h.log" 2>&1
   rc=$?
   echo "== $h (exit $rc, $seconds s)"
-  grep -E '^#[0-9]+ +(DONE|pulse|NEW|REDUCE)' "$build/fuzz_$h.log" | tail -1
+  grep -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse|NEW|REDUCE)' "$build/fuzz_$h.log" | tail -1
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)' "$build/fuzz_$h.log"
   ls "$art" | sed 's/^/   artifact: /'
   if [ $rc -ne 0 ] || [ -n "$(ls "$art")" ]; then status=1; fi

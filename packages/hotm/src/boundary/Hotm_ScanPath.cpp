@@ -178,6 +178,11 @@ ScanPath::ScanPath(const std::vector<double>& points, const std::vector<double>&
     g.laserOn = laserOn[k];
     g.startTime = t;
     t += std::sqrt(len2) / speeds[k];
+    // Found by fuzzing: a length or duration that overflows (points ~1e200 m, a speed ~1e-300 m/s) gave infinite
+    // times, and beamAt() read past the segments.
+    if (!std::isfinite(t))
+      throw std::invalid_argument("'Path Points' segment " + std::to_string(k) + " takes a time that is not a finite "
+                                  "number (its length or its speed " + num(speeds[k]) + " m/s is out of any plausible range)");
     g.endTime = t;
   }
 }
@@ -267,6 +272,11 @@ ScanPath ScanPath::readCsv(const std::string& fileName, double startTime) {
     const std::size_t n = points.size();
     if (points[n - 1] == points[n - 4] && points[n - 2] == points[n - 5] && points[n - 3] == points[n - 6])
       throw std::invalid_argument(at + ": the waypoint equals the previous one (a segment of zero length)");
+    double len2 = 0;
+    for (int c = 1; c <= 3; ++c) len2 += (points[n - c] - points[n - c - 3]) * (points[n - c] - points[n - c - 3]);
+    if (!std::isfinite(std::sqrt(len2) / v))
+      throw std::invalid_argument(at + ": the move from the previous waypoint takes a time that is not a finite number "
+                                  "(a coordinate or the speed is out of any plausible range)");
     speeds.push_back(v);
     on.push_back(flag == 1);
   }

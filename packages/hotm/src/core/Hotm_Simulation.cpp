@@ -495,7 +495,14 @@ void Simulation::setup() {
       }
       // Overlapping bodies would count their common volume twice (mass, heat capacity).
       if (!geo.get<bool>("Bodies May Overlap"))
-        for (std::size_t i = 0; i < parts.size(); ++i)
+        for (std::size_t i = 0; i < parts.size(); ++i) {
+          // Within one geometry (a Gmsh file with two volumes meshed apart), then between geometries.
+          const std::string w = bodiesOverlapWithin(parts[i]);
+          if (!w.empty())
+            throw InputError(ctx("Geometry"), "Bodies May Overlap",
+                             "the geometry '" + geometry_[i].first + "' has overlapping bodies, " + w +
+                                 "; their common volume would be counted twice (mass, heat capacity)",
+                             "bodies that at most touch, or \"Bodies May Overlap\" = true if the overlap is meant");
           for (std::size_t j = i + 1; j < parts.size(); ++j) {
             const std::string o = bodiesOverlap(parts[i], geometry_[i].first, parts[j], geometry_[j].first);
             if (!o.empty())
@@ -504,6 +511,7 @@ void Simulation::setup() {
                                    "; their common volume would be counted twice (mass, heat capacity)",
                                "bodies that at most touch, or \"Bodies May Overlap\" = true if the overlap is meant");
           }
+        }
       for (auto& part : parts) mesh.append(part);
       // Every mesh region must be mapped, and every mapped region must exist.
       const Teuchos::ParameterList& regs = input_->sublist("Regions");

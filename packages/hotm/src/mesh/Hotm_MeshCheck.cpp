@@ -2,12 +2,14 @@
 #include "mesh/Hotm_MeshCheck.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 #include <sstream>
 
 #include "core/Hotm_Error.hpp"
+#include "mesh/Hotm_MeshTopology.hpp"
 
 namespace hotm {
 namespace {
@@ -322,6 +324,55 @@ std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetM
   if (n > 0)
     return std::to_string(n) + " of " + std::to_string(a.numTets()) + " tetrahedra of '" + nameA + "' (about " + num(vol) +
            " m^3) reach into '" + nameB + "'";
+  return "";
+}
+
+std::string bodiesOverlapWithin(const TetMesh& mesh) {
+  const Bodies bodies = findConnectedBodies(mesh);
+  if (bodies.count < 2) return "";
+  // Each body as a mesh of its own (nodes renumbered), and its bounding box.
+  std::vector<TetMesh> parts(static_cast<std::size_t>(bodies.count));
+  std::vector<std::int64_t> local(static_cast<std::size_t>(mesh.numNodes()), -1);
+  std::vector<std::array<double, 6>> box(parts.size(), {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                                                       std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                                                       -std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()});
+  std::vector<int> firstRegion(parts.size(), -1);
+  for (std::int64_t t = 0; t < mesh.numTets(); ++t) {
+    const std::size_t b = static_cast<std::size_t>(bodies.tetBody[static_cast<std::size_t>(t)]);
+    TetMesh& m = parts[b];
+    if (firstRegion[b] < 0) firstRegion[b] = mesh.tetRegion.empty() ? 0 : mesh.tetRegion[static_cast<std::size_t>(t)];
+    for (int j = 0; j < 4; ++j) {
+      const std::int64_t v = mesh.tets[static_cast<std::size_t>(4 * t + j)];
+      // A node belongs to one body only (bodies are connected through nodes), so one renumbering serves all.
+      if (local[static_cast<std::size_t>(v)] < 0) {
+        local[static_cast<std::size_t>(v)] = m.numNodes();
+        for (int k = 0; k < 3; ++k) {
+          const double x = mesh.coords[static_cast<std::size_t>(3 * v + k)];
+          m.coords.push_back(x);
+          box[b][k] = std::min(box[b][k], x);
+          box[b][3 + k] = std::max(box[b][3 + k], x);
+        }
+      }
+      m.tets.push_back(local[static_cast<std::size_t>(v)]);
+    }
+  }
+  const auto name = [&](std::size_t b) {
+    const int r = firstRegion[b];
+    return "body " + std::to_string(b + 1) + " of " + std::to_string(parts.size()) +
+           (r >= 0 && static_cast<std::size_t>(r) < mesh.regionNames.size() ? " (region '" + mesh.regionNames[r] + "')" : std::string());
+  };
+  std::vector<std::size_t> order(parts.size());
+  for (std::size_t b = 0; b < order.size(); ++b) order[b] = b;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return box[a][0] < box[b][0]; });
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size() && box[order[j]][0] < box[order[i]][3]; ++j) {
+      const std::size_t a = std::min(order[i], order[j]), b = std::max(order[i], order[j]);
+      bool apart = false;
+      for (int k = 1; k < 3; ++k) apart = apart || box[a][3 + k] <= box[b][k] || box[b][3 + k] <= box[a][k];
+      if (apart) continue;
+      const std::string o = bodiesOverlap(parts[a], "body " + std::to_string(a + 1), parts[b], "body " + std::to_string(b + 1));
+      if (!o.empty()) return "its " + name(a) + " and " + name(b) + ": " + o;
+    }
   return "";
 }
 

@@ -51,4 +51,10 @@ void checkMeshQuality(const TetMesh& mesh, const std::string& source, double min
 // overlap). Returns "" or what overlaps: "N of M tetrahedra of 'B' (about V m^3) reach into 'A' (a node or the centroid inside it)".
 std::string bodiesOverlap(const TetMesh& a, const std::string& nameA, const TetMesh& b, const std::string& nameB);
 
+// The same between the bodies of one mesh (its sets of tetrahedra connected through shared nodes: a Gmsh file with
+// two volumes meshed apart, a generated bed of particles). Bounding boxes are swept along x, so only pairs whose
+// boxes intersect are tested. Returns "" or "its body 1 of 2 (region 'a') and body 2 of 2 (region 'b'): <as
+// bodiesOverlap>": bodies numbered from 1 in order of their first tetrahedron, named with that tetrahedron's region.
+std::string bodiesOverlapWithin(const TetMesh& mesh);
+
 }  // namespace hotm
