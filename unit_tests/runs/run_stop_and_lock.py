@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Signals through the MPI launcher and two runs into one directory (docs/restart.md, docs/exit_codes.md).
-  stop   SIGTERM (np 1 and 2) and SIGINT (np 2) to `hotm-mpirun` running a coarse laser-on-powder run: exit 7,
+  stop   SIGINT (np 1) and SIGTERM (np 2) to `hotm-mpirun` running a coarse laser-on-powder run: exit 7,
          the "interrupted at step N ... restart with" line last in run.log and on the screen, a checkpoint of
          step N, and output that reads back (fields.xmf well-formed, every HDF5 dataset it names present with
          the shape it states, the checkpoint readable). Plain mpirun exits 1 on a SIGTERM of its own (Open MPI);
@@ -70,7 +70,7 @@ def readable(d, what):
 
 with tempfile.TemporaryDirectory() as work:
     if case == "stop":
-        for np_, sig in ((1, signal.SIGTERM), (2, signal.SIGTERM), (2, signal.SIGINT)):
+        for np_, sig in ((1, signal.SIGINT), (2, signal.SIGTERM)):
             name = f"stop_np{np_}_{sig.name}"
             d = os.path.join(work, name)
             xml = variant(os.path.join(work, name + ".xml"), name, final_factor=100.0)

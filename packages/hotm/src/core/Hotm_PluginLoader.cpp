@@ -28,7 +28,11 @@ std::set<std::string> stampsIn(const std::string& path) {
   std::set<std::string> out;
   for (std::size_t at = bytes.find(kStampTag); at != std::string::npos; at = bytes.find(kStampTag, at + 1)) {
     const std::size_t b = at + kStampTag.size(), e = bytes.find(':', b);
-    if (e != std::string::npos && e - b <= 64) out.insert(bytes.substr(b, e - b));
+    // Only a stamp's characters: the loader's own copy of the tag (in libhotm) is followed by other bytes, which a
+    // Clang build places so that a ':' follows within 64 bytes.
+    if (e == std::string::npos || e == b || e - b > 64) continue;
+    const std::string s = bytes.substr(b, e - b);
+    if (s.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos) out.insert(s);
   }
   return out;
 }
