@@ -12,8 +12,6 @@ usage: run_stop_and_lock.py <stop|lock> <hotm> <hotm-mpirun> <source dir> [mpiex
 import os, re, signal, subprocess, sys, tempfile, time
 import xml.etree.ElementTree as ET
 
-import h5py
-
 case, hotm, wrapper, src = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 mpiexec = sys.argv[5:]
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", HOTM_MPIRUN=mpiexec[0])
@@ -44,26 +42,41 @@ def rows(d):
         return 0
 
 
+def h5_datasets(path):
+    """{dataset path: shape} of an HDF5 file, from h5ls (HDF5's own tool: no Python module needed)."""
+    p = subprocess.run(["h5ls", "-r", path], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"h5ls {path}: {p.stderr.strip() or p.stdout.strip()}")
+    out = {}
+    for line in p.stdout.splitlines():
+        m = re.match(r"(\S+)\s+Dataset \{([^}]*)\}", line)
+        if m:
+            out[m.group(1)] = tuple(int(x.split("/")[0]) for x in m.group(2).split(","))
+    return out
+
+
 def readable(d, what):
-    """fields.xmf parses, every HDF5 item it names exists with the stated shape; run.log and the checkpoints open."""
+    """fields.xmf parses, every HDF5 item it names exists with the stated shape; the checkpoints open."""
     try:
         root = ET.parse(os.path.join(d, "fields.xmf")).getroot()
         items = [i for i in root.iter("DataItem") if i.get("Format") == "HDF"]
+        have = h5_datasets(os.path.join(d, "fields.h5"))
         bad = []
-        with h5py.File(os.path.join(d, "fields.h5"), "r") as f:
-            for i in items:
-                name = i.text.strip().split(":", 1)[1]
-                dims = tuple(int(x) for x in i.get("Dimensions").split())
-                if name not in f or tuple(f[name].shape) != dims:
-                    bad.append(name)
+        for i in items:
+            name = i.text.strip().split(":", 1)[1]
+            dims = tuple(int(x) for x in i.get("Dimensions").split())
+            if have.get(name) != dims:
+                bad.append(name)
         check(items and not bad, f"{what}: fields.xmf names {len(items)} HDF5 datasets, all present with their shapes"
               + (f" (bad: {bad[:3]})" if bad else ""))
     except Exception as e:  # a parse or HDF5 error is the failure reported
         check(False, f"{what}: output readable ({e})")
-    for c in sorted(os.listdir(os.path.join(d, "checkpoints"))) if os.path.isdir(os.path.join(d, "checkpoints")) else []:
+    cdir = os.path.join(d, "checkpoints")
+    for c in sorted(os.listdir(cdir)) if os.path.isdir(cdir) else []:
         try:
-            with h5py.File(os.path.join(d, "checkpoints", c), "r") as f:
-                check("nodes" in f and "state" in f, f"{what}: checkpoint {c} opens with /nodes and /state")
+            names = h5_datasets(os.path.join(cdir, c))
+            check(any(n.startswith("/nodes/") for n in names) and any(n.startswith("/state/") for n in names),
+                  f"{what}: checkpoint {c} opens with /nodes and /state")
         except Exception as e:
             check(False, f"{what}: checkpoint {c} readable ({e})")
 
