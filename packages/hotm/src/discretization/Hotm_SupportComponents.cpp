@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <utility>
 #include <numeric>
 
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
@@ -90,10 +91,17 @@ SupportComponents supportComponents(const LocalDiscretization& d, const Meshfree
 
 void removeComponentPolynomials(const LocalDiscretization& d, const SupportComponents& s, const double* X, mv_t& b,
                                 int degree) {
+  removeComponentPolynomials(d, s, X, {&b}, degree);
+}
+
+void removeComponentPolynomials(const LocalDiscretization& d, const SupportComponents& s, const double* X,
+                                std::initializer_list<mv_t*> vectors, int degree) {
   const LO no = d.numOwnedNodes;
   const auto& comm = *d.ownedNodeMap->getComm();
-  const int nc = s.count, m = degree == 0 ? 1 : 4, ncol = static_cast<int>(b.getNumVectors());
-  if (nc == 0) return;
+  int ncol = 0;
+  for (const mv_t* b : vectors) ncol += static_cast<int>(b->getNumVectors());
+  const int nc = s.count, m = degree == 0 ? 1 : 4;
+  if (nc == 0 || ncol == 0) return;
   // The components' node centroids first: the basis (1, x - centroid) keeps each Gram matrix well conditioned.
   std::vector<double> loc(4 * static_cast<std::size_t>(nc), 0.0), centre(loc.size());
   for (LO a = 0; a < no; ++a) {
@@ -107,7 +115,15 @@ void removeComponentPolynomials(const LocalDiscretization& d, const SupportCompo
       for (int k = 0; k < 3; ++k) centre[4 * K + k] /= centre[4 * K + 3];
   // Per component: the m x m Gram matrix of the basis, then the basis' moments of each column.
   const std::size_t per = static_cast<std::size_t>(m * m + m * ncol);
-  auto v = b.getLocalViewHost(Tpetra::Access::ReadWrite);
+  // Every column of every vector, one view each: column k of the whole list is col[k][a].
+  using view_t = decltype(std::declval<mv_t&>().getLocalViewHost(Tpetra::Access::ReadWrite));
+  std::vector<view_t> views;
+  std::vector<std::pair<std::size_t, int>> col;  // (view, column in it)
+  for (mv_t* b : vectors) {
+    views.push_back(b->getLocalViewHost(Tpetra::Access::ReadWrite));
+    for (int k = 0; k < static_cast<int>(b->getNumVectors()); ++k) col.emplace_back(views.size() - 1, k);
+  }
+  const auto v = [&](LO a, int k) -> double& { return views[col[k].first](a, col[k].second); };
   const auto basis = [&](LO a, double* phi) {
     const double* c = &centre[4 * static_cast<std::size_t>(s.ofNode[a])];
     phi[0] = 1.0;

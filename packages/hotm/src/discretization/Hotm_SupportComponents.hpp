@@ -4,6 +4,7 @@
 // components, and the gradient corrections' operators are block diagonal over them: their null space holds the
 // constants (and the linear fields, for the symmetric correction) of each component on its own, so a right-hand
 // side must be made consistent per component, not once over all nodes.
+#include <initializer_list>
 #include <vector>
 
 #include "core/Hotm_Types.hpp"
@@ -27,5 +28,8 @@ SupportComponents supportComponents(const LocalDiscretization& d, const Meshfree
 // Collective. A component too small to span the polynomials loses its part in the span it has.
 void removeComponentPolynomials(const LocalDiscretization& d, const SupportComponents& s, const double* X, mv_t& b,
                                 int degree);
+// The same for several vectors at once (one pass and one reduction for all their columns).
+void removeComponentPolynomials(const LocalDiscretization& d, const SupportComponents& s, const double* X,
+                                std::initializer_list<mv_t*> vectors, int degree);
 
 }  // namespace hotm

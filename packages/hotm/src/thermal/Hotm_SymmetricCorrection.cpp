@@ -443,11 +443,7 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   // closes it only approximately, and CG would chase the inconsistent part into a huge xi. Remove it, per
   // component, from r and from R (L xi has none): a no-op, to round-off, on a consistent r. (Once over all
   // nodes, two bodies far apart left each other's inconsistent part and CG diverged at the first step.)
-  {
-    const SupportComponents comps = supportComponents(d, c);
-    removeComponentPolynomials(d, comps, X, rhs, 1);
-    removeComponentPolynomials(d, comps, X, R, 1);
-  }
+  removeComponentPolynomials(d, supportComponents(d, c), X, {&rhs, &R}, 1);
   Teuchos::Array<double> bn(3);
   rhs.norm2(bn());
   SymmetricCorrectionStats st;
