@@ -332,9 +332,9 @@ HATCH = ('<ParameterList name="Heat Fluxes"><ParameterList name="Laser"><Paramet
          '<Parameter name="Hatch Speed" type="double" value="1"/><Parameter name="Hatch Jump Speed" type="double" value="1"/></ParameterList></ParameterList>')
 SLIVER_MESH = "meshes/sliver_tet.msh"
 SLIVER_MSG = msg("mesh", "HOTM -> Geometry", "Block",
-                 "1 of 2 tetrahedra of geometry 'Block' are slivers (quality 6 sqrt(2) |V| / L^3 below 0.001); the worst is tet 1 "
-                 "with nodes 1 2 3 4, quality 8.659e-05",
-                 "elements of quality at least 0.001 (1 is a regular tetrahedron): re-mesh (Gmsh's Mesh.Optimize / OptimizeNetgen "
+                 "1 of 2 tetrahedra of geometry 'Block' are slivers (radius ratio 3 r_in / R_circ below 0.001); the worst is tet 1 "
+                 "with nodes 1 2 3 4, radius ratio 4.4987e-08",
+                 "elements of radius ratio at least 0.001 (1 is a regular tetrahedron): re-mesh (Gmsh's Mesh.Optimize / OptimizeNetgen "
                  "remove slivers) or lower \"Minimum Element Quality\"")
 DEEP = '<ParameterList name="HOTM">' + '<ParameterList name="a">' * 10000 + '</ParameterList>' * 10001 + "\n"
 DEPTH_MSG = msg("input", "", "", "the XML nests more than 32 elements deep", "at most 32 nested <ParameterList> levels")

@@ -26,6 +26,7 @@
 #include "materials/Hotm_Material.hpp"
 #include "mesh/Hotm_GeometrySource.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
+#include "mesh/Hotm_MeshQuality.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "contact/Hotm_BodyContact.hpp"
 #include "mechanics/Hotm_ExplicitMechanics.hpp"
@@ -127,8 +128,8 @@ std::shared_ptr<ParameterSchema> makeSchema() {
   geometry->addBool("Bodies May Overlap", false, "Accept bodies that overlap (a node or element centroid of one strictly "
                     "inside another): their overlap is then counted twice in mass and heat capacity. Without it "
                     "overlapping bodies are an input error; bodies that only touch never are.");
-  geometry->addDouble("Minimum Element Quality", 1e-3, "The smallest shape quality 6 sqrt(2) |V| / L^3 (L the longest "
-                      "edge; 1 for a regular tetrahedron) a tetrahedron may have: a sliver below it makes shape-function "
+  geometry->addDouble("Minimum Element Quality", 1e-3, "The smallest radius ratio 3 r_in / R_circ (1 for a regular "
+                      "tetrahedron, 0 for a flat one) a tetrahedron may have: a sliver below it makes shape-function "
                       "gradients ~1/q times larger than its neighbours' and the thermal solve's coarse space singular.",
                       "-").nonNegative().atMost(1.0);
   top->addSublist("Geometry", geometry, true);
@@ -490,7 +491,7 @@ void Simulation::setup() {
         for (const auto& line : part.report) meshReport_.push_back("geometry '" + g.first + "': " + line);
         part.report.clear();
         checkMeshQuality(part, "geometry '" + g.first + "'", minQuality, ctx("Geometry"), g.first);
-        const MeshQuality q = meshQuality(part, minQuality);
+        const MeshQualityStats q = meshQuality(part);
         if (q.worst < worstQuality_) worstQuality_ = q.worst, worstQualityBody_ = g.first;
         parts.push_back(std::move(part));
       }
@@ -661,7 +662,7 @@ void Simulation::setup() {
             " material points, " + std::to_string(disc_.numBodies) + " bodies, " +
             std::to_string(disc_.regionNames.size()) + " regions");
   for (const auto& line : meshReport_) log_.line("  " + line);
-  log_.line("  mesh quality: worst element 6 sqrt(2) |V| / L^3 = " + fixed(worstQuality_, 4) + " (geometry '" +
+  log_.line("  mesh quality: worst element radius ratio 3 r_in / R_circ = " + fixed(worstQuality_, 4) + " (geometry '" +
             worstQualityBody_ + "'; Minimum Element Quality " + sci(input_->sublist("Geometry").get<double>("Minimum Element Quality"), 1) + ")");
   log_.line("  distribution: owned nodes per rank " + std::to_string(st.ownedNodesMin) + ".." +
             std::to_string(st.ownedNodesMax) + ", material points per rank " + std::to_string(st.pointsMin) + ".." +

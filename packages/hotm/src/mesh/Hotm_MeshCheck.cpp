@@ -1,5 +1,6 @@
 #include "core/Hotm_Format.hpp"
 #include "mesh/Hotm_MeshCheck.hpp"
+#include "mesh/Hotm_MeshQuality.hpp"
 
 #include <algorithm>
 #include <array>
@@ -174,45 +175,27 @@ void checkTetMesh(const TetMesh& mesh, const std::string& source, const MeshEnti
 
 namespace hotm {
 
-double tetQuality(const double* a, const double* b, const double* c, const double* d) {
-  const double* x[4] = {a, b, c, d};
-  double longest2 = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      longest2 = std::max(longest2, dx * dx + dy * dy + dz * dz);
-    }
-  if (longest2 == 0) return 0;
-  return 6.0 * std::sqrt(2.0) * std::abs(signedTetVolume(a, b, c, d)) / (longest2 * std::sqrt(longest2));
-}
-
-MeshQuality meshQuality(const TetMesh& mesh, double threshold) {
-  MeshQuality q;
-  const double* c = mesh.coords.data();
-  for (std::int64_t t = 0; t < mesh.numTets(); ++t) {
-    const std::int64_t* v = mesh.tets.data() + 4 * t;
-    const double qt = tetQuality(c + 3 * v[0], c + 3 * v[1], c + 3 * v[2], c + 3 * v[3]);
-    if (qt < q.worst || q.worstTet < 0) {
-      q.worst = qt;
-      q.worstTet = t;
-    }
-    if (qt < threshold) ++q.below;
-  }
-  return q;
-}
-
 void checkMeshQuality(const TetMesh& mesh, const std::string& source, double minQuality, const InputContext& ctx,
                       const std::string& parameter) {
-  const MeshQuality q = meshQuality(mesh, minQuality);
-  if (q.below == 0) return;
-  const std::int64_t* v = mesh.tets.data() + 4 * q.worstTet;
+  // One measure everywhere: the radius ratio the mesh summaries print.
+  const double* x = mesh.coords.data();
+  std::int64_t below = 0, worstTet = -1;
+  double worst = 1;
+  for (std::int64_t t = 0; t < mesh.numTets(); ++t) {
+    const std::int64_t* n = mesh.tets.data() + 4 * t;
+    const double q = tetRadiusRatio(x + 3 * n[0], x + 3 * n[1], x + 3 * n[2], x + 3 * n[3]);
+    if (q < minQuality) ++below;
+    if (q < worst || worstTet < 0) worst = q, worstTet = t;
+  }
+  if (below == 0) return;
+  const std::int64_t* v = mesh.tets.data() + 4 * worstTet;
   std::string nodes;
   for (int k = 0; k < 4; ++k) nodes += " " + std::to_string(v[k]);
   throw InputError(ctx, parameter,
-                   std::to_string(q.below) + " of " + std::to_string(mesh.numTets()) + " tetrahedra of " + source +
-                       " are slivers (quality 6 sqrt(2) |V| / L^3 below " + num(minQuality) + "); the worst is tet " +
-                       std::to_string(q.worstTet) + " with nodes" + nodes + ", quality " + num(q.worst),
-                   "elements of quality at least " + num(minQuality) + " (1 is a regular tetrahedron): re-mesh "
+                   std::to_string(below) + " of " + std::to_string(mesh.numTets()) + " tetrahedra of " + source +
+                       " are slivers (radius ratio 3 r_in / R_circ below " + num(minQuality) + "); the worst is tet " +
+                       std::to_string(worstTet) + " with nodes" + nodes + ", radius ratio " + num(worst),
+                   "elements of radius ratio at least " + num(minQuality) + " (1 is a regular tetrahedron): re-mesh "
                    "(Gmsh's Mesh.Optimize / OptimizeNetgen remove slivers) or lower \"Minimum Element Quality\"",
                    ExitCode::Mesh);
 }

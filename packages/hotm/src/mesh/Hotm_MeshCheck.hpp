@@ -30,19 +30,7 @@ void checkTetMesh(const TetMesh& mesh, const std::string& source, const MeshEnti
 
 namespace hotm {
 
-// Shape quality of a tetrahedron: 6 sqrt(2) |V| / L^3, L its longest edge: 1 for the regular tetrahedron, 0 for a
-// flat one. A sliver (four nearly coplanar corners, edges of similar length) has a small q although no edge is
-// short; its shape-function gradients are ~1/q times those of a good element.
-double tetQuality(const double* a, const double* b, const double* c, const double* d);
-
-struct MeshQuality {
-  double worst = 1;           // the smallest q
-  std::int64_t worstTet = -1; // which tet
-  std::int64_t below = 0;     // how many below the threshold
-};
-MeshQuality meshQuality(const TetMesh& mesh, double threshold);
-
-// Throws Error(ExitCode::Mesh) when some tet's quality is below minQuality, naming the worst one and the count.
+// Throws Error(ExitCode::Mesh) when some tet's radius ratio (mesh/Hotm_MeshQuality.hpp) is below minQuality, naming the worst one and the count.
 void checkMeshQuality(const TetMesh& mesh, const std::string& source, double minQuality, const InputContext& ctx,
                       const std::string& parameter);
 
