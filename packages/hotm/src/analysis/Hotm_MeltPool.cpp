@@ -33,8 +33,8 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
         "Melt-pool metrics of a laser track (present = on; needs the Thermal Solver), measured on the isotherm T_m "
         "(each material's Melting Temperature, or Isotherm Temperature) of the LME temperature field, located "
         "between the points by root-finding on the interpolant. Every step: the pool's length along the scan, width "
-        "across it, depth below the substrate top and molten volume (the liquid fraction integrated over the cells; "
-        "time_history.csv). At the end: the track (the union of the pools), its width and depth per cross-section "
+        "across it, depth below the substrate top and molten volume (with latent heat the lumped liquid volume of "
+        "the nodal enthalpies, else the volume at or above Isotherm Temperature; time_history.csv). At the end: the track (the union of the pools), its width and depth per cross-section "
         "(melt_pool_track.csv) with their mean and maximum, and the melted-particle ratio (volume fraction of the "
         "powder particles whose points all have been liquid; the paper's sec. 5). z is up. Accuracy: "
         "docs/analysis.md.");
@@ -55,8 +55,10 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
     m->addDouble("Isotherm Temperature",
                  "Temperature of the isotherm measured, the same for every material (e.g. to measure a pool in a "
                  "material without latent heat, or another isotherm); the molten volume is then the volume at or "
-                 "above it. Default: each material's Melting Temperature (points of a material without one never "
-                 "count), and the molten volume integrates the material's liquid fraction.", "K")
+                 "above it (the temperature linear in each cell). Default: each material's Melting Temperature "
+                 "(points of a material without one never count), and the molten volume is the lumped liquid "
+                 "volume sum_p V_p sum_a N_a(x_p) f_l(T_a) of the nodal temperatures (the latent enthalpy over "
+                 "rho L).", "K")
         .positive();
     m->addStringArray("Symmetry Planes", std::vector<std::string>{},
                       "Planes of symmetry of the domain, each 'x = <value in m>' or 'y = <value in m>' (e.g. {y = 0} "
@@ -426,6 +428,15 @@ double MeltPoolAnalysis::cellVolume(const LocalDiscretization& d, const MeltPool
     mat = materials_[static_cast<std::size_t>(d.mpMaterial[p])];
     lo = std::min(iso, mat->solidusTemperature());
     hi = 2 * iso - lo;
+  }
+  if (mat && f.shape && f.offsets && f.nodes) {
+    // With latent heat: the point's share of the lumped liquid volume, V_p sum_a N_a(x_p) f_l(T_a), so that the
+    // volume is the latent enthalpy over rho L, which the solver conserves. The mean of f_l(T) over the cell does
+    // not converge as the smoothing narrows with h (0.7% high on the Stefan problem): the solid ahead of the front
+    // rises slowly towards T_m, and f_l of the interpolated temperature there is not the enthalpy's liquid.
+    double fl = 0;
+    for (std::int64_t j = f.offsets[p]; j < f.offsets[p + 1]; ++j) fl += f.shape[j] * mat->liquidFraction(f.nodeT[f.nodes[j]]);
+    return V * fl;
   }
   const double Tp = f.pointT[p];
   if (cell_.empty()) {  // no cell: the point's own value

@@ -4,8 +4,9 @@
 // above it:
 //  - every step, the pool now: its length along the scan, width across it and depth below the substrate top, each
 //    the extreme of the isotherm found by root-finding on the LME interpolant along lines through the outermost
-//    liquid points; and the molten volume, the integral of the liquid fraction over the cells with the temperature
-//    linear in each cell (its value and gradient at the point);
+//    liquid points; and the molten volume: with latent heat the lumped liquid volume of the nodal enthalpies,
+//    sum_p V_p sum_a N_a(x_p) f_l(T_a) (the liquid the energy balance carries), for an Isotherm Temperature the
+//    volume at or above it with the temperature linear in each cell (its value and gradient at the point);
 //  - at the end, the track (the union of the pools): its width and depth per cross-section along the scan, their
 //    mean and maximum, and the melted-particle ratio of the paper's sec. 5 (the volume fraction of the powder
 //    particles whose points all have been liquid).
@@ -56,6 +57,7 @@ struct MeltPoolField {
   // The points' LME connectivity (overlap-local nodes, gradients of the shape functions, 3 per entry).
   const std::int64_t* offsets = nullptr;
   const LO* nodes = nullptr;
+  const double* shape = nullptr;     // N_a(x_p) per entry: the lumped liquid volume (null: the cells' mean of f_l)
   const double* gradient = nullptr;
   LmeParameters lme;
 };
@@ -80,6 +82,8 @@ class MeltPoolAnalysis {
   TrackSummary track(const LocalDiscretization& d, const Teuchos::Comm<int>& comm) const;
 
   double substrateTop() const { return top_; }
+  // Per owned node, the spacing h of a surface node's lines: the largest of its tets' spacings over all ranks.
+  const std::vector<double>& nodeSpacing() const { return nodeH_; }
   // The track so far, 1 per owned point that has been liquid at some step, else 0: restart state (a point field).
   std::vector<double>& meltedState() { return melted_; }
 

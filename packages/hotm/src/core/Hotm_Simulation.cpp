@@ -1953,6 +1953,7 @@ MeltPoolSize Simulation::updateMeltPool() {
   f.offsets = connectivity_->offsets().data();
   f.nodes = connectivity_->nodes().data();
   f.gradient = connectivity_->gradient().data();
+  f.shape = connectivity_->shape().data();
   f.lme = connectivity_->parameters().lme;
   return meltPool_->update(disc_, f, *comm_);
 }
