@@ -45,8 +45,9 @@ TEST(MeltPoolSpacing, SharedNodesGetTheOneRankSpacing) {
   std::vector<int> part = hotm::partitionNodes(nn, g.mpNodes, comm->getSize());
   const hotm::LocalDiscretization d = hotm::distribute(comm, g, part);
   const Teuchos::SerialComm<int> serial;
-  const hotm::LocalDiscretization alone =
-      hotm::distribute(Teuchos::rcp(new Teuchos::SerialComm<int>()), g, std::vector<int>(static_cast<std::size_t>(nn), 0));
+  hotm::GlobalDiscretization g1 = hotm::discretize(hotm::test::kuhnCube(6, 1e-5, 0.2));
+  std::vector<int> zeros(static_cast<std::size_t>(nn), 0);
+  const hotm::LocalDiscretization alone = hotm::distribute(Teuchos::rcp(new Teuchos::SerialComm<int>()), g1, zeros);
   const std::vector<double> one = spacingByGid(alone, serial, nn);
   const std::vector<double> mine = spacingByGid(d, *comm, nn);
 

@@ -45,13 +45,16 @@ def top_convection_xml(htc, ambient):
 
 def column_input(path, *, h, width, depth, material, loads, T0, final_time, steps, run_dir, probe_depths,
                  probe_interval_steps=1, integrator="BDF2", gamma=None, newton_iterations=25,
-                 fields_interval_steps=1000000):
-    """Write the input; the probes sit on the axis x = y = W / 2 at the given depths (m, > 0)."""
+                 fields_interval_steps=1000000, melt_pool=False):
+    """Write the input; the probes sit on the axis x = y = W / 2 at the given depths (m, > 0). melt_pool: add a
+    "Melt Pool" list (the column its substrate, each material's melting temperature), for molten_volume_m3."""
     w = width
     pts = []
     for d in probe_depths:
         pts += [0.5 * w, 0.5 * w, -float(d)]
     meshfree = f'<ParameterList name="Meshfree">{_param("Gamma", "double", gamma)}</ParameterList>' if gamma else ""
+    pool = (f'<ParameterList name="Melt Pool">{_param("Substrate Regions", "Array(string)", ["Column"])}</ParameterList>'
+            if melt_pool else "")
     xml = f"""<!-- Verification column (written by verification/lib/hotm_column.py). -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry"><ParameterList name="Column">{_param("Type", "string", "Box")}
@@ -62,6 +65,7 @@ def column_input(path, *, h, width, depth, material, loads, T0, final_time, step
     {_param("Initial Temperature", "double", T0)}</ParameterList></ParameterList>
   <ParameterList name="Heat Fluxes">{loads}</ParameterList>
   {meshfree}
+  {pool}
   <ParameterList name="Thermal Solver">{_param("Time Integrator", "string", integrator)}
     {_param("Newton Tolerance", "double", 1e-11)}{_param("Maximum Newton Iterations", "int", newton_iterations)}
     <ParameterList name="Linear Solver"><ParameterList name="Solver Parameters">

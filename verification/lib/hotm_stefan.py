@@ -20,6 +20,8 @@ SETUPS = {0.1: dict(t_end=10.0e-3, depth=200.0e-6), 1.0: dict(t_end=2.0e-3, dept
 INTEGRATOR = "Backward Euler"           # exact energy bookkeeping: BDF2 is not better on the non-smooth enthalpy
 FIT_FROM = 0.2                           # the front is fitted over t in [0.2, 1] t_end
 BIN = 0.5                                # depth bins of the isotherm front, in h
+MOLTEN_VOLUME_ST = (1.0,)                # cases with a Melt Pool list: molten_volume_m3 (time_history.csv) asserted
+ROUNDOFF = 1e-9                          # molten_volume_m3 against the same nodal sum from fields.h5
 MIN_ORDER = 0.8                          # first order in sigma_T (proportional to h) less a margin of 0.2
 
 
@@ -71,7 +73,7 @@ def write_input(st, h, run_dir, path):
                  loads=top_dirichlet_xml(TM + wall_rise(st), h), T0=TM - SUBCOOLING * sg, final_time=s["t_end"],
                  steps=int(round(STEPS_COARSE * H_COARSE / h)), run_dir=run_dir, probe_depths=depths,
                  probe_interval_steps=1000000,
-                 newton_iterations=50)
+                 newton_iterations=50, melt_pool=st in MOLTEN_VOLUME_ST)
 
 
 def melted_depth(run_dir, h, st):
@@ -115,6 +117,18 @@ def isotherm_depth(run_dir, h):
     return np.array(times), np.array(front)
 
 
+def molten_volume_depth(run_dir, h):
+    """(times, s) with s = (molten_volume_m3 - its initial value) / W^2 from time_history.csv: HOTM's own molten
+    volume, the lumped liquid volume sum_p V_p sum_a N_a(x_p) f_l(T_a) (docs/analysis.md)."""
+    from hotm_results import read_time_history
+    th = read_time_history(run_dir)
+    t, v = np.asarray(th["time_s"]), np.asarray(th["molten_volume_m3"])
+    if t[0] != 0.0:
+        raise RuntimeError(f"time_history.csv starts at t = {t[0]} s, not at the initial state")
+    w = 4.0 * h
+    return t, (v - v[0]) / (w * w)
+
+
 def _fit_lambda(st, times, front):
     use = (times >= FIT_FROM * SETUPS[st]["t_end"] * (1 - 1e-9)) & np.isfinite(front)
     if use.sum() < 10:
@@ -147,9 +161,25 @@ def evaluate(st, run_dir, h):
                    xlabel="time (ms)", ylabel="melt front depth (um)", title=f"melt front, St = {st:g}",
                    label="HOTM (Tm isotherm of the material points)", label_ref="Neumann, one-phase, sharp interface")
     tol = sum(first_order_bound(st, h))
-    return [dict(quantity="lambda", value=lam_iso, reference=lam, tolerance=tol, min_order=MIN_ORDER,
+    rows = [dict(quantity="lambda", value=lam_iso, reference=lam, tolerance=tol, min_order=MIN_ORDER,
                  profile=profile),
             dict(quantity="lambda_melted_volume", value=lam_vol, reference=lam, tolerance=None, min_order=None)]
+    if st in MOLTEN_VOLUME_ST:
+        tm, vm = molten_volume_depth(run_dir, h)
+        # The same sum as melted_depth's, in another order (points, not nodes): equal to round-off at every step.
+        at = {float(x): i for i, x in enumerate(tv)}
+        idx = [at.get(float(x)) for x in tm]
+        if any(i is None for i in idx):
+            raise RuntimeError("time_history.csv has steps without a fields.h5 snapshot")
+        gap = float(np.max(np.abs(vm - vol[idx]))) / float(np.max(np.abs(vol)))
+        # Its two O(sigma_T) perturbations nearly cancel (subcooling low, the mushy zone's liquid ahead of T_m high):
+        # the error changes sign between 5 and 3.5 um, so convergence is asserted as the first-order envelope of
+        # first_order_bound at every resolution, not as an order (JUSTIFICATION).
+        rows += [dict(quantity="lambda_molten_volume", value=_fit_lambda(st, tm, vm), reference=lam, tolerance=tol,
+                      asserted_at="every", min_order=None),
+                 dict(quantity="molten_volume_vs_nodal_sum", value=gap, reference=0.0, rel_error=gap,
+                      tolerance=ROUNDOFF, min_order=None)]
+    return rows
 
 JUSTIFICATION = f"""\
 The model converges to the sharp one-phase problem as h and sigma_T (proportional to h) shrink together; it is
