@@ -1,8 +1,9 @@
 // The pool's extents are the extremes of the LME isotherm between the line starts: a spherical pool (nodal values
 // of 1000 K - a r^2) inside a regular Kuhn cube whose extremes lie 0.35 h from every material point's line
-// (barycentres at 1/4, 1/2, 3/4 of a cell; the extremes on node planes). Lines from the points alone fall short by
-// (offset)^2 / (2 R), about 0.04 h here; the golden-section shift of the best line (+-h / 2 across it) must find
-// the extremes that a brute-force search of the same interpolant finds. Serial (each rank alone).
+// (barycentres at 1/4, 1/2, 3/4 of a cell; the extremes on node planes). Lines from the points alone fall short
+// (0.07 h per side, 0.14 h on the width, measured with the shift removed); the golden-section shift of the best
+// line (+-h / 2 across it) must find the extremes that a brute-force search of the same interpolant finds.
+// Serial (each rank alone).
 #include <gtest/gtest.h>
 
 #include <Teuchos_DefaultSerialComm.hpp>
@@ -130,7 +131,7 @@ TEST(MeltPoolRefinement, ExtremesBetweenTheLineStarts) {
   EXPECT_NEAR(xMin, xMax, 1e-6 * H);
   EXPECT_NEAR(yMax, xMax, 1e-6 * H);
   // Golden sections of 10 samples leave the shifted start within 0.005 h of the extreme: an extent error of
-  // (0.005 h)^2 / (2 R) < 1e-5 h; the brute force's grid as much. 1e-4 h is far below the unrefined 0.04 h.
+  // (0.005 h)^2 / (2 R) < 1e-5 h; the brute force's grid as much. 1e-4 h is far below the unrefined 0.07 h.
   const double tol = 1e-4 * H;
   EXPECT_NEAR(s.length, xMax + xMin, tol);
   EXPECT_NEAR(s.width, yMax + yMin, tol);
