@@ -522,6 +522,7 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
       if (!sampler_.sample(st.x, h, f.nodeT, &st.T) || !(st.T >= iso)) continue;
       st.h = h;
       st.iso = iso;
+      st.node = true;
       st.substrate = regionIsSubstrate_[static_cast<std::size_t>(d.nodeRegion[a])];
       for (int k = 0; k < 5; ++k) {
         double dir[3];
@@ -552,12 +553,16 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     return static_cast<std::size_t>(std::clamp<long long>(secOf[i] - k0, 0, static_cast<long long>(ns) - 1));
   };
 
-  // 4. Best estimates: for the pool (5 directions) and per section (c, -c, -z: directions 2, 3, 4).
-  std::vector<double> best(5 + 3 * ns, -kInf), gbest(best.size());
+  // 4. Best estimates: for the pool (5 directions) and per section (c, -c, -z: directions 2, 3, 4), separately for
+  //    the points and the surface nodes. A surface node's estimate is an upper bound (a full reach): on a face
+  //    inside the pool (a symmetry plane) the nodes' bounds would otherwise exclude the points' lines, whose
+  //    estimates are close, and the depth of case i read up to 0.8% below its field's.
+  const std::size_t nb = 5 + 3 * ns;
+  std::vector<double> best(2 * nb, -kInf), gbest(best.size());
   for (std::size_t i = 0; i < nl; ++i) {
-    const std::size_t sk = sectionIndex(i);
-    for (int k = 0; k < 5; ++k) best[k] = std::max(best[k], starts[i].est[k]);
-    for (int k = 0; k < 3; ++k) best[5 + 3 * sk + k] = std::max(best[5 + 3 * sk + k], starts[i].est[2 + k]);
+    const std::size_t sk = sectionIndex(i), g = starts[i].node ? nb : 0;
+    for (int k = 0; k < 5; ++k) best[g + k] = std::max(best[g + k], starts[i].est[k]);
+    for (int k = 0; k < 3; ++k) best[g + 5 + 3 * sk + k] = std::max(best[g + 5 + 3 * sk + k], starts[i].est[2 + k]);
   }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(best.size()), best.data(), gbest.data());
 
@@ -569,15 +574,16 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     const Start& st = starts[i];
     const double h = st.h;
     const std::size_t sk = sectionIndex(i);
+    const double* gb = &gbest[st.node ? nb : 0];
     const auto rec = sections_.find(k0 + static_cast<long long>(sk));
     for (int k = 0; k < 5; ++k) {
       const double e = st.est[k];
       if (e == -kInf || skip_[k]) continue;
-      const bool forPool = e >= gbest[k] - kMargin * h;
+      const bool forPool = e >= gb[k] - kMargin * h;
       bool forSection = false;
       if (k >= 2) {
         const double record = rec == sections_.end() ? -kInf : rec->second.m[k - 2];
-        forSection = e >= gbest[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h;
+        forSection = e >= gb[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h;
       }
       if (!forPool && !forSection) continue;
       double dir[3];

@@ -105,6 +105,7 @@ class MeltPoolAnalysis {
     double x[3];
     double h, T, iso;  // spacing (m), temperature there and the isotherm's (K)
     bool substrate;
+    bool node = false;  // a surface node: its estimates are the full reach, an upper bound
     double est[5];     // per direction: the estimated extreme coordinate beyond it (m)
     double coordinate(const double* dir) const { return dir[0] * x[0] + dir[1] * x[1] + dir[2] * x[2]; }
   };
