@@ -18,9 +18,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A line is searched up to this many spacings h beyond its liquid point (the isotherm is within about one point
 // spacing, h / 2, of the outermost liquid point); lines whose linear estimate is more than kMargin h short of the
-// best estimate are not searched. Crossings are found to kRootTol h, the body's edge to kEdgeTol h.
+// best estimate are not searched (the estimate's error, the field's curvature over up to 1.5 h, varies between the
+// lines by more than 0.25 h: with kMargin = 0.25 the depth of case i read up to 0.6% below the field's isotherm at
+// some steps; with 1, within 0.14% of it, the resolution of the probes that located it). Crossings are found to
+// kRootTol h, the body's edge to kEdgeTol h.
 constexpr double kRootTol = 1e-10, kEdgeTol = 1e-8;
-constexpr double kReach = 1.5, kMargin = 0.25;
+constexpr double kReach = 1.5, kMargin = 1.0;
 // The best line of each extent is shifted across its direction (golden sections of kGolden samples over +-h / 2,
 // one per transverse axis): lines from fixed starts sample an extreme between them, an error up to
 // (offset)^2 / (2 R) (R the isotherm's radius of curvature) that made the per-step width read low by 0.1-0.2%.
