@@ -560,14 +560,35 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
   //    the points and the surface nodes. A surface node's estimate is an upper bound (a full reach): on a face
   //    inside the pool (a symmetry plane) the nodes' bounds would otherwise exclude the points' lines, whose
   //    estimates are close, and the depth of case i read up to 0.8% below its field's.
+  //    Then the starts' own largest coordinates and the domain's (over all nodes): where a start lies on the
+  //    domain's extreme, no line can reach farther and that direction is not searched (a pool across the whole
+  //    domain, as in the Stefan column, would otherwise search a line from every start near a wall).
   const std::size_t nb = 5 + 3 * ns;
-  std::vector<double> best(2 * nb, -kInf), gbest(best.size());
+  std::vector<double> best(3 * nb + 5, -kInf), gbest(best.size());
+  double* startMax = &best[2 * nb];
   for (std::size_t i = 0; i < nl; ++i) {
     const std::size_t sk = sectionIndex(i), g = starts[i].node ? nb : 0;
     for (int k = 0; k < 5; ++k) best[g + k] = std::max(best[g + k], starts[i].est[k]);
     for (int k = 0; k < 3; ++k) best[g + 5 + 3 * sk + k] = std::max(best[g + 5 + 3 * sk + k], starts[i].est[2 + k]);
+    for (int k = 0; k < 5; ++k) {
+      if (k == 4 && !starts[i].substrate) continue;
+      double dir[3];
+      direction(k, dir);
+      const double u = starts[i].coordinate(dir);
+      startMax[k] = std::max(startMax[k], u);
+      if (k >= 2) startMax[5 + 3 * sk + (k - 2)] = std::max(startMax[5 + 3 * sk + (k - 2)], u);
+    }
   }
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int k = 0; k < 5; ++k) {
+      double dir[3];
+      direction(k, dir);
+      const double* x = &f.nodeX[3 * a];
+      best[3 * nb + k] = std::max(best[3 * nb + k], dir[0] * x[0] + dir[1] * x[1] + dir[2] * x[2]);
+    }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(best.size()), best.data(), gbest.data());
+  const double* gStartMax = &gbest[2 * nb];
+  const double* domainMax = &gbest[3 * nb];
 
   // 5. Root-finding along the lines whose estimate comes close to the best one (or to the section's record).
   std::vector<double> ext(5 + 3 * ns, -kInf), gext(ext.size());
@@ -582,11 +603,12 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     for (int k = 0; k < 5; ++k) {
       const double e = st.est[k];
       if (e == -kInf || skip_[k]) continue;
-      const bool forPool = e >= gb[k] - kMargin * h;
+      const bool forPool = e >= gb[k] - kMargin * h && gStartMax[k] < domainMax[k];
       bool forSection = false;
       if (k >= 2) {
         const double record = rec == sections_.end() ? -kInf : rec->second.m[k - 2];
-        forSection = e >= gb[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h;
+        forSection = e >= gb[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h &&
+                     gStartMax[5 + 3 * sk + (k - 2)] < domainMax[k];
       }
       if (!forPool && !forSection) continue;
       double dir[3];
