@@ -176,8 +176,9 @@ def evaluate(st, run_dir, h):
         # first_order_bound at every resolution, not as an order (JUSTIFICATION).
         rows += [dict(quantity="lambda_molten_volume", value=_fit_lambda(st, tm, vm), reference=lam, tolerance=tol,
                       asserted_at="every", min_order=None),
-                 dict(quantity="molten_volume_vs_nodal_sum", value=gap, reference=0.0, rel_error=gap,
-                      tolerance=ROUNDOFF, min_order=None)]
+                 # As the ratio 1 + gap: the rank-agreement row compares values, and two round-offs need not agree.
+                 dict(quantity="molten_volume_vs_nodal_sum", value=1.0 + gap, reference=1.0, rel_error=gap,
+                      tolerance=ROUNDOFF, asserted_at="every", min_order=None)]
     return rows
 
 JUSTIFICATION = f"""\
@@ -202,9 +203,9 @@ the same lambda to 0.1% but a 4% energy-bookkeeping gap across the latent-heat p
 
 **HOTM's `molten_volume_m3` (St = 1, which has a `Melt Pool` list).** It is the lumped liquid volume
 sum_p V_p sum_a N_a(x_p) f_l(T_a) (docs/analysis.md), the same quantity as the melted-volume front above summed
-over the points instead of the nodes. Asserted: (1) `molten_volume_vs_nodal_sum`, the largest difference over the
+over the points instead of the nodes. Asserted: (1) `molten_volume_vs_nodal_sum` (reported as 1 + that), the largest difference over the
 steps between (molten_volume_m3 - its initial value) / W^2 and that nodal sum from fields.h5, relative to the
-latter's largest value, <= {ROUNDOFF:g}: the two are equal in exact arithmetic (m_a = sum_p N_a(x_p) m_p,
+latter's largest value, <= {ROUNDOFF:g} at every resolution: the two are equal in exact arithmetic (m_a = sum_p N_a(x_p) m_p,
 V_p = m_p / rho), so only round-off separates them. (2) `lambda_molten_volume`, lambda fitted to it as to the
 front, within the same a priori first-order bound as `lambda` (smoothing plus subcooling, proportional to h) at
 every resolution: the liquid content of the smoothed model differs from the sharp front by the same two O(sigma_T)

@@ -30,6 +30,7 @@ TOLERANCE_CI, TOLERANCE_LONG = 0.01, 0.005
 H_CI = (10.0e-6, 10.0e-6 / math.sqrt(2.0), 5.0e-6)
 H_LONG = (5.0e-6 / math.sqrt(2.0), 2.5e-6)
 MIN_ORDER = 1.0
+WINDOW = 2.0 * SIGMA                      # m of travel: the pool's means over the last steps (see JUSTIFICATION)
 
 DESCRIPTION = f"""\
 The quasi-steady melt pool of a Gaussian surface source (absorbed power P = {P:g} W, sigma = {SIGMA * 1e6:g} um,
@@ -156,8 +157,15 @@ def evaluate(run_dir, h):
         raise RuntimeError(f"last time_history row at {last['time_s']} s, expected {T_END} s")
     tol = TOLERANCE_LONG if h < min(H_CI) * (1 - 1e-9) else TOLERANCE_CI
     length, width, depth, volume = exact_pool()
+    # The discrete pool oscillates as the beam passes the mesh (the isotherm's bottom ripples with it): one step
+    # samples that oscillation, the mean over the last WINDOW of travel (several of its periods) estimates the
+    # discrete quasi-steady pool.
+    t = np.array([float(r["time_s"]) for r in rows])
+    win = t >= T_END - WINDOW / V - 1e-9 * T_END
     out = []
     for name, col, ref in (("pool_length", "melt_pool_length_m", length), ("pool_width", "melt_pool_width_m", width),
                            ("pool_depth", "melt_pool_depth_m", depth), ("molten_volume", "molten_volume_m3", volume)):
         out.append(dict(quantity=name, value=float(last[col]), reference=ref, tolerance=tol, min_order=MIN_ORDER))
+        mean = float(np.mean([float(r[col]) for r, w in zip(rows, win) if w]))
+        out.append(dict(quantity=name + "_mean", value=mean, reference=ref, tolerance=tol, min_order=MIN_ORDER))
     return out
