@@ -73,21 +73,30 @@ values"); the measures add only the second-order sampling of the isotherm's extr
 **Orders.** >= 1 asserted for each measure: the field's point values converge at first order at least (second
 in the bulk), the line sampling at second order; the margin below the expected second order is room for the
 mesh-to-mesh scatter of unstructured meshes.
-**Measured, and why the case is long only.** Relative errors at h = 10, 7.1, 5 um (1 rank, 2026-12-22, with the
-extreme refinement of docs/analysis.md): length 1.0%, 0.25%, 0.098%; width 8.1%, 0.75%, 0.079%; depth 0.55%, 1.19%,
-1.38% (all low); volume 3.6%, 2.4%, 1.7% (low). Before the refinement: length -2.5%, -2.1%, -1.4%; width -8.1%,
--1.5%, -0.53%; depth -0.60%, -1.3%, -1.8%. Length and width converge (5 um within 0.1%), the volume slowly (order
-about 1.1). The depth moves away from the exact value as h shrinks, so over these
-meshes the case fails its 1% and its orders; the cause is not found. What is known: (1) the reference is right
-(Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width, 2 x depth and length to 1e-4; the box's exact transient
-differs by 2e-5, above); (2) the time step: v dt = h / 4 at h = 10 um moved the length by +3.4% when divided by 4
-(the depth by +0.1%, the width not at all), so the length's error at these steps is mostly BDF2's; (3) a uniform
-mesh at 7.1 um instead of the graded one: length -0.54%, width -1.2%, depth -1.2%, volume -1.9% (with the
-refinement), so the grading costs the length about 1.5% at 7.1 um and not the depth. (4) the symmetry plane: the
-full width (y from -75 to 75 um, no Symmetry Planes) at 7.1 um gives length +0.95%, width +0.24%, depth -1.6%,
-volume -2.5%, so the depth's error is not that of the LME on the face y = 0. The thermal layer ahead of
-the beam is alpha / v = 5 um thick, one element at h = 5 um: the meshes are not in the asymptotic range, which
-starts where that layer has a few elements (the long level's 3.5 and 2.5 um). Cost at 5 um: 15,854 points,
+**Measured, and why the case is long only.** Relative errors at h = 10, 7.1, 5 um, 1 rank, 2026-12-22, with
+the line selection of docs/analysis.md (points and surface nodes compared separately, margin 1 h), at the last
+step: length +2.8%, +0.69%, +0.16%; width +2.6%, -0.51%, -0.016%; depth -0.55%, -1.19%, -1.20%; volume -3.6%,
+-2.4%, -1.7%. The depth's "divergence" (before: -0.55%, -1.19%, -1.38%) had two causes, both measured at 5 um
+with 1491 probes on y = 0 (1 um apart along x, 0.2 um in z) read at every step: (1) the measure missed the
+field's deepest point at some steps (by up to 0.86%): the surface nodes of the face y = 0, whose estimates are the
+full reach, excluded the points' lines, and the linear estimates of the others varied by more than the 0.25 h
+margin; fixed (the measure now follows the probes' isotherm to 0.14%). (2) The field's own pool oscillates as
+the beam passes the mesh: the isotherm's bottom ripples with the mesh, the deepest point stays on one ripple for
+a few steps and jumps to the next, so the depth of one step lies anywhere in [-1.20%, -0.42%] over the last
+20 um of travel at 5 um ([-1.74%, -0.83%] at 7.1 um, [-3.5%, -0.55%] at 10 um), and the last step at 5 um is at
+the low end. The `_mean` rows are the means over the last 20 um of travel (2 sigma, 9 to 17 steps, several
+periods of the oscillation; the box's exact pool at t = 220 us differs from the quasi-steady one by -3.3e-4 (length),
++8.8e-6 (width), +9.3e-6 (depth), -9.5e-5 (volume), so
+the window adds no modelling error above the tolerances): length +1.38%, +0.78%, +0.10%; width -0.44%, -0.74%,
+-0.27%; depth -1.76%, -1.13%, -0.74% (pairwise orders 1.28, 1.22); volume -4.7%, -2.7%, -1.7% (1.49 over the
+series). So the depth converges in the mean at the order asserted; the width's mean does not decrease
+monotonically (order 0.68 < 1: fails) and the volume is 1.7% low at 5 um (fails 1%): the thermal layer ahead of
+the beam is alpha / v = 5 um thick, one element at h = 5 um, and these meshes are not yet in the asymptotic
+range, which starts where that layer has a few elements (the long level's 3.5 and 2.5 um, not run this
+session). What was excluded before: (1) the reference (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width,
+2 x depth and length to 1e-4; the box's exact transient differs by 2e-5, above); (2) the time step (v dt = h / 4
+at h = 10 um divided by 4 moved the length by +3.4%, the depth by +0.1%); (3) the grading (a uniform 7.1 um mesh
+gave the depth -1.2%); (4) the symmetry plane (the full width at 7.1 um: depth -1.6%). Cost at 5 um: 15,854 points,
 192 steps, 20 s on 1 rank."""
 
 _POOL = {}
