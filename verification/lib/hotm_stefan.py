@@ -201,20 +201,21 @@ The melted-volume front used before (`lambda_melted_volume`, informational) meas
 cancelling, not convergence, so it is no longer asserted. Backward Euler (exact energy bookkeeping): BDF2 gave
 the same lambda to 0.1% but a 4% energy-bookkeeping gap across the latent-heat peak.
 
-**HOTM's `molten_volume_m3` (St = 1, which has a `Melt Pool` list).** It is the lumped liquid volume
-sum_p V_p sum_a N_a(x_p) f_l(T_a) (docs/analysis.md), the same quantity as the melted-volume front above summed
-over the points instead of the nodes. Asserted: (1) `molten_volume_vs_nodal_sum` (reported as 1 + that), the largest difference over the
-steps between (molten_volume_m3 - its initial value) / W^2 and that nodal sum from fields.h5, relative to the
-latter's largest value, <= {ROUNDOFF:g} at every resolution: the two are equal in exact arithmetic (m_a = sum_p N_a(x_p) m_p,
-V_p = m_p / rho), so only round-off separates them. (2) `lambda_molten_volume`, lambda fitted to it as to the
-front, within the same a priori first-order bound as `lambda` (smoothing plus subcooling, proportional to h) at
-every resolution: the liquid content of the smoothed model differs from the sharp front by the same two O(sigma_T)
-perturbations, the mushy zone's spread (bounded by the spread sigma_T / |dT/dz|) and the subcooling's sensible
-heat, so an envelope C h with C from theory is what convergence means here. No order is asserted: the two
-perturbations have opposite signs (the subcooling slows the front; the smoothing's liquid ahead of T_m, where the
-solid warms slowly towards it, adds volume) and nearly cancel, so the error passes through zero. Measured on 1
-rank, 2026-12-22, at h = 10, 7.1, 5, 3.5, 2.5 um (the last two: the long level): -0.96%, -0.39%, -0.11%, +0.032%,
-+0.086% (bounds 4.9%, 3.5%, 2.5%, 1.7%, 1.2%). Whether the limit is exactly zero these meshes do not settle: a fit
-e0 + a h + b h^2 gives e0 = +0.15%, one through zero (a h + b h^2) leaves residuals up to 0.036%; the envelope
-would catch an offset of 0.15% only below h = 0.3 um. The cell mean of f_l(T) that `molten_volume_m3` was before
-stayed 0.70%, 0.74%, 0.71% high at the CI resolutions (docs/analysis.md)."""
+**HOTM's `molten_volume_m3` (St = 1, which has a `Melt Pool` list).** It is the lumped liquid volume sum_p V_p
+sum_a N_a(x_p) f_l(T_a) (docs/analysis.md), the same quantity as the melted-volume front above summed over the
+points instead of the nodes. Asserted: (1) `molten_volume_vs_nodal_sum` (reported as 1 + that), the largest
+difference over the steps between (molten_volume_m3 - its initial value) / W^2 and that nodal sum from fields.h5,
+relative to the latter's largest value, <= {ROUNDOFF:g} at every resolution: the two are equal in exact arithmetic
+(m_a = sum_p N_a(x_p) m_p, V_p = m_p / rho), so only round-off separates them. (2) `lambda_molten_volume`, lambda
+fitted to it as to the front, within the same a priori first-order bound as `lambda` (smoothing plus subcooling,
+proportional to h) at every resolution: the liquid content of the smoothed model differs from the sharp front by
+the same two O(sigma_T) perturbations, the mushy zone's spread (bounded by the spread sigma_T / |dT/dz|) and the
+subcooling's sensible heat, so an envelope C h with C from theory is what convergence means here. No order is
+asserted: the two perturbations have opposite signs (the subcooling slows the front; the smoothing's liquid ahead
+of T_m, where the solid warms slowly towards it, adds volume) and nearly cancel, so the error passes through zero.
+Measured on 1 rank, 2026-12-22, at h = 10, 7.1, 5, 3.5, 2.5 um (the last two: the long level): -0.96%, -0.39%,
+-0.11%, +0.032%, +0.086% (bounds 4.9%, 3.5%, 2.5%, 1.7%, 1.2%). Whether the limit is exactly zero these meshes do
+not settle: a fit e0 + a h + b h^2 gives e0 = +0.15%, one through zero (a h + b h^2) leaves residuals up to
+0.036%; the envelope would catch an offset of 0.15% only below h = 0.3 um. On 2 ranks (CI) the same errors (1.9e-13
+from 1 rank's), the gap to the nodal sum 2e-15 to 4e-15 on both. The cell mean of f_l(T) that `molten_volume_m3`
+was before stayed 0.70%, 0.74%, 0.71% high at the CI resolutions (docs/analysis.md)."""
