@@ -92,8 +92,9 @@ the window adds no modelling error above the tolerances): length +1.38%, +0.78%,
 series). So the depth converges in the mean at the order asserted; the width's mean does not decrease
 monotonically (order 0.68 < 1: fails) and the volume is 1.7% low at 5 um (fails 1%): the thermal layer ahead of
 the beam is alpha / v = 5 um thick, one element at h = 5 um, and these meshes are not yet in the asymptotic
-range, which starts where that layer has a few elements (the long level's 3.5 and 2.5 um, not run this
-session). What was excluded before: (1) the reference (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width,
+range, which starts where that layer has a few elements. At the long level's 3.5 um (1 rank, 2026-12-22, run
+alone): last step length -0.050%, width -0.21%, depth -0.47%, volume -1.04%; means length -0.11%, width -0.23%,
+depth -0.36%, volume -1.06% (the depth's mean: -1.76%, -1.13%, -0.74%, -0.36% over the four meshes). What was excluded before: (1) the reference (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width,
 2 x depth and length to 1e-4; the box's exact transient differs by 2e-5, above); (2) the time step (v dt = h / 4
 at h = 10 um divided by 4 moved the length by +3.4%, the depth by +0.1%); (3) the grading (a uniform 7.1 um mesh
 gave the depth -1.2%); (4) the symmetry plane (the full width at 7.1 um: depth -1.6%). Cost at 5 um: 15,854 points,
