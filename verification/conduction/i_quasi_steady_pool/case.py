@@ -94,7 +94,11 @@ monotonically (order 0.68 < 1: fails) and the volume is 1.7% low at 5 um (fails 
 the beam is alpha / v = 5 um thick, one element at h = 5 um, and these meshes are not yet in the asymptotic
 range, which starts where that layer has a few elements. At the long level's 3.5 um (1 rank, 2026-12-22, run
 alone): last step length -0.050%, width -0.21%, depth -0.47%, volume -1.04%; means length -0.11%, width -0.23%,
-depth -0.36%, volume -1.06% (the depth's mean: -1.76%, -1.13%, -0.74%, -0.36% over the four meshes). What was excluded before: (1) the reference (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width,
+depth -0.36%, volume -1.06%. At 2.5 um: last step -0.155%, -0.19%, -0.29%, -0.73%; means -0.21%, -0.17%,
+-0.28%, -0.74%. Over the five meshes the depth's mean converges (-1.76%, -1.13%, -0.74%, -0.36%, -0.28%,
+least-squares order 1.39), the last step's depth too but not monotonically (order 0.65: fails >= 1); the
+volume at order 1.34 (mean) / 1.16 (last) but 0.73% at 2.5 um (fails 0.5%); the width's mean at order 0.87
+(fails), the length's mean changes sign. Measured with single runs (not the driver), 1 rank. What was excluded before: (1) the reference (Eagar-Tsai at sigma = 0.3 um gives Rosenthal's width,
 2 x depth and length to 1e-4; the box's exact transient differs by 2e-5, above); (2) the time step (v dt = h / 4
 at h = 10 um divided by 4 moved the length by +3.4%, the depth by +0.1%); (3) the grading (a uniform 7.1 um mesh
 gave the depth -1.2%); (4) the symmetry plane (the full width at 7.1 um: depth -1.6%). Cost at 5 um: 15,854 points,
