@@ -18,9 +18,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A line is searched up to this many spacings h beyond its liquid point (the isotherm is within about one point
 // spacing, h / 2, of the outermost liquid point); lines whose linear estimate is more than kMargin h short of the
-// best estimate are not searched. Crossings are found to kRootTol h, the body's edge to kEdgeTol h.
+// best estimate are not searched (the estimate's error, the field's curvature over up to 1.5 h, varies between the
+// lines by more than 0.25 h: with kMargin = 0.25 the depth of case i read up to 0.6% below the field's isotherm at
+// some steps; with 1, within 0.14% of it, the resolution of the probes that located it). Crossings are found to
+// kRootTol h, the body's edge to kEdgeTol h.
 constexpr double kRootTol = 1e-10, kEdgeTol = 1e-8;
-constexpr double kReach = 1.5, kMargin = 0.25;
+constexpr double kReach = 1.5, kMargin = 1.0;
 // The best line of each extent is shifted across its direction (golden sections of kGolden samples over +-h / 2,
 // one per transverse axis): lines from fixed starts sample an extreme between them, an error up to
 // (offset)^2 / (2 R) (R the isotherm's radius of curvature) that made the per-step width read low by 0.1-0.2%.
@@ -33,8 +36,8 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
         "Melt-pool metrics of a laser track (present = on; needs the Thermal Solver), measured on the isotherm T_m "
         "(each material's Melting Temperature, or Isotherm Temperature) of the LME temperature field, located "
         "between the points by root-finding on the interpolant. Every step: the pool's length along the scan, width "
-        "across it, depth below the substrate top and molten volume (the liquid fraction integrated over the cells; "
-        "time_history.csv). At the end: the track (the union of the pools), its width and depth per cross-section "
+        "across it, depth below the substrate top and molten volume (with latent heat the lumped liquid volume of "
+        "the nodal enthalpies, else the volume at or above Isotherm Temperature; time_history.csv). At the end: the track (the union of the pools), its width and depth per cross-section "
         "(melt_pool_track.csv) with their mean and maximum, and the melted-particle ratio (volume fraction of the "
         "powder particles whose points all have been liquid; the paper's sec. 5). z is up. Accuracy: "
         "docs/analysis.md.");
@@ -55,8 +58,10 @@ std::shared_ptr<const ParameterSchema> MeltPoolAnalysis::schema() {
     m->addDouble("Isotherm Temperature",
                  "Temperature of the isotherm measured, the same for every material (e.g. to measure a pool in a "
                  "material without latent heat, or another isotherm); the molten volume is then the volume at or "
-                 "above it. Default: each material's Melting Temperature (points of a material without one never "
-                 "count), and the molten volume integrates the material's liquid fraction.", "K")
+                 "above it (the temperature linear in each cell). Default: each material's Melting Temperature "
+                 "(points of a material without one never count), and the molten volume is the lumped liquid "
+                 "volume sum_p V_p sum_a N_a(x_p) f_l(T_a) of the nodal temperatures (the latent enthalpy over "
+                 "rho L).", "K")
         .positive();
     m->addStringArray("Symmetry Planes", std::vector<std::string>{},
                       "Planes of symmetry of the domain, each 'x = <value in m>' or 'y = <value in m>' (e.g. {y = 0} "
@@ -427,6 +432,15 @@ double MeltPoolAnalysis::cellVolume(const LocalDiscretization& d, const MeltPool
     lo = std::min(iso, mat->solidusTemperature());
     hi = 2 * iso - lo;
   }
+  if (mat && f.shape && f.offsets && f.nodes) {
+    // With latent heat: the point's share of the lumped liquid volume, V_p sum_a N_a(x_p) f_l(T_a), so that the
+    // volume is the latent enthalpy over rho L, which the solver conserves. The mean of f_l(T) over the cell does
+    // not converge as the smoothing narrows with h (0.7% high on the Stefan problem): the solid ahead of the front
+    // rises slowly towards T_m, and f_l of the interpolated temperature there is not the enthalpy's liquid.
+    double fl = 0;
+    for (std::int64_t j = f.offsets[p]; j < f.offsets[p + 1]; ++j) fl += f.shape[j] * mat->liquidFraction(f.nodeT[f.nodes[j]]);
+    return V * fl;
+  }
   const double Tp = f.pointT[p];
   if (cell_.empty()) {  // no cell: the point's own value
     return V * (mat ? mat->liquidFraction(Tp) : (Tp >= iso ? 1.0 : 0.0));
@@ -511,6 +525,7 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
       if (!sampler_.sample(st.x, h, f.nodeT, &st.T) || !(st.T >= iso)) continue;
       st.h = h;
       st.iso = iso;
+      st.node = true;
       st.substrate = regionIsSubstrate_[static_cast<std::size_t>(d.nodeRegion[a])];
       for (int k = 0; k < 5; ++k) {
         double dir[3];
@@ -541,14 +556,39 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     return static_cast<std::size_t>(std::clamp<long long>(secOf[i] - k0, 0, static_cast<long long>(ns) - 1));
   };
 
-  // 4. Best estimates: for the pool (5 directions) and per section (c, -c, -z: directions 2, 3, 4).
-  std::vector<double> best(5 + 3 * ns, -kInf), gbest(best.size());
+  // 4. Best estimates: for the pool (5 directions) and per section (c, -c, -z: directions 2, 3, 4), separately for
+  //    the points and the surface nodes. A surface node's estimate is an upper bound (a full reach): on a face
+  //    inside the pool (a symmetry plane) the nodes' bounds would otherwise exclude the points' lines, whose
+  //    estimates are close, and the depth of case i read up to 0.8% below its field's.
+  //    Then the starts' own largest coordinates and the domain's (over all nodes): where a start lies on the
+  //    domain's extreme, no line can reach farther and that direction is not searched (a pool across the whole
+  //    domain, as in the Stefan column, would otherwise search a line from every start near a wall).
+  const std::size_t nb = 5 + 3 * ns;
+  std::vector<double> best(3 * nb + 5, -kInf), gbest(best.size());
+  double* startMax = &best[2 * nb];
   for (std::size_t i = 0; i < nl; ++i) {
-    const std::size_t sk = sectionIndex(i);
-    for (int k = 0; k < 5; ++k) best[k] = std::max(best[k], starts[i].est[k]);
-    for (int k = 0; k < 3; ++k) best[5 + 3 * sk + k] = std::max(best[5 + 3 * sk + k], starts[i].est[2 + k]);
+    const std::size_t sk = sectionIndex(i), g = starts[i].node ? nb : 0;
+    for (int k = 0; k < 5; ++k) best[g + k] = std::max(best[g + k], starts[i].est[k]);
+    for (int k = 0; k < 3; ++k) best[g + 5 + 3 * sk + k] = std::max(best[g + 5 + 3 * sk + k], starts[i].est[2 + k]);
+    for (int k = 0; k < 5; ++k) {
+      if (k == 4 && !starts[i].substrate) continue;
+      double dir[3];
+      direction(k, dir);
+      const double u = starts[i].coordinate(dir);
+      startMax[k] = std::max(startMax[k], u);
+      if (k >= 2) startMax[5 + 3 * sk + (k - 2)] = std::max(startMax[5 + 3 * sk + (k - 2)], u);
+    }
   }
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int k = 0; k < 5; ++k) {
+      double dir[3];
+      direction(k, dir);
+      const double* x = &f.nodeX[3 * a];
+      best[3 * nb + k] = std::max(best[3 * nb + k], dir[0] * x[0] + dir[1] * x[1] + dir[2] * x[2]);
+    }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(best.size()), best.data(), gbest.data());
+  const double* gStartMax = &gbest[2 * nb];
+  const double* domainMax = &gbest[3 * nb];
 
   // 5. Root-finding along the lines whose estimate comes close to the best one (or to the section's record).
   std::vector<double> ext(5 + 3 * ns, -kInf), gext(ext.size());
@@ -558,15 +598,17 @@ MeltPoolSize MeltPoolAnalysis::update(const LocalDiscretization& d, const MeltPo
     const Start& st = starts[i];
     const double h = st.h;
     const std::size_t sk = sectionIndex(i);
+    const double* gb = &gbest[st.node ? nb : 0];
     const auto rec = sections_.find(k0 + static_cast<long long>(sk));
     for (int k = 0; k < 5; ++k) {
       const double e = st.est[k];
       if (e == -kInf || skip_[k]) continue;
-      const bool forPool = e >= gbest[k] - kMargin * h;
+      const bool forPool = e >= gb[k] - kMargin * h && gStartMax[k] < domainMax[k];
       bool forSection = false;
       if (k >= 2) {
         const double record = rec == sections_.end() ? -kInf : rec->second.m[k - 2];
-        forSection = e >= gbest[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h;
+        forSection = e >= gb[5 + 3 * sk + (k - 2)] - kMargin * h && e > record - kMargin * h &&
+                     gStartMax[5 + 3 * sk + (k - 2)] < domainMax[k];
       }
       if (!forPool && !forSection) continue;
       double dir[3];
