@@ -47,13 +47,6 @@ struct SurfaceState {
   const int* cloudBody = nullptr;
   const std::int64_t* cloudIndex = nullptr;
   double cloudRadius = 0;
-  // Optional, per cloud entry: the joined group of the entry's body (bodies joined by contact, docs/contact.md,
-  // share one free surface: a neighbourhood spans them). Null: every body is a surface of its own.
-  const int* cloudGroup = nullptr;
-  // Optional (with cloudGroup): the boundary triangles with an owned vertex whose three vertices are in the cloud,
-  // as cloud entries (3 each, outward counterclockwise), for the contact line of joined bodies.
-  std::size_t triangleCount = 0;
-  const std::int64_t* triangleCloud = nullptr;
   // Optional output, one per surface node: a traction that computes the curvature writes the sum of the
   // principal curvatures kappa_1 + kappa_2 (1/m, positive where convex) there.
   double* curvatureOut = nullptr;

@@ -7,14 +7,12 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "boundary/Hotm_ContactLine.hpp"
 #include "boundary/Hotm_SurfaceCurvature.hpp"
 #include "boundary/Hotm_SurfaceNeighbourhood.hpp"
 #include "boundary/Hotm_SurfaceTensionLaw.hpp"
@@ -98,25 +96,14 @@ class SurfaceTensionTraction : public Traction {
     if (s.count == 0) return;
     if (!s.temperature || !s.liquidFraction)
       throw Error(ExitCode::Internal, "the Surface Tension traction was called without temperatures or liquid fractions");
-    // Bodies joined by contact have one free surface (docs/contact.md): fitted across them, without the facing
-    // sheets around their contact, which are inside the joined body at the scale d of the fit.
-    const std::vector<char> inside = surfaceInterior(s, d_);
-    const char* excluded = s.cloudGroup ? inside.data() : nullptr;
-    const CurvatureResult r = surfaceCurvature(s, findSurfaceNeighbourhood(s, d_, excluded), method_);
+    const CurvatureResult r = surfaceCurvature(s, findSurfaceNeighbourhood(s, d_), method_);
     for (std::size_t i = 0; i < s.count; ++i) {
-      const bool free = !excluded || !excluded[s.cloudIndex[i]];
-      if (s.curvatureOut) s.curvatureOut[i] = free ? r.K[i] : 0.0;
+      if (s.curvatureOut) s.curvatureOut[i] = r.K[i];
       const double fl = s.liquidFraction[i];
-      if (!(fl > 0) || !free) continue;
+      if (!(fl > 0)) continue;
       const double c = fl * law_.sigma(s.temperature[i]) * r.K[i];
       for (int q = 0; q < 3; ++q)
         force[3 * i + q] -= c * (s.areaVector ? s.areaVector[3 * i + q] : s.area[i] * s.normal[3 * i + q]);
-    }
-    if (excluded && !std::getenv("HOTM_NO_CL")) {  // the rims of the joined bodies' free surfaces and the neck between them
-      std::vector<double> coef(s.count, 0.0);
-      for (std::size_t i = 0; i < s.count; ++i)
-        if (s.liquidFraction[i] > 0) coef[i] = s.liquidFraction[i] * law_.sigma(s.temperature[i]);
-      addContactLineForces(s, inside, coef.data(), 2 * d_, force);
     }
   }
 

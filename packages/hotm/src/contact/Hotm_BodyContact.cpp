@@ -2,11 +2,7 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
-#include <algorithm>
-#include <utility>
-
 #include "boundary/Hotm_SurfaceState.hpp"
-#include "contact/Hotm_JoinedGroups.hpp"
 #include "core/Hotm_PointFields.hpp"
 #include "discretization/Hotm_MeshfreeConnectivity.hpp"
 #include "parallel/Hotm_Distribution.hpp"
@@ -58,11 +54,13 @@ void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, cons
                          const ContactSupportStats& diag) {
   // A node is in contact where it touches the other body: a node of a seized body closer than the contact
   // distance of a point holding both (the seizing test's own criterion). Merely lying in another body's support,
-  // up to 2.8 h away, is not enough: masking that band switched surface tension off on the whole outer surface of
-  // the neck of two coalescing drops, the surface whose concave curvature drives coalescence.
+  // up to 2.8 h away, is not enough: that band switched surface tension off around the whole neck of two
+  // coalescing drops and stalled them.
   const auto& off = c.offsets();
   const auto& nodes = c.nodes();
   const auto& x = c.nodePositions();
+  if (!fields.has("contact_held")) fields.add("contact_held", 1, false, false);
+  held_.assign(static_cast<std::size_t>(d.numOverlapNodes()), 0);
   {
     auto k = fields.overlap("contact_points").getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO i = 0; i < d.numOverlapNodes(); ++i) k(i, 0) = 0.0;
@@ -72,6 +70,7 @@ void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, cons
       for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
         const LO a = nodes[e];
         if (nodeGroup_[a] == own) continue;
+        held_[a] = 1;
         for (std::int64_t f = off[p]; f < off[p + 1]; ++f) {
           const LO b = nodes[f];
           if (nodeGroup_[b] != own) continue;
@@ -85,17 +84,30 @@ void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, cons
       }
     }
   }
+  {
+    auto k = fields.overlap("contact_held").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < d.numOverlapNodes(); ++i) k(i, 0) = held_[i];
+  }
   fields.sumIntoOwners("contact_points");
+  fields.sumIntoOwners("contact_held");
   const std::size_t ns = d.surfaceNode.size();
   surfaceContact_.assign(ns, 0);
+  surfaceHeld_.assign(ns, 0);
   long long loc[4] = {diag.captures, diag.overflow, 0, diag.foreignEntries}, glob[4];
+  localHeld_ = 0;
   {
     auto k = fields.owned("contact_points").getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (std::size_t s = 0; s < ns; ++s)
+    auto h = fields.owned("contact_held").getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t s = 0; s < ns; ++s) {
       if (k(d.surfaceNode[s], 0) > 0) {
         surfaceContact_[s] = 1;
         ++loc[2];
       }
+      if (h(d.surfaceNode[s], 0) > 0) {
+        surfaceHeld_[s] = 1;
+        ++localHeld_;
+      }
+    }
   }
   localMasked_ = loc[2];
   Teuchos::reduceAll(*d.comm, Teuchos::REDUCE_SUM, 4, loc, glob);
@@ -103,20 +115,6 @@ void BodyContact::update(const LocalDiscretization& d, NodalFields& fields, cons
   overflow_ += glob[1];
   surfaceInContact_ = glob[2];
   crossEntries_ = glob[3];
-  // The joined groups from every point's seizures (its own group and the groups in its slots).
-  std::vector<std::pair<int, int>> seized;
-  for (std::size_t p = 0; in_.slots && p < pointGroup_.size(); ++p)
-    for (int k = 0; k < kContactSlots; ++k)
-      if (in_.slots[kContactSlots * p + k] >= 0)
-        seized.emplace_back(pointGroup_[p], static_cast<int>(in_.slots[kContactSlots * p + k]));
-  std::sort(seized.begin(), seized.end());
-  seized.erase(std::unique(seized.begin(), seized.end()), seized.end());
-  std::vector<int> pairs;
-  for (const auto& pr : seized) {
-    pairs.push_back(pr.first);
-    pairs.push_back(pr.second);
-  }
-  joined_ = joinedGroups(static_cast<int>(groups_.size()), pairs, *d.comm);
 }
 
 BodyContact::BoundaryScope::BoundaryScope(const BodyContact* c, LocalDiscretization& d) {
@@ -131,17 +129,20 @@ BodyContact::BoundaryScope::~BoundaryScope() {
   if (d_) d_->surfaceAreaVector.swap(saved_);
 }
 
-void BodyContact::maskSurface(SurfaceState& s) const {
-  if (localMasked_ == 0 || surfaceContact_.size() != s.count) return;
-  area_.assign(s.area, s.area + s.count);
-  if (s.areaVector) areaVector_.assign(s.areaVector, s.areaVector + 3 * s.count);
+void BodyContact::maskSurface(SurfaceState& s, bool held) const {
+  const std::vector<char>& mask = held ? surfaceHeld_ : surfaceContact_;
+  if ((held ? localHeld_ : localMasked_) == 0 || mask.size() != s.count) return;
+  std::vector<double>& area = area_[held];
+  std::vector<double>& areaVector = areaVector_[held];
+  area.assign(s.area, s.area + s.count);
+  if (s.areaVector) areaVector.assign(s.areaVector, s.areaVector + 3 * s.count);
   for (std::size_t k = 0; k < s.count; ++k)
-    if (surfaceContact_[k]) {
-      area_[k] = 0.0;
-      if (s.areaVector) areaVector_[3 * k] = areaVector_[3 * k + 1] = areaVector_[3 * k + 2] = 0.0;
+    if (mask[k]) {
+      area[k] = 0.0;
+      if (s.areaVector) areaVector[3 * k] = areaVector[3 * k + 1] = areaVector[3 * k + 2] = 0.0;
     }
-  s.area = area_.data();
-  if (s.areaVector) s.areaVector = areaVector_.data();
+  s.area = area.data();
+  if (s.areaVector) s.areaVector = areaVector.data();
 }
 
 }  // namespace hotm

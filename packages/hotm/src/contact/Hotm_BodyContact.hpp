@@ -32,18 +32,13 @@ class BodyContact {
   // this rebuild counted (diag: this rank's figures).
   void update(const LocalDiscretization& d, NodalFields& fields, const MeshfreeConnectivity& c,
               const ContactSupportStats& diag);
-  // Surface loads act on free surface nodes only: the area and area vector of a surface node that touches
-  // another body (contact_points > 0) are zero in the state handed to them (buffers kept here). The facing
-  // surfaces of two joined bodies that do not touch yet are removed by the surface tension itself
-  // (boundary/Hotm_SurfaceNeighbourhood, surfaceInterior), at the scale of its curvature neighbourhood.
-  void maskSurface(SurfaceState& s) const;
-  // The joined group of a body: the smallest contact group of the bodies it is joined to by seizures (itself when
-  // it seized nothing and nothing seized it); bodies of one joined group share one free surface
-  // (docs/contact.md). The same on every rank; updated by update().
-  int joinedGroup(int body) const {
-    const int g = groups_[static_cast<std::size_t>(body)];
-    return joined_.empty() ? g : joined_[static_cast<std::size_t>(g)];
-  }
+  // Surface loads act on free surface nodes only: the area and area vector of a surface node in contact are zero
+  // in the state handed to them (buffers kept here; s.area may already be the other mask's buffer). held =
+  // false (heat fluxes): touching nodes (contact_points > 0). held = true (tractions): also the nodes that a
+  // point of another body holds in its support: the supports bridge the gap there, so for the mechanics the
+  // merged body's free surface is where no other body's support reaches (the facing surfaces of two drops
+  // under surface tension otherwise push them apart: measured, the neck stalled).
+  void maskSurface(SurfaceState& s, bool held) const;
 
   // For its lifetime, d's surface area vectors are those of the free surface: zero on nodes in contact. The
   // integration corrections (thermal and mechanical) enforce sum_p V_p grad N_a = b_a; where the supports bridge
@@ -67,13 +62,13 @@ class BodyContact {
   long long crossEntries() const { return crossEntries_; }                // global, last rebuild
 
  private:
-  std::vector<int> groups_, pointGroup_, nodeGroup_, joined_;
+  std::vector<int> groups_, pointGroup_, nodeGroup_;
   std::vector<double> velocity_;
-  std::vector<char> surfaceContact_;  // per owned surface node
-  mutable std::vector<double> area_, areaVector_;
+  std::vector<char> surfaceContact_, surfaceHeld_, held_;  // per owned surface node; held_: per overlap node
+  mutable std::vector<double> area_[2], areaVector_[2];
   ContactSupportInput in_;
   double distance_ = 0.5;
-  long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0;
+  long long seizures_ = 0, overflow_ = 0, surfaceInContact_ = 0, crossEntries_ = 0, localMasked_ = 0, localHeld_ = 0;
 };
 
 }  // namespace hotm

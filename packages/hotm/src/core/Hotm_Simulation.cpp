@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <unordered_map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -866,7 +865,7 @@ SurfaceState Simulation::surfaceState(double t, std::vector<double>& positions, 
   ss.nodeSetNames = &disc_.nodeSetNames;
   ss.time = t;
   ss.stepStart = tStart;
-  if (contact_) contact_->maskSurface(ss);  // no surface load on a node that touches another body
+  if (contact_) contact_->maskSurface(ss, false);  // no heat flux on a node in contact
   return ss;
 }
 
@@ -885,6 +884,7 @@ void Simulation::surfaceHeat(double t, double tStart, const double* ownedT, doub
 
 SurfaceState Simulation::tractionState(std::vector<double>& positions) {
   SurfaceState ss = surfaceState(tNow_, positions, tNow_);
+  if (contact_) contact_->maskSurface(ss, true);  // no traction where another body's supports bridge the gap
   const std::size_t ns = disc_.surfaceNode.size();
   surf_.T.resize(ns);
   surf_.fl.resize(ns);
@@ -924,7 +924,6 @@ SurfaceState Simulation::tractionState(std::vector<double>& positions) {
   surf_.cloudN.clear();
   surf_.cloudT.clear();
   surf_.cloudBody.clear();
-  surf_.cloudGroup.clear();
   for (LO i = 0; i < nl; ++i) {
     const double len = std::sqrt(b(i, 0) * b(i, 0) + b(i, 1) * b(i, 1) + b(i, 2) * b(i, 2));
     if (!(len > 0)) continue;
@@ -935,7 +934,6 @@ SurfaceState Simulation::tractionState(std::vector<double>& positions) {
     }
     surf_.cloudT.push_back(T(i, 0));
     surf_.cloudBody.push_back(static_cast<int>(body(i, 0)));
-    if (contact_) surf_.cloudGroup.push_back(contact_->joinedGroup(static_cast<int>(body(i, 0))));
   }
   surf_.cloudIndex.resize(ns);
   for (std::size_t k = 0; k < ns; ++k) surf_.cloudIndex[k] = at[disc_.surfaceNode[k]];
@@ -944,24 +942,6 @@ SurfaceState Simulation::tractionState(std::vector<double>& positions) {
   ss.cloudNormal = surf_.cloudN.data();
   ss.cloudTemperature = surf_.cloudT.data();
   ss.cloudBody = surf_.cloudBody.data();
-  if (contact_) {
-    ss.cloudGroup = surf_.cloudGroup.data();
-    // The triangles in cloud entries: the contact line of joined bodies runs along them (docs/contact.md).
-    std::unordered_map<GO, LO> local;
-    local.reserve(disc_.nodeGid.size());
-    for (LO i = 0; i < nl; ++i) local.emplace(disc_.nodeGid[i], i);
-    surf_.triangles.clear();
-    for (std::size_t t = 0; 3 * t < disc_.surfaceTriangles.size(); ++t) {
-      std::int64_t v[3];
-      for (int k = 0; k < 3; ++k) {
-        auto it = local.find(disc_.surfaceTriangles[3 * t + k]);
-        v[k] = it == local.end() ? -1 : at[it->second];
-      }
-      if (v[0] >= 0 && v[1] >= 0 && v[2] >= 0) surf_.triangles.insert(surf_.triangles.end(), v, v + 3);
-    }
-    ss.triangleCount = surf_.triangles.size() / 3;
-    ss.triangleCloud = surf_.triangles.data();
-  }
   ss.cloudIndex = surf_.cloudIndex.data();
   // One rank holds every node; otherwise the ghost layer reaches ghostRadius_ past this rank's points, and an
   // owned surface node lies within a support radius of them, which leaves about half the layer's radius.

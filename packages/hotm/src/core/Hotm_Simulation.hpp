@@ -176,8 +176,8 @@ class Simulation {
   std::vector<LO> bcNode_;
   struct TractionBuffers {
     std::vector<double> T, fl, mass, K, cloudX, cloudN, cloudT;
-    std::vector<int> cloudBody, cloudGroup;
-    std::vector<std::int64_t> cloudIndex, triangles;
+    std::vector<int> cloudBody;
+    std::vector<std::int64_t> cloudIndex;
   } surf_;
   long long surfaceNodesLeft_ = 0;             // surface nodes whose triangles were not all on the rank
   std::vector<char> surfaceFlag_;  // overlap nodes whose incremental F the surface update needs
