@@ -71,10 +71,11 @@ ParameterSchema MechanicsSettings::schema() {
             "on an elastic column under gravity it dissipated about half of the mechanical energy exchanged (see "
             "docs/mechanics.md). false (the default): the nodes keep their own velocities (central differences, "
             "energy conserved to about 1% there).");
-  s.addString("Surface Geometry", "Nanson",
+  s.addString("Surface Geometry", "Triangles",
               "How the surface nodes' area vectors, areas and normals follow the motion: 'Triangles' (recomputed from "
-              "the boundary triangles at the current positions: the surface closes exactly) or 'Nanson' (eq. 58, "
-              "incremental, with the points' mean incremental F at each node). docs/free_surface.md compares them.")
+              "the boundary triangles at the current positions: the surface closes exactly; energy-consistent with "
+              "the surface tension) or 'Nanson' (eq. 58, incremental, with the points' mean incremental F at each "
+              "node: the surface tension does net work on an oscillating drop). docs/free_surface.md compares them.")
       .oneOf({"Triangles", "Nanson"});
   s.addInt("Thermal Every Steps", 0, "Take the thermal step every this many mechanical steps (0: when Time/Time "
            "Step has elapsed since the last one).").nonNegative();

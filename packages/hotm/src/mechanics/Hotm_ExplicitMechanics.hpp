@@ -37,7 +37,7 @@ struct MechanicsSettings {
   double correctionTolerance = 1e-4;      // relative CG tolerance of the symmetric correction
   double correctionReuseTolerance = 1e-4; // relative defect up to which the last xi is reused (default: the tolerance)
   bool relumpMomentum = false;
-  std::string surfaceGeometry = "Nanson";  // "Triangles" or "Nanson" (Mechanics/Surface Geometry)
+  std::string surfaceGeometry = "Triangles";  // "Triangles" or "Nanson" (Mechanics/Surface Geometry)
   int thermalEvery = 0;                   // thermal step every N mechanical steps (0: by the thermal interval)
   static ParameterSchema schema();
   static MechanicsSettings fromList(const Teuchos::ParameterList& p, const InputContext& ctx);
