@@ -21,7 +21,8 @@ R, BULK_L, MU = 1.0e-4, 1.0e7, 0.1       # drops: radius (m), bulk modulus (Pa),
 Y_DROPS = 6.0e-4                         # the drops' centres' y (m): far from the blocks
 V_DROP = 0.5                             # each drop's speed towards the other (m/s)
 H_BLOCK = 4.0e-5                         # the blocks' element size (m)
-T_END = {"ci": 2.5e-5, "long": 4.0e-4}
+T_END = {"ci": 2.5e-5, "long": 5.0e-4}
+ASPECT_TOLERANCE = 0.1  # one drop: the inertia ellipsoid within 10% of a sphere (JUSTIFICATION)
 _LEVEL = ["ci"]  # set by resolutions(): the driver asks for them before writing the inputs
 T_EQ = 0.5 * (T_HOT + T_COLD)
 ALPHA = K_S / (RHO_S * C_S)
@@ -52,7 +53,10 @@ mu {MU:g} Pa s), 0.1 h apart, each moving at {V_DROP:g} m/s towards the other.
 - `drop_volume`: the drops' volume at the end over the summed initial volume.
 - `coalescence_progress`: (d_0 - d) / (d_0 - d_inf), d the distance of the two drops' centroids, d_inf = 0.75 R_eq
   that of the two halves of the coalesced sphere of radius R_eq = 2^(1/3) R (by symmetry the mid-plane keeps
-  the two drops' material apart): 1 when fully coalesced. Reported, not asserted (see the justification)."""
+  the two drops' material apart): 0 at the start, 1 when fully coalesced. Reported.
+- `coalescence_aspect`: the shape of the two drops together at the end, sqrt(I_max / I_min) of the principal
+  second moments of their points' mass about the joint centroid: 1 for one sphere, 2.45 for two touching
+  spheres (2.54 at the start with the gap and the mesh), against 1."""
 
 PARAMETERS = {"blocks": f"{L * 1e6:g} um, gap {GAP * 1e6:g} um, h {H_BLOCK * 1e6:g} um, v0 {V0:g} m/s",
               "drops": f"R {R * 1e6:g} um, h 33.3 um, mu {MU:g} Pa s, K {BULK_L:g} Pa",
@@ -90,9 +94,14 @@ JUSTIFICATION = f"""\
   principles).
 - `drop_volume` (0.01, the issue's): the drops are weakly compressible; the Laplace pressure 2 sigma / R = {2 * dc.SIGMA / R:.0f}
   Pa compresses them by p / K = {2 * dc.SIGMA / R / BULK_L:.1e}; the rest is the volume error of the OTM update.
-- `coalescence_progress`: not asserted. The drops stick and their neck grows, but the curvature fit sees each
-  drop's own surface (the surface cloud is per body), so the concave neck that drives coalescence is not
-  represented; the progress is reported for both levels (docs/contact.md, limitations)."""
+- `coalescence_aspect` (0.1, long level): "coalesced into one drop" is defined as the inertia ellipsoid within
+  10% of a sphere: an l = 2 deformation of about 7% amplitude of one drop, against 1.45 for two touching
+  spheres (the aspect minus 1). It is not a rate: the drops are driven by the Laplace pressure over their facing
+  caps (no surface tension where the other body's supports reach, docs/contact.md) and the motion is damped by
+  the viscosity and the momentum re-lumping, so the time to coalesce has no analytic value; the end time (500 us,
+  about 10 capillary times sqrt(rho R^3 / sigma) = 54 us) was chosen from the development runs (aspect 1.13 at
+  400 us, 1.02 at 500 us), which is why the 10% criterion, not the measured value, sets the tolerance.
+- `coalescence_progress`: reported (it overshoots 1 slightly as the joined drop oscillates)."""
 
 
 def resolutions(level):
@@ -184,7 +193,7 @@ def evaluate(run_dir, h):
     m0, _ = _bodies(run_dir, 0)
     ids = _body_ids(m0)
     cs = C_S
-    ts, TA, TB, E, gap, vrel, dist, vol, hmax, px = [], [], [], [], [], [], [], [], [], []
+    ts, TA, TB, E, gap, vrel, dist, vol, hmax, px, aspect = [], [], [], [], [], [], [], [], [], [], []
     for i in range(ns):
         m, n = _bodies(run_dir, i)
         bp = np.asarray(m["body_id"], float).reshape(-1).astype(int)
@@ -214,6 +223,10 @@ def evaluate(run_dir, h):
             cr = (w[r, None] * xp[r]).sum(axis=0) / w[r].sum()
             dist.append(float(np.linalg.norm(cr - cl)))
             vol.append(V[l].sum() + V[r].sum())
+            lr = l | r
+            y = xp[lr] - (w[lr, None] * xp[lr]).sum(axis=0) / w[lr].sum()
+            ev = np.linalg.eigvalsh(np.einsum("p,pi,pj->ij", w[lr], y, y))
+            aspect.append(float(math.sqrt(ev[-1] / ev[0])))
     ts, TA, TB, gap = np.array(ts), np.array(TA), np.array(TB), np.array(gap)
     apart = np.where(gap > 0.5 * np.array(hmax))[0]  # seizing needs two nodes within 0.5 h of a point
     if len(apart) < 2 or apart[-1] == ns - 1:
@@ -234,5 +247,6 @@ def evaluate(run_dir, h):
     if dist:
         progress = (dist[0] - dist[-1]) / (dist[0] - D_INF)
         out += [dict(quantity="drop_volume", value=vol[-1] / vol[0], reference=1.0, tolerance=0.01, asserted_at="every"),
-                dict(quantity="coalescence_progress", value=progress, reference=1.0, tolerance=None)]
+                dict(quantity="coalescence_progress", value=progress, reference=1.0, tolerance=None),
+                dict(quantity="coalescence_aspect", value=aspect[-1], reference=1.0, tolerance=ASPECT_TOLERANCE)]
     return out
