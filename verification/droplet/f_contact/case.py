@@ -42,7 +42,8 @@ old welded search shared nodes across this gap from step 0). A at {T_HOT:g} K mo
 - `separation_speed`: |v_B - v_A| / v0 at the end, v the mass-weighted nodal velocity of each block, mean of the
   last 5 snapshots: 0 if they stick, about 1 if they bounce.
 - `insulated_before_contact`: the mean temperature of A at the last snapshot where the meshes are still more than
-  0.5 h_max apart (no seizing is possible then).
+  0.5 h_max apart (no seizing is possible then); CI level only (the long level's snapshots, every 16.7 us, start
+  after the blocks meet at 5 us).
 - `solid_energy`: sum_p m_p c T_p over the blocks' points at the end over the start (with a constant c this is the
   lumped nodal enthalpy of the blocks' nodes exactly).
 - `equilibrium_T_hot`, `equilibrium_T_cold`: each block's mean temperature at the end against the energy balance's
@@ -229,9 +230,11 @@ def evaluate(run_dir, h):
             aspect.append(float(math.sqrt(ev[-1] / ev[0])))
     ts, TA, TB, gap = np.array(ts), np.array(TA), np.array(TB), np.array(gap)
     apart = np.where(gap > 0.5 * np.array(hmax))[0]  # seizing needs two nodes within 0.5 h of a point
-    if len(apart) < 2 or apart[-1] == ns - 1:
+    # The long level writes every 16.7 us, after the blocks meet (at 5 us): the insulation is the CI level's row.
+    insulation = not dist
+    if insulation and (len(apart) < 2 or apart[-1] == ns - 1):
         raise RuntimeError(f"the blocks were never apart and then in contact (gaps {gap})")
-    before = TA[apart[-1]]
+    before = TA[apart[-1]] if insulation else None
     sep = abs(float(np.mean(vrel[-5:]))) / V0
     profile = dict(x=ts * 1e6, y=TA, x_ref=ts * 1e6, y_ref=np.full_like(ts, T_EQ), xlabel="t (us)",
                    ylabel="mean temperature of block A (K)", title="hot block meets cold block", label="HOTM",
@@ -239,11 +242,13 @@ def evaluate(run_dir, h):
     out = [
         dict(quantity="momentum_x", value=px[-1] / px[0], reference=1.0, tolerance=1e-12, asserted_at="every"),
         dict(quantity="separation_speed", value=sep, reference=0.0, rel_error=sep, signed_error=sep, tolerance=0.05),
-        dict(quantity="insulated_before_contact", value=before, reference=T_HOT, tolerance=1e-12, asserted_at="every"),
         dict(quantity="solid_energy", value=E[-1] / E[0], reference=1.0, tolerance=2e-6, asserted_at="every"),
         dict(quantity="equilibrium_T_hot", value=TA[-1], reference=T_EQ, tolerance=1e-3, profile=profile),
         dict(quantity="equilibrium_T_cold", value=TB[-1], reference=T_EQ, tolerance=1e-3),
     ]
+    if insulation:
+        out.insert(2, dict(quantity="insulated_before_contact", value=before, reference=T_HOT, tolerance=1e-12,
+                           asserted_at="every"))
     if dist:
         progress = (dist[0] - dist[-1]) / (dist[0] - D_INF)
         out += [dict(quantity="drop_volume", value=vol[-1] / vol[0], reference=1.0, tolerance=0.01, asserted_at="every"),
