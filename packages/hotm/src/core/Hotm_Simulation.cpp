@@ -35,6 +35,7 @@
 #include "parallel/Hotm_Collective.hpp"
 #include "parallel/Hotm_GhostLayer.hpp"
 #include "thermal/Hotm_EnthalpyTransfer.hpp"
+#include "thermal/Hotm_SubstepControl.hpp"
 #include "thermal/Hotm_ThermalSolver.hpp"
 #include "analysis/Hotm_MeltPool.hpp"
 #include "io/Hotm_InputReader.hpp"
@@ -962,6 +963,41 @@ double Simulation::tractionStableStep() {
   return g;
 }
 
+double Simulation::mechanicalStep(double* bound) {
+  double pointBound = 0, nodeBound = 0;
+  const double pointDt = mech_->stableStep(disc_, points_, *comm_, &pointBound);
+  // The nodes' rows of the Gershgorin bound, summed over every rank's points into the owners.
+  if (!fields_->has("stable_step_rows")) fields_->add("stable_step_rows", 2, false, false);
+  {
+    const LO nl = disc_.numOverlapNodes();
+    std::vector<double> rows(2 * static_cast<std::size_t>(nl), 0.0);
+    mech_->addNodalStiffness(disc_, points_, connectivity_->offsets().data(), connectivity_->nodes().data(),
+                             forceGradients(), rows.data());
+    auto r = fields_->overlap("stable_step_rows").getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < nl; ++i)
+      for (int c = 0; c < 2; ++c) r(i, c) = rows[2 * i + c];
+  }
+  fields_->sumIntoOwners("stable_step_rows");
+  const std::vector<double> rows = fields_->ownedInterleaved("stable_step_rows");
+  std::vector<unsigned char> fixed(static_cast<std::size_t>(disc_.numOwnedNodes), 0);
+  for (std::size_t k = 0; k < bcNode_.size(); ++k)
+    if (bcMask_[k] == 7) fixed[bcNode_[k]] = 1;  // all components prescribed: no dynamics
+  double nodeDt = 0;
+  {
+    auto m = fields_->owned("mass").getLocalViewHost(Tpetra::Access::ReadOnly);
+    nodeDt = mech_->nodalStableStep(static_cast<std::size_t>(disc_.numOwnedNodes), m.data(), rows.data(),
+                                    disc_.nodeGid.data(), fixed.data(), *comm_, &nodeBound, &lastStepNode_);
+  }
+  const double tractionDt = tractionStableStep();
+  const double dt = std::min({pointDt, nodeDt, tractionDt});
+  ++stepLimits_[dt == pointDt ? 0 : dt == nodeDt ? 1 : 2];
+  lastStepLimits_[0] = pointDt;
+  lastStepLimits_[1] = nodeDt;
+  lastStepLimits_[2] = tractionDt;
+  if (bound) *bound = std::min({pointBound, nodeBound, tractionDt});
+  return dt;
+}
+
 double Simulation::totalEnthalpy(const std::vector<const Material*>& pm) {
   // sum_p sum_a N_a(x_p) m_p e_p(T_a), grouped as the thermal solver does: the lumped mass per node and material,
   // M_am = sum_p N_a(x_p) m_p over the points of material m, then one enthalpy per node and material (per support
@@ -1057,8 +1093,8 @@ void Simulation::thermalStep(long long step, double t, double dt) {
   double tc = t0, h = adaptive_ ? std::min(dt, nextDt_ > 0 ? nextDt_ : dt) : dt;
   std::vector<double> pointHeat, fixedT;
   while (tc < t) {
-    double hh = std::min(h, t - tc);
-    if (t - (tc + hh) < 1e-3 * hh) hh = t - tc;  // no sliver at the end
+    // No sliver at the end; with mechanics the interval overshoots the proposal by up to a mechanical step.
+    const double hh = thermalSubstep(h, t - tc, mech_ ? std::max(1e-3 * h, nextMechDt_) : 1e-3 * h);
     const double tEnd = (hh == t - tc) ? t : tc + hh;
     // The loads' time window: [t_n, t_n+1] (their average over the step: backward Euler's exact heat bookkeeping),
     // or, for a BDF2 step, [t_n+1 - h/2, t_n+1 + h/2]: BDF2 needs the load at t_n+1, and the step average is
@@ -1173,8 +1209,7 @@ void Simulation::thermalStep(long long step, double t, double dt) {
     tc = tEnd;
     ++thermalSubsteps_;
     if (adaptive_) {
-      const double grow = change > 0 ? std::min(growth_, 0.9 * maxChange_ / change) : growth_;
-      h = std::min(maxDt_, hh * std::max(grow, 0.2));
+      h = nextThermalProposal(h, hh, change, maxChange_, growth_, maxDt_);  // from h, not from a cut hh
       nextDt_ = h;
     }
   }
@@ -1337,18 +1372,19 @@ void Simulation::setupMechanics() {
   for (LO p = 0; p < np; ++p)
     for (int k = 0; k < 3; ++k) dF_[9 * p + 4 * k] = 1.0;
   updateStress(0, 1.0);
-  double bound = 0;
+  double bound = 0, pointBound = 0;
   long long who = -1;
-  nextMechDt_ = mech_->stableStep(disc_, points_, *comm_, &bound, &who);
-  const double capillary = tractionStableStep();
-  nextMechDt_ = std::min(nextMechDt_, capillary);
-  bound = std::min(bound, capillary);
+  mech_->stableStep(disc_, points_, *comm_, &pointBound, &who);
+  nextMechDt_ = mechanicalStep(&bound);
   const double fixedDt = mech_->settings().fixedStep;
   if (fixedDt > 0) {
     if (fixedDt > bound)
       throw InputError(ctx("Mechanics"), "Fixed Time Step",
-                       sci(fixedDt) + " s is above the stable (CFL) step " + sci(bound) + " s of the initial state "
-                       "(material point " + std::to_string(who) + ")",
+                       sci(fixedDt) + " s is above the stable " +
+                           (bound == pointBound ? "(CFL) step " + sci(bound) + " s of the initial state (material point " +
+                                                      std::to_string(who) + ")"
+                                                : "step " + sci(bound) + " s of the initial state (the nodes' or the "
+                                                  "tractions' limit; nodal limit at node " + std::to_string(lastStepNode_) + ")"),
                        "at most " + sci(bound) + " s, or no Fixed Time Step (the stable step times CFL Safety Factor)");
     nextMechDt_ = fixedDt;
   }
@@ -2201,8 +2237,7 @@ RunSummary Simulation::runLoop() {
         if (mech_) {
           if (mech_->settings().relumpMomentum) lumpMomentum(dt);  // eq. 29
           updateStress(step, dt);        // stress models and artificial viscosity
-          if (mech_->settings().fixedStep <= 0)
-            nextMechDt_ = std::min(mech_->stableStep(disc_, points_, *comm_), tractionStableStep());
+          if (mech_->settings().fixedStep <= 0) nextMechDt_ = mechanicalStep();
           applyForces(step, dt);         // f_ext - f_int -> v_n+3/2; boundary conditions; instability checks
         }
       }
@@ -2247,6 +2282,10 @@ RunSummary Simulation::runLoop() {
                 fixed(double(lastDiag_.neighbors) / pts, 1) + " nodes/pt, " +
                 fixed(double(lastDiag_.newtonIterations) / pts, 2) + " its/pt (max " +
                 std::to_string(lastDiag_.maxIterations) + ")" + thermalStatus());
+      if (mech_ && mech_->settings().fixedStep <= 0)
+        log_.fileOnly("  step limits: points' CFL " + sci(lastStepLimits_[0], 3) + " s, nodes " +
+                      sci(lastStepLimits_[1], 3) + " s (node " + std::to_string(lastStepNode_) + "), tractions " +
+                      sci(lastStepLimits_[2], 3) + " s");
     }
     // Checkpoint stage: the signal flags and the wall clock, polled on all ranks together once per step.
     const bool wallDue = checkpointWall_ > 0 &&
@@ -2299,6 +2338,10 @@ RunSummary Simulation::runLoop() {
     log_.line("mechanics: stored energy " + sci(mq[0], 6) + " J, dissipated " + sci(mq[1], 6) + " J, gravity potential " +
               sci(mq[2], 6) + " J, traction work " + sci(mq[3], 6) + " J; balance KE + W + potential + dissipated - work " +
               sci(g[5] + mq[0] + mq[2] + mq[1] - mq[3], 6) + " J (initial " + sci(initialMechBalance_, 6) + " J)");
+    if (mech_->settings().fixedStep <= 0)
+      log_.line("  step limits: " + std::to_string(stepLimits_[0]) + " steps set by the points' CFL step, " +
+                std::to_string(stepLimits_[1]) + " by the nodes' stable step, " + std::to_string(stepLimits_[2]) +
+                " by the tractions'");
     if (correctionCalls_ > 0)
       log_.line("  gradient correction: " + std::to_string(correctionCalls_) + " connectivities, " +
                 std::to_string(correctionSolves_) + " solves, " +

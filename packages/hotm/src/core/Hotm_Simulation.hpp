@@ -102,6 +102,9 @@ class Simulation {
   // surface cloud (owned and ghost surface nodes); buffers in surf_.
   SurfaceState tractionState(std::vector<double>& positions);
   double tractionStableStep();  // collective: the smallest stable step the tractions allow (s)
+  // Collective: the mechanical step, the least of the points' CFL step, the nodes' stable step (lumped masses)
+  // and the tractions'; *bound: the least of their bounds before the safety factors; counts which one set it.
+  double mechanicalStep(double* bound = nullptr);
   std::vector<double> globalQuantities(double t, double dt, long long step);
   void writeSnapshot(long long step, double t, const std::vector<bool>& due);
   RunSummary runLoop();
@@ -160,6 +163,9 @@ class Simulation {
   std::vector<double> ghostReference_, overlapX_, connectedX_;
   double ghostRadius_ = 0;
   long long ghostRebuilds_ = 0, totalEnlarged_ = 0, totalNotConverged_ = 0;
+  long long stepLimits_[3] = {0, 0, 0};  // mechanical steps set by the points' CFL, the nodes, the tractions
+  long long lastStepNode_ = -1;          // the node that set the last nodal limit
+  double lastStepLimits_[3] = {0, 0, 0}; // the last step's three limits (s)
   ConnectivityDiagnostics lastDiag_;  // global sums of the last reconnection
 
   LocalDiscretization disc_;

@@ -28,6 +28,13 @@ ParameterSchema MechanicsSettings::schema() {
               "wave speed, nu: physical plus artificial shear viscosity).", "-")
       .positive()
       .atMost(1.0);
+  s.addDouble("Nodal Safety Factor", 0.9,
+              "The step is also at most this times the nodes' stable step min_a 2 / (omega_a + c_a / m_a), from a "
+              "Gershgorin bound omega_a^2 of each node's stiffness row over its lumped mass m_a and its viscous "
+              "damping c_a: a node that lost most of its mass gets its own limit. The bound is an upper bound of the "
+              "linearised system's frequencies, so a factor near 1 is safe (docs/mechanics.md, Stable step).", "-")
+      .positive()
+      .atMost(1.0);
   s.addDouble("Fixed Time Step", "A fixed mechanical step instead of the stable one; refused when above the stable "
               "step of the initial state.", "s").positive();
   s.addBool("Artificial Viscosity", true, "Add the Lew-Ortiz artificial viscosity of eqs. 32-34 in compression.");
@@ -105,6 +112,7 @@ MechanicsSettings MechanicsSettings::fromList(const Teuchos::ParameterList& p, c
   if (g.size() != 3) throw InputError(ctx, "Gravity", "has " + std::to_string(g.size()) + " entries", "exactly 3 (x, y, z)");
   m.gravity.assign(g.begin(), g.end());
   m.safety = p.get<double>("CFL Safety Factor");
+  m.nodalSafety = p.get<double>("Nodal Safety Factor");
   m.fixedStep = p.isParameter("Fixed Time Step") ? p.get<double>("Fixed Time Step") : 0.0;
   m.artificialViscosity = p.get<bool>("Artificial Viscosity");
   m.c1 = p.get<double>("Artificial Viscosity C1");
@@ -241,6 +249,55 @@ double ExplicitMechanics::stableStep(const LocalDiscretization& d, const PointFi
   if (bound) *bound = g;
   if (limitingPoint) *limitingPoint = gw;
   return s_.safety * g;
+}
+
+void ExplicitMechanics::addNodalStiffness(const LocalDiscretization& d, const PointFields& pf, const std::int64_t* off,
+                                          const LO* nodes, const double* grad, double* rows) const {
+  const double* sigma = pf.data("stress");
+  const double* c = pf.data("wave_speed");
+  const double* nu = pf.data("viscosity");
+  for (LO p = 0; p < d.numPoints(); ++p) {
+    double sumG = 0;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double* g = grad + 3 * e;
+      sumG += std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    }
+    const double* s = sigma + 9 * p;
+    double s2 = 0;
+    for (int k = 0; k < 9; ++k) s2 += s[k] * s[k];
+    const double V = d.mpVolume[p];
+    const double k = V * (d.mpDensity[p] * c[p] * c[p] + std::sqrt(s2)) * sumG;
+    const double v = V * 2.0 * nu[p] * sumG;
+    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+      const double* g = grad + 3 * e;
+      const double ga = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      rows[2 * nodes[e]] += k * ga;
+      rows[2 * nodes[e] + 1] += v * ga;
+    }
+  }
+}
+
+double ExplicitMechanics::nodalStableStep(std::size_t numOwned, const double* mass, const double* rows, const GO* gid,
+                                          const unsigned char* fixed, const Teuchos::Comm<int>& comm, double* bound,
+                                          long long* limitingNode) const {
+  double best = std::numeric_limits<double>::max();
+  long long who = -1;
+  for (std::size_t a = 0; a < numOwned; ++a) {
+    const double m = mass[a];
+    if (!(m > 0) || (fixed && fixed[a])) continue;
+    const double dta = 2.0 / (std::sqrt(rows[2 * a] / m) + rows[2 * a + 1] / m);
+    if (dta < best) {
+      best = dta;
+      who = static_cast<long long>(gid[a]);
+    }
+  }
+  double g = best;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, best, Teuchos::outArg(g));
+  long long w = (best == g) ? who : std::numeric_limits<long long>::max(), gw = w;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, w, Teuchos::outArg(gw));
+  if (bound) *bound = g;
+  if (limitingNode) *limitingNode = gw;
+  return s_.nodalSafety * g;
 }
 
 void ExplicitMechanics::addInternalForces(const LocalDiscretization& d, const PointFields& pf, const std::int64_t* off,

@@ -27,6 +27,7 @@ class StressModel;
 struct MechanicsSettings {
   std::vector<double> gravity{0, 0, 0};  // m/s^2
   double safety = 0.3;                    // CFL safety factor (-)
+  double nodalSafety = 0.9;               // safety factor on the nodal (Gershgorin) stable step (-)
   double fixedStep = 0;                   // s, 0: the stable step
   double c1 = 0.1, c2 = 1.0;              // artificial viscosity (eq. 33)
   bool artificialViscosity = true;
@@ -64,6 +65,25 @@ class ExplicitMechanics {
   // *bound if non-null), and the point that sets it.
   double stableStep(const LocalDiscretization& d, const PointFields& pf, const Teuchos::Comm<int>& comm,
                     double* bound = nullptr, long long* limitingPoint = nullptr) const;
+
+  // The nodal stable step: the CFL above knows the points' sizes, not the lumped nodal masses, and a node that
+  // has lost most of its mass (a surface node whose points flowed away: 7% of the median in the melt track)
+  // needs a smaller step. Each point adds its share of a Gershgorin bound of the rows of the stiffness and of
+  // the viscous damping of its support nodes (2 per overlap node, summed into the owners by the caller):
+  //   rows[2a]   += V_p (rho_p c_p^2 + |sigma_p|) |G_a(x_p)| sum_b |G_b(x_p)|
+  //   rows[2a+1] += V_p 2 nu_p |G_a(x_p)| sum_b |G_b(x_p)|
+  // (rho c^2 = K + 4/3 mu bounds the elastic block's norm, |sigma| (Frobenius) the initial-stress stiffness,
+  // 2 nu the viscous stress 2 nu d's.)
+  void addNodalStiffness(const LocalDiscretization& d, const PointFields& pf, const std::int64_t* offsets,
+                         const LO* nodes, const double* grad, double* rows) const;
+  // Collective: the central difference's stable step of the owned nodes from those rows and the lumped masses,
+  // min_a 2 / (omega_a + c_a / m_a) with omega_a^2 = rows[2a] / m_a, c_a = rows[2a+1] (a lower bound of the
+  // damped oscillator's 2 / omega (sqrt(1 + xi^2) - xi)), times the Nodal Safety Factor; the bound itself in
+  // *bound, the limiting node's global id in *limitingNode. Nodes without mass (or fixed: fixed[a] != 0, may be
+  // null) set no limit.
+  double nodalStableStep(std::size_t numOwned, const double* mass, const double* rows, const GO* nodeGid,
+                         const unsigned char* fixed, const Teuchos::Comm<int>& comm, double* bound = nullptr,
+                         long long* limitingNode = nullptr) const;
 
   // Adds f_int (N) to force (3 per overlap node): force_a -= sum_p V_p sigma_p G_a(x_p) (the sign of a force on
   // the node). offsets/nodes/grad: the connectivity with 3 gradient components per entry.
