@@ -1,11 +1,11 @@
-<!-- The main job's thermo-mechanical successor (issue 17 item 6; not the main job yet: it stops unstable at 33.9 us
-     of its 160 us, docs/main_job.md): the single laser track of laser_track_on_powder.xml over five Ti-6Al-4V
-     powder particles lying 1 um above a Ti-6Al-4V substrate, thermo-mechanical: the implicit thermal solver with latent heat (a moving Gaussian beam with
-     shadows, convection, radiation and evaporative cooling) coupled to explicit OTM mechanics (the phase-aware
-     stress model, gravity, surface tension and recoil pressure on the free surface), so that the particles melt,
-     flow and merge with the substrate; the melt-pool metrics (pool size every step, track width and depth,
-     melted-particle ratio) are measured on the moved configuration. docs/main_job.md has what it shows, what it
-     costs and why each setting is what it is.
+<!-- The main job's thermo-mechanical successor (issue 17 item 6, docs/main_job.md): the single laser track of
+     laser_track_on_powder.xml over five Ti-6Al-4V powder particles lying 1 um above a Ti-6Al-4V substrate,
+     thermo-mechanical: the implicit thermal solver with latent heat (a moving Gaussian beam with shadows,
+     convection, radiation and evaporative cooling) coupled to explicit OTM mechanics (the phase-aware stress
+     model, gravity, surface tension and recoil pressure on the free surface, OTM seizing contact between the
+     bodies), so that the particles melt, flow and merge with the substrate; the melt-pool metrics (pool size every
+     step, track width and depth, melted-particle ratio) are measured on the moved configuration. docs/main_job.md
+     has what it shows, what it costs and why each setting is what it is.
      Process: 100 W at 1 m/s, absorptivity 0.2 and beam radius 50 um (the paper's Table 1 and sec. 4.2).
      Material: xml_inputs/materials/Ti-6Al-4V.xml (thermal) and Ti-6Al-4V_mechanics.xml (stress model); their
      sources and choices are documented there.
@@ -14,11 +14,11 @@
      checked against the handbook]; molar mass 0.0459 kg/mol, that of 90 Ti / 6 Al / 4 V by mass; boiling
      temperature 3315 K as in the material file. The recoil pressure uses the same three values, so that its
      saturation pressure is the evaporation flux's (docs/free_surface.md).
-     Contact: today particles closer than a support radius share nodes from step 0 (welded across the 1 um gap;
-     the gap's facing surface nodes stay free-surface nodes, with surface tension on them once liquid). With the
-     body-aware search (OTM seizing contact, issue 17 item 4) the settings marked "contact:" below are the ones
-     to revisit. Open <Run Directory>/fields.xmf in ParaView (colour the material points by "temperature" or
-     "phase"), or render it with tools/render_track.py. -->
+     Contact: the default OTM seizing contact (Meshfree/Contact = Seizing, Contact Distance 0.5 h, docs/contact.md):
+     the particles' 1 um gap is below 0.5 h (h ~ 4 um), so a particle seizes the substrate where it approaches it
+     (it does at once, under gravity), and surface nodes that another body's supports reach carry no surface loads.
+     Open <Run Directory>/fields.xmf in ParaView (colour the material points by "temperature" or "phase"), or
+     render it with tools/render_track.py. -->
 <ParameterList name="HOTM">
   <ParameterList name="Geometry">
     <ParameterList name="Substrate">
@@ -88,7 +88,8 @@
     <Parameter name="Final Time" type="double" value="1.6e-4"/>
     <Parameter name="Time Step" type="double" value="1e-6"/>
   </ParameterList>
-  <!-- The mechanical step is the stable one, 0.3 h / (c + 2 nu / (rho h)) ~ 31 ns (h ~ 4 um in the particles). -->
+  <!-- The mechanical step is the stable one: the points' CFL step 0.3 h / (c + 2 nu / (rho h)) ~ 31 ns (h ~ 4 um in
+       the particles), or the nodes' stable step (lumped masses) where a node has lost most of its mass. -->
   <ParameterList name="Mechanics">
     <!-- m/s^2: physical gravity (negligible at this scale: rho g R ~ 1 Pa against sigma / R ~ 1e5 Pa). -->
     <Parameter name="Gravity" type="Array(double)" value="{0, 0, -9.81}"/>
@@ -97,6 +98,13 @@
          (density changes ~1%); the softened solid (rho c^2 = 7 MPa instead of ~160 GPa) then deforms by ~3% under
          the Laplace pressure 2 sigma / R ~ 2e5 Pa, which moves the metrics by well under an element. -->
     <Parameter name="Wave Speed Ceiling" type="double" value="40"/>
+    <!-- Momentum Relumping (eq. 29): the nodal velocities re-lumped from the material points after each
+         reconnection. It is what makes the seized contact of the particles and the substrate sticking (eqs. 29-31,
+         docs/contact.md), and it keeps the nodes with their points: without it the molten particle's surface nodes
+         drifted off their points and lost up to 97% of their lumped mass by 30 us, the nodal stable step fell from
+         31 to 8 ns, and the thermal solve failed at such a node (T = 0 K) at 30.3 us (docs/main_job.md). It damps
+         the flow like a PIC transfer: the largest node speed is ~0.3 m/s instead of 2-5 m/s. -->
+    <Parameter name="Momentum Relumping" type="bool" value="true"/>
     <!-- Corrected Gradients: the default (true). With the plain LME gradients a uniform pressure pushes interior
          nodes (11-20% of p A, docs/mechanics.md); in the liquid, which has no shear stiffness, that drove nodes
          apart until one had lost most of its mass and the run stopped at 15 us (docs/main_job.md). -->
@@ -114,8 +122,8 @@
          project's docs quote for Ti-6Al-4V [from memory, not checked against a measurement]). On liquid surface
          nodes only (the node's liquid fraction). Curvature Neighbourhood 13 um: about twice the particles' surface
          node spacing (6 um) and the smallest that gives every substrate surface node (10 um spacing, fewer
-         neighbours on the box's edges) enough neighbours for the fit (12 um leaves 3 without).
-         contact: once touching surface nodes stop being free-surface nodes, the gap's nodes lose this force. -->
+         neighbours on the box's edges) enough neighbours for the fit (12 um leaves 3 without). Nodes in contact
+         (reached by another body's supports) carry no surface tension. -->
     <ParameterList name="surface tension">
       <Parameter name="Type" type="string" value="Surface Tension"/>
       <Parameter name="Surface Tension" type="double" value="1.53"/>

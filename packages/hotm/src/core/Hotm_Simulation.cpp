@@ -2253,9 +2253,15 @@ RunSummary Simulation::runLoop() {
       meltNow_ = updateMeltPool();
     }
     {
+      // The global sums only when a row is written (they cost a surface-heat and a traction evaluation); without
+      // the thermal solver they also integrate the heat input, so every step.
       PhaseTimer::Scope scope(timer_, "history");
-      auto g = globalQuantities(t, dt, step);
-      if (step % historyEvery == 0) runOnRoot(*comm_, [&] { history.row(g); });
+      if (step % historyEvery == 0 || !thermal_) {
+        auto g = globalQuantities(t, dt, step);
+        if (step % historyEvery == 0) runOnRoot(*comm_, [&] { history.row(g); });
+      } else {
+        lastMaxTemperature_ = maxTemperature();  // for the status line
+      }
     }
     std::vector<bool> due(outputs_.size(), false);
     bool anyDue = false;
