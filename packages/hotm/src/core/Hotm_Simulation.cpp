@@ -1372,19 +1372,20 @@ void Simulation::setupMechanics() {
   for (LO p = 0; p < np; ++p)
     for (int k = 0; k < 3; ++k) dF_[9 * p + 4 * k] = 1.0;
   updateStress(0, 1.0);
-  double bound = 0, pointBound = 0;
+  // A Fixed Time Step is checked against the points' CFL and the tractions' bounds (safety factor 1), as before
+  // the nodal limit: that one is a sufficient bound (Gershgorin), below the true limit, and a guard of the
+  // stable step only.
+  double bound = 0;
   long long who = -1;
-  mech_->stableStep(disc_, points_, *comm_, &pointBound, &who);
-  nextMechDt_ = mechanicalStep(&bound);
+  nextMechDt_ = mechanicalStep();
+  mech_->stableStep(disc_, points_, *comm_, &bound, &who);
+  bound = std::min(bound, lastStepLimits_[2]);
   const double fixedDt = mech_->settings().fixedStep;
   if (fixedDt > 0) {
     if (fixedDt > bound)
       throw InputError(ctx("Mechanics"), "Fixed Time Step",
-                       sci(fixedDt) + " s is above the stable " +
-                           (bound == pointBound ? "(CFL) step " + sci(bound) + " s of the initial state (material point " +
-                                                      std::to_string(who) + ")"
-                                                : "step " + sci(bound) + " s of the initial state (the nodes' or the "
-                                                  "tractions' limit; nodal limit at node " + std::to_string(lastStepNode_) + ")"),
+                       sci(fixedDt) + " s is above the stable (CFL) step " + sci(bound) + " s of the initial state "
+                       "(material point " + std::to_string(who) + ")",
                        "at most " + sci(bound) + " s, or no Fixed Time Step (the stable step times CFL Safety Factor)");
     nextMechDt_ = fixedDt;
   }
