@@ -32,6 +32,22 @@
 #include "io/Hotm_Checkpoint.hpp"
 #include "parallel/Hotm_NodalFields.hpp"
 
+// Belos' solver registry is a function-local static of SolverFactoryParent whose type holds std::string: Clang
+// mangles it with an ABI tag GCC does not give it, so a Clang-built libhotm instantiating the factory's members
+// would get a second, empty registry beside the one the (GCC-built) Belos library fills. The members that read
+// the registry are therefore taken from the library's instantiation (libtrilinos_belostpetra exports them).
+using HotmBelosFactory = Belos::Impl::SolverFactoryParent<hotm::SC, hotm::mv_t,
+                                                          Tpetra::Operator<hotm::SC, hotm::LO, hotm::GO, hotm::NT>>;
+extern template Teuchos::RCP<HotmBelosFactory::solver_base_type> HotmBelosFactory::getSolver(
+    const std::string&, const Teuchos::RCP<Teuchos::ParameterList>&);
+extern template Teuchos::RCP<HotmBelosFactory::solver_base_type> HotmBelosFactory::create(
+    const std::string&, const Teuchos::RCP<Teuchos::ParameterList>&);
+extern template int HotmBelosFactory::numSupportedSolvers() const;
+extern template Teuchos::Array<std::string> HotmBelosFactory::supportedSolverNames() const;
+extern template bool HotmBelosFactory::isSupported(const std::string&) const;
+extern template std::string HotmBelosFactory::description() const;
+extern template void HotmBelosFactory::describe(Teuchos::FancyOStream&, const Teuchos::EVerbosityLevel) const;
+
 namespace hotm {
 
 using op_t = Tpetra::Operator<SC, LO, GO, NT>;
