@@ -9,4 +9,8 @@ foreach(_h xml_input gmsh_reader particle_csv scan_path)
   add_test(NAME fuzz_replay_${_h}
     COMMAND $<TARGET_FILE:fuzz_${_h}> -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_h})
   set_tests_properties(fuzz_replay_${_h} PROPERTIES LABELS "fuzz")
+  if(TARGET hotm_sanitize_stage)   # the sanitizer stage of scripts/hotm-test replays the corpora too
+    add_dependencies(hotm_sanitize_stage fuzz_${_h})
+    set_tests_properties(fuzz_replay_${_h} PROPERTIES ENVIRONMENT "${HOTM_SANITIZER_ENV}")
+  endif()
 endforeach()
