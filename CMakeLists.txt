@@ -62,7 +62,9 @@ if(HOTM_SANITIZE AND HOTM_ENABLE_TESTS)
   # What the stage builds (the fuzz harnesses join it with HOTM_FUZZ: their corpora are replayed under the sanitizers).
   add_custom_target(hotm_sanitize_stage)
   add_dependencies(hotm_sanitize_stage hotm_unit_tests_inputs)
+  # Left out: the cases of those files that mesh or integrate (no input read), a third of the binary's time.
   add_test(NAME sanitize_unit_inputs COMMAND $<TARGET_FILE:hotm_unit_tests_inputs>
+           "--gtest_filter=-PowderBedGeometry.BodiesVolumesAndTheGap:GradedBox.*:MeshSizeField.*:HeatFluxes.LaserShadows:HeatFluxes.SuperGaussianNormalisation:HeatFluxes.GaussianTruncatedPowerOnPlane:HeatFluxes.GaussianTiltedPlaneUsesProjectedArea:HeatFluxes.StepAveragedLoadsDepositTheStepsEnergy:PropertyTable.IntegralIsExact"
            WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/unit_tests)
   add_test(NAME sanitize_bad_inputs_np1
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/unit_tests/bad_inputs/run_bad_inputs.py
