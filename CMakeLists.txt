@@ -51,6 +51,7 @@ if(HOTM_SANITIZE AND HOTM_ENABLE_TESTS)
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMP_NUM_THREADS=1")
   find_package(GTest REQUIRED)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_executable(hotm_unit_tests_inputs unit_tests/unit_test_main.cpp
     unit_tests/core/ut_ParameterSchema.cpp unit_tests/core/ut_Registry.cpp
     unit_tests/io/ut_Checkpoint.cpp unit_tests/io/ut_RunDirectory.cpp unit_tests/io/ut_XdmfEscaping.cpp
