@@ -1471,6 +1471,13 @@ void Simulation::registerCorrectionRestart() {
                        if (mechWarmIn_.size() == out.size()) out = mechWarmIn_;
                      },
                      [this](const std::vector<double>& in) { mechWarmIn_ = in; }});
+  fields_->addState({"mechanics_correction_warm_history", 6,
+                     [this](std::vector<double>& out) {
+                       if (mechHistoryIn_.size() == out.size()) out = mechHistoryIn_;
+                     },
+                     [this](const std::vector<double>& in) { mechHistoryIn_ = in; }});
+  restart_.addCount("correction_history_count", &mechHistoryCountIn_);
+  restart_.addCount("correction_history_components", &mechHistoryComponentsIn_);
   fields_->addState({"mechanics_correction_coarse", SymmetricCorrection::kCoarseNodal,
                      [this](std::vector<double>& out) {
                        std::vector<double> global;
@@ -1502,9 +1509,28 @@ void Simulation::correctGradients() {
     if (replaying_) {
       warm.gid.assign(disc_.nodeGid.begin(), disc_.nodeGid.begin() + static_cast<std::ptrdiff_t>(no));
       warm.x = mechWarmIn_;
+      SymmetricCorrection::XiHistory& h = corr.history();
+      h.count = static_cast<int>(mechHistoryCountIn_);
+      h.components = static_cast<int>(mechHistoryComponentsIn_);
+      h.x1.resize(3 * no);
+      h.x2.resize(3 * no);
+      for (std::size_t i = 0; i < 3 * no && mechHistoryIn_.size() == 6 * no; ++i) {
+        h.x1[i] = mechHistoryIn_[6 * (i / 3) + i % 3];
+        h.x2[i] = mechHistoryIn_[6 * (i / 3) + 3 + i % 3];
+      }
       if (&corr == mechCorrection_.get()) corr.loadCoarse(disc_, mechCoarseGlobal_, mechCoarseNodal_);
     } else {
-      mechWarmIn_ = warm.x.size() == 3 * no ? warm.x : std::vector<double>(3 * no, 0.0);
+      // What the call starts from: the warm start and its history if they are on these owned nodes, else nothing.
+      const bool same = warm.gid.size() == no && std::equal(warm.gid.begin(), warm.gid.end(), disc_.nodeGid.begin());
+      mechWarmIn_ = same ? warm.x : std::vector<double>(3 * no, 0.0);
+      const SymmetricCorrection::XiHistory& h = corr.history();
+      mechHistoryCountIn_ = same ? h.count : 0;
+      mechHistoryComponentsIn_ = h.components;
+      mechHistoryIn_.assign(6 * no, 0.0);
+      for (std::size_t i = 0; i < 3 * no && mechHistoryCountIn_ > 0; ++i) {
+        mechHistoryIn_[6 * (i / 3) + i % 3] = h.x1[i];
+        if (mechHistoryCountIn_ > 1) mechHistoryIn_[6 * (i / 3) + 3 + i % 3] = h.x2[i];
+      }
     }
     const SymmetricCorrectionStats st = corr.compute(disc_, *connectivity_, replaying_);
     if (st.coarseBuilt) ++correctionCoarseBuilds_;

@@ -215,6 +215,8 @@ class Simulation {
   std::vector<long long> lastOutputStep_;
   std::vector<std::string> writerStates_;         // restart: each writer's state from the checkpoint
   std::vector<double> mechWarmIn_;                // the mechanics correction's warm start before its last solve
+  std::vector<double> mechHistoryIn_;             // and its xi history then (6 per owned node), count of it valid
+  long long mechHistoryCountIn_ = 0, mechHistoryComponentsIn_ = -1;
   std::vector<double> mechCoarseGlobal_, mechCoarseNodal_;  // its kept coarse level (restart state)
   long long mechCoarseVersion_ = -1;              // the coarse level's version mechCoarseGlobal_ holds
   void registerCorrectionRestart();               // the correction's restart state

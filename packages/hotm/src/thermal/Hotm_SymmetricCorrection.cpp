@@ -252,33 +252,61 @@ void pointLoopsPortable(const LocalDiscretization& d, const MeshfreeConnectivity
 }
 
 #ifdef HOTM_SYMMETRIC_AVX2
-// The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector.
+// The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector. The first
+// sweep keeps two sets of sums (even and odd entries): with one, each entry waits for the previous FMA's result
+// (the loop is latency-bound, perf: most of the operator's time).
 __attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretization& d, const MeshfreeConnectivity& c,
                                                         const PointFrames& f, const double* q8, double* y4) {
-  const auto& off = c.offsets();
+  const std::int64_t* off = c.offsets().data();
   const LO* nodes = c.nodes().data();
   const double* N = c.shape().data();
-  for (std::size_t p = 0; p < c.numPoints(); ++p) {
-    const double* xb = &f.xbar[3 * p];
+  const double* xbar = f.xbar.data();
+  const double* cinv = f.cinv.data();
+  const double* vol = d.mpVolume.data();
+  const std::size_t np = c.numPoints();
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t e0 = off[p], e1 = off[p + 1];
+    const double* xb = xbar + 3 * p;
     const __m256d xbv = _mm256_set_pd(0.0, xb[2], xb[1], xb[0]);
     __m256d ub = _mm256_setzero_pd(), E0 = ub, E1 = ub, E2 = ub;  // E_i: row i (direction), lanes the components
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+    __m256d ubB = ub, E0B = ub, E1B = ub, E2B = ub;
+    std::int64_t e = e0;
+    for (; e + 1 < e1; e += 2) {
       const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
-      const __m256d u = _mm256_loadu_pd(q);
+      const double* qB = q8 + 8 * static_cast<std::size_t>(nodes[e + 1]);
+      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), _mm256_loadu_pd(q));
+      const __m256d nuB = _mm256_mul_pd(_mm256_set1_pd(N[e + 1]), _mm256_loadu_pd(qB));
       const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
-      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), u);
+      const __m256d dxB = _mm256_sub_pd(_mm256_loadu_pd(qB + 4), xbv);
+      ub = _mm256_add_pd(ub, nu);
+      ubB = _mm256_add_pd(ubB, nuB);
+      E0 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), nu, E0);
+      E0B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0x00), nuB, E0B);
+      E1 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), nu, E1);
+      E1B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0x55), nuB, E1B);
+      E2 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), nu, E2);
+      E2B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0xAA), nuB, E2B);
+    }
+    if (e < e1) {
+      const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
+      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), _mm256_loadu_pd(q));
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
       ub = _mm256_add_pd(ub, nu);
       E0 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), nu, E0);
       E1 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), nu, E1);
       E2 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), nu, E2);
     }
-    const double* Ci = &f.cinv[9 * p];
+    ub = _mm256_add_pd(ub, ubB);
+    E0 = _mm256_add_pd(E0, E0B);
+    E1 = _mm256_add_pd(E1, E1B);
+    E2 = _mm256_add_pd(E2, E2B);
+    const double* Ci = cinv + 9 * p;
     // CE_i = sum_j Ci[i][j] E_j (row i of C^-1 E).
     const __m256d CE0 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[0]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[1]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[2]), E2)));
     const __m256d CE1 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[3]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[4]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[5]), E2)));
     const __m256d CE2 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[6]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[7]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[8]), E2)));
-    const double V = d.mpVolume[p];
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+    const double V = vol[p];
+    for (e = e0; e < e1; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
       const double* q = q8 + 8 * a;
       const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
@@ -338,9 +366,10 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
 }  // namespace
 
 SymmetricCorrection::SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel, double cellFactor,
-                                         int maxAggregates, double reuseTolerance)
+                                         int maxAggregates, double reuseTolerance, int extrapolation)
     : tolerance_(tolerance), reuseTolerance_(std::max(tolerance, reuseTolerance)), maxIterations_(maxIterations),
-      twoLevel_(twoLevel), cellFactor_(cellFactor), maxAggregates_(maxAggregates) {}
+      twoLevel_(twoLevel), cellFactor_(cellFactor), maxAggregates_(maxAggregates),
+      extrapolation_(std::max(0, std::min(extrapolation, 2))) {}
 
 SymmetricCorrection::~SymmetricCorrection() = default;
 
@@ -390,6 +419,27 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   Work& w = *work_;
   mv_t& Xs = *w.Xs;
   warm_.restore(d.nodeGid, no, Xs);
+  const bool sameNodes = warm_.gid.size() == static_cast<std::size_t>(no) &&
+                         std::equal(warm_.gid.begin(), warm_.gid.end(), d.nodeGid.begin());
+  // The start: the last xi extrapolated in the call count from the calls before it when they solved (quadratic
+  // after two solves in a row, on the same owned nodes), as the nodes move smoothly from step to step. On a
+  // 46k-point copy of the mechanics benchmark the quadratic start's defect is 3e-4 to 8e-4 where the last xi's
+  // grows to 7e-2 (docs/mechanics.md, Speed): its error is then the solves' own (3 R_n - 3 R_n-1 + R_n-2), no
+  // longer the motion's.
+  // Not across a change of the supports' connected components (bodies seizing each other): xi jumps there, and
+  // from the extrapolated start the kept coarse level's CG diverged (restart_contact).
+  const SupportComponents comps = supportComponents(d, c);
+  const bool sameComponents = comps.count == history_.components;
+  const int order = sameNodes && sameComponents ? std::min(extrapolation_, history_.count - 1) : 0;
+  if (order > 0) {
+    auto v = Xs.getLocalViewHost(Tpetra::Access::ReadWrite);
+    const double *x0 = warm_.x.data(), *x1 = history_.x1.data(), *x2 = history_.x2.data();
+    for (LO a = 0; a < no; ++a)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t i = 3 * static_cast<std::size_t>(a) + k;
+        v(a, k) = order == 1 ? 2.0 * x0[i] - x1[i] : 3.0 * (x0[i] - x1[i]) + x2[i];
+      }
+  }
   mv_t &ov = *w.ov, &ov2 = *w.ov2;
   std::vector<double>& q8 = w.q8;  // (xi, 0, x, 0) per overlap node
   q8.assign(8 * static_cast<std::size_t>(nl), 0.0);
@@ -443,7 +493,7 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   // closes it only approximately, and CG would chase the inconsistent part into a huge xi. Remove it, per
   // component, from r and from R (L xi has none): a no-op, to round-off, on a consistent r. (Once over all
   // nodes, two bodies far apart left each other's inconsistent part and CG diverged at the first step.)
-  removeComponentPolynomials(d, supportComponents(d, c), X, {&rhs, &R}, 1);
+  removeComponentPolynomials(d, comps, X, {&rhs, &R}, 1);
   Teuchos::Array<double> bn(3);
   rhs.norm2(bn());
   SymmetricCorrectionStats st;
@@ -512,6 +562,16 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     correctedPass(d, c, q8.data(), false, frames_, gradients_.data(), nullptr);
   }
   st.converged = st.finalResidual <= (st.solved ? tolerance_ : reuseTolerance_);
+  // The history counts the solves in a row, and a difference of two xi is one step's change only if both solved:
+  // order k needs k + 1 solves in a row (a staircase of reuses and solves extrapolates to overshoots).
+  if (sameNodes && sameComponents && st.solved) {
+    history_.x2.swap(history_.x1);
+    history_.x1 = warm_.x;
+    history_.count = std::min(history_.count + 1, 3);
+  } else {
+    history_ = XiHistory{};
+  }
+  history_.components = comps.count;
   warm_.save(d.nodeGid, no, Xs);
   return st;
 }

@@ -61,12 +61,13 @@ class SymmetricCorrection {
   // preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal spacings (at
   // most maxAggregates); otherwise Jacobi alone. (Cells of 3 spacings took 35% fewer iterations on the
   // mechanics benchmark but broke the static droplet's 1-vs-2-rank agreement: docs/mechanics.md, Speed.)
+  // extrapolation: the order (0, 1 or 2) of the start's extrapolation from the last calls' xi (see compute).
   SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
-                      int maxAggregates = 1500, double reuseTolerance = 0.0);
+                      int maxAggregates = 1500, double reuseTolerance = 0.0, int extrapolation = 2);
   ~SymmetricCorrection();  // both out of line: the coarse level's type is complete only there
   // Collective. Forms the corrected gradients on the connectivity c (current node positions c.nodePositions(),
-  // weights d.mpVolume) with the last xi (the warm start, zero when the owned nodes changed), and solves for a
-  // new xi only if their defect exceeds the reuse tolerance. replay: a restart redoing the checkpoint's last call
+  // weights d.mpVolume) with the last xi extrapolated from the history (the warm start, zero when the owned nodes
+  // changed), and solves for a new xi only if their defect exceeds the reuse tolerance. replay: a restart redoing the checkpoint's last call
   // with the coarse level as saved after it (loadCoarse): the kept coarse level is used as it is, neither
   // rebuilt nor judged.
   SymmetricCorrectionStats compute(const LocalDiscretization& d, const MeshfreeConnectivity& c, bool replay = false);
@@ -74,6 +75,15 @@ class SymmetricCorrection {
   const std::vector<double>& gradients() const { return gradients_; }
   // The next call's start (restart saves and restores it).
   WarmStart& warmStart() { return warm_; }
+  // The xi of the two calls before the warm start's (x1 the later) on the warm start's owned nodes, the number of
+  // calls in a row up to the last that solved (at most 3), and the number of support components at the last
+  // call: with the warm start, the next call's start (restart state).
+  struct XiHistory {
+    std::vector<double> x1, x2;
+    int count = 0;
+    int components = -1;
+  };
+  XiHistory& history() { return history_; }
   // The kept coarse level and its rebuild criterion, as restart state: `global` the same on every rank, `nodal`
   // kCoarseNodal values per owned node. Bit for bit: a loaded coarse level preconditions as the saved one did.
   static constexpr int kCoarseNodal = 4;
@@ -88,6 +98,7 @@ class SymmetricCorrection {
   bool twoLevel_;
   double cellFactor_;
   int maxAggregates_;
+  int extrapolation_;
   std::unique_ptr<LinearAggregationCoarseSpace> coarse_;  // built at the first two-level solve, kept while it works
   double coarseRate_ = 0;     // CG's log residual reduction per iteration on the first solve with coarse_
   bool coarseStale_ = false;  // a later solve converged at less than half that rate: rebuild at the next
@@ -97,6 +108,7 @@ class SymmetricCorrection {
   struct Work;  // scratch kept between calls
   std::unique_ptr<Work> work_;
   WarmStart warm_;  // the last xi (thermal/Hotm_ColumnCg)
+  XiHistory history_;
 };
 
 }  // namespace hotm
