@@ -375,7 +375,7 @@ SymmetricCorrection::~SymmetricCorrection() = default;
 
 struct SymmetricCorrection::Work {
   const map_t *owned = nullptr, *overlap = nullptr;  // the maps these were made for
-  Teuchos::RCP<mv_t> Xs, rhs, R, sums, ov, ov2, Yov, acc, invDiag, dOv;
+  Teuchos::RCP<mv_t> Xs, rhs, R, sums, ov, ov2, Yov, acc, invDiag, dOv, Xd, Re;
   std::vector<double> q8, a8, xs, ys, dg;
 };
 
@@ -421,25 +421,17 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   warm_.restore(d.nodeGid, no, Xs);
   const bool sameNodes = warm_.gid.size() == static_cast<std::size_t>(no) &&
                          std::equal(warm_.gid.begin(), warm_.gid.end(), d.nodeGid.begin());
-  // The start: the last xi extrapolated in the call count from the calls before it when they solved (quadratic
-  // after two solves in a row, on the same owned nodes), as the nodes move smoothly from step to step. On a
-  // 46k-point copy of the mechanics benchmark the quadratic start's defect is 3e-4 to 8e-4 where the last xi's
-  // grows to 7e-2 (docs/mechanics.md, Speed): its error is then the solves' own (3 R_n - 3 R_n-1 + R_n-2), no
-  // longer the motion's.
-  // Not across a change of the supports' connected components (bodies seizing each other): xi jumps there, and
-  // from the extrapolated start the kept coarse level's CG diverged (restart_contact).
+  // The start: the last xi, moved toward its extrapolation in the call count from the calls before it when they
+  // solved (quadratic after three solves in a row, on the same owned nodes and support components), as the nodes
+  // move smoothly from step to step. How far: per column the step t in [0, 1] along d = x_ext - x that makes the
+  // defect R(x + t d) = R(x) + t (R(x_ext) - R(x)) smallest (G^ is affine in xi, column by column), at the cost of
+  // a second pass. With the full step always (t = 1) the errors CG leaves in its slow modes are extrapolated as
+  // well and grow without bound: on the mechanics suite's spinning block (c_momentum) the start's defect grew
+  // from 1e-4 to 3e3 in 70 steps and the two-level CG diverged. Not across a change of the support components
+  // (bodies seizing each other: xi jumps there; restart_contact's CG diverged from the extrapolated start).
   const SupportComponents comps = supportComponents(d, c);
   const bool sameComponents = comps.count == history_.components;
   const int order = sameNodes && sameComponents ? std::min(extrapolation_, history_.count - 1) : 0;
-  if (order > 0) {
-    auto v = Xs.getLocalViewHost(Tpetra::Access::ReadWrite);
-    const double *x0 = warm_.x.data(), *x1 = history_.x1.data(), *x2 = history_.x2.data();
-    for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t i = 3 * static_cast<std::size_t>(a) + k;
-        v(a, k) = order == 1 ? 2.0 * x0[i] - x1[i] : 3.0 * (x0[i] - x1[i]) + x2[i];
-      }
-  }
   mv_t &ov = *w.ov, &ov2 = *w.ov2;
   std::vector<double>& q8 = w.q8;  // (xi, 0, x, 0) per overlap node
   q8.assign(8 * static_cast<std::size_t>(nl), 0.0);
@@ -451,49 +443,81 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     for (LO a = 0; a < nl; ++a)
       for (int k = 0; k < 3; ++k) q8[8 * static_cast<std::size_t>(a) + k] = x(a, k);
   };
-  gatherXi();
   reserveHuge(gradients_, c.gradient().size());  // first touched below: huge pages fault 7 times cheaper
   gradients_.resize(c.gradient().size());
-  // G^ with the xi we have, and both halves of the residual: sum_p V_p G^_a and sum_p V_p g_a.
   mv_t &acc = *w.acc, &sums = *w.sums;
-  {
+  mv_t &rhs = *w.rhs, &R = *w.R;
+  // G^ at Xs and the defect there into Rout: r = b - sum_p V_p g_a (the system's right-hand side) into rhs when
+  // asked, and R = b - sum_p V_p G^_a = r - L xi (its residual at this xi: the divergence-theorem defect of G^,
+  // what the mechanical patch test sees). The frames are computed by the first call.
+  const auto defectAt = [&](bool newFrames, mv_t& Rout, bool withRhs) {
+    gatherXi();
     std::vector<double>& a8 = w.a8;
     a8.assign(8 * static_cast<std::size_t>(nl), 0.0);
-    correctedPass(d, c, q8.data(), true, frames_, gradients_.data(), a8.data());
-    auto v = acc.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LO a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) {
-        v(a, k) = a8[8 * static_cast<std::size_t>(a) + k];
-        v(a, 3 + k) = a8[8 * static_cast<std::size_t>(a) + 4 + k];
-      }
-  }
-  sums.putScalar(0.0);
-  sums.doExport(acc, *d.nodeImporter, Tpetra::ADD);
-  // r = b - sum_p V_p g_a (the system's right-hand side) and R = b - sum_p V_p G^_a = r - L xi (its residual at
-  // this xi: the divergence-theorem defect of G^, what the mechanical patch test sees).
-  mv_t &rhs = *w.rhs, &R = *w.R;
-  {
+    correctedPass(d, c, q8.data(), newFrames, frames_, gradients_.data(), a8.data());
+    {
+      auto v = acc.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < nl; ++a)
+        for (int k = 0; k < 3; ++k) {
+          v(a, k) = a8[8 * static_cast<std::size_t>(a) + k];
+          v(a, 3 + k) = a8[8 * static_cast<std::size_t>(a) + 4 + k];
+        }
+    }
+    sums.putScalar(0.0);
+    sums.doExport(acc, *d.nodeImporter, Tpetra::ADD);
     auto sv = sums.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto b = rhs.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto r = Rout.getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) {
-        b(a, k) = -sv(a, 3 + k);
-        r(a, k) = -sv(a, k);
-      }
+      for (int k = 0; k < 3; ++k) r(a, k) = -sv(a, k);
     for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
-      for (int k = 0; k < 3; ++k) {
-        b(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
-        r(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
-      }
-  }
+      for (int k = 0; k < 3; ++k) r(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
+    if (withRhs) {
+      auto b = rhs.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < no; ++a)
+        for (int k = 0; k < 3; ++k) b(a, k) = -sv(a, 3 + k);
+      for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
+        for (int k = 0; k < 3; ++k) b(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
+    }
+  };
+  defectAt(true, R, true);
   // L's null space holds the linear fields of each connected component of the supports (each body, until
   // bodies touch), so L xi = r needs r orthogonal to 1, x, y, z on each (per column). That holds exactly when the
   // area vectors b_a close each body's current surface; once nodes have moved, b_a carried along by a transform
   // closes it only approximately, and CG would chase the inconsistent part into a huge xi. Remove it, per
   // component, from r and from R (L xi has none): a no-op, to round-off, on a consistent r. (Once over all
   // nodes, two bodies far apart left each other's inconsistent part and CG diverged at the first step.)
-  removeComponentPolynomials(d, comps, X, {&rhs, &R}, 1);
+  if (order > 0) {
+    // The direction d = x_ext - x into Xd, the defect at x_ext into Re; then x + t d, R + t (Re - R).
+    if (!w.Xd) w.Xd = Teuchos::rcp(new mv_t(d.ownedNodeMap, 3)), w.Re = Teuchos::rcp(new mv_t(d.ownedNodeMap, 3));
+    mv_t &Xd = *w.Xd, &Re = *w.Re;
+    {
+      auto dv = Xd.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      const double *x0 = warm_.x.data(), *x1 = history_.x1.data(), *x2 = history_.x2.data();
+      for (LO a = 0; a < no; ++a)
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t i = 3 * static_cast<std::size_t>(a) + k;
+          dv(a, k) = order == 1 ? x0[i] - x1[i] : 2.0 * x0[i] - 3.0 * x1[i] + x2[i];
+        }
+    }
+    // d's linear part on each component is in L's null space now, but not after the nodes have moved (unless
+    // rigidly): extrapolated, it grew step by step into the plain start's defect (6e5 on c_momentum). Without it
+    // the start differs from x + d by a null field only.
+    removeComponentPolynomials(d, comps, X, Xd, 1);
+    Xs.update(1.0, Xd, 1.0);
+    defectAt(false, Re, false);
+    removeComponentPolynomials(d, comps, X, {&rhs, &R, &Re}, 1);
+    Re.update(-1.0, R, 1.0);  // Re - R
+    Teuchos::Array<double> num(3), den(3);
+    R.dot(Re, num());
+    Re.dot(Re, den());
+    for (int k = 0; k < 3; ++k) {
+      const double t = den[k] > 0 ? std::min(1.0, std::max(0.0, -num[k] / den[k])) : 0.0;
+      Xs.getVectorNonConst(k)->update(t - 1.0, *Xd.getVector(k), 1.0);  // Xs = x + d  ->  x + t d
+      R.getVectorNonConst(k)->update(t, *Re.getVector(k), 1.0);
+    }
+  } else {
+    removeComponentPolynomials(d, comps, X, {&rhs, &R}, 1);
+  }
   Teuchos::Array<double> bn(3);
   rhs.norm2(bn());
   SymmetricCorrectionStats st;
@@ -558,6 +582,10 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
       }
     }
     // G^ = g + N [(xi_a - xibar_p) - E_p^T C_p^-1 (x_a - xbar_p)] with the new xi, on the frames of the first pass.
+    gatherXi();
+    correctedPass(d, c, q8.data(), false, frames_, gradients_.data(), nullptr);
+  }
+  if (!st.solved && order > 0) {  // G^ of the pass is that of x_ext: form it at x + t d
     gatherXi();
     correctedPass(d, c, q8.data(), false, frames_, gradients_.data(), nullptr);
   }
