@@ -302,3 +302,51 @@ TEST(SymmetricCorrection, SavedCoarseLevelReproducesTheNextSolve) {
   EXPECT_FALSE(a.gradients() == fresh.gradients()) << "the test cannot tell a loaded coarse level from a new one";
   EXPECT_TRUE(sa.converged && sf.converged);
 }
+
+// The extrapolated start on a smoothly accelerating motion (x = X0 + s^2 u(X), one connectivity per step): the
+// solves converge, they take fewer CG iterations in all than from the last xi, and a correction given another's
+// warm start, xi history and coarse level computes that one's next gradients bit for bit (the restart state).
+TEST(SymmetricCorrection, ExtrapolatedStartOnSmoothMotion) {
+  hotm::LocalDiscretization d = hotm::test::kuhnCubeAlone(6);
+  hotm::MeshfreeParameters mp;
+  const std::size_t np = static_cast<std::size_t>(d.numPoints()), nn = static_cast<std::size_t>(d.numOverlapNodes());
+  double h = 0;
+  for (double s : d.mpSpacing) h = std::max(h, s);
+  hotm::SymmetricCorrection ext(1e-6, 3000, true, 4.0, 1500, 0.0, 2), plain(1e-6, 3000, true, 4.0, 1500, 0.0, 0);
+  int itsExt = 0, itsPlain = 0;
+  const int steps = 10;
+  for (int s = 0; s <= steps; ++s) {
+    std::vector<double> x(d.nodeX0);
+    const double f = 0.002 * s * s;  // 20% of the spacing at the end
+    for (std::size_t a = 0; a < nn; ++a)
+      for (int k = 0; k < 3; ++k) x[3 * a + k] += f * h * std::sin(3.0 * d.nodeX0[3 * a + (k + 1) % 3] / (6 * h) + k);
+    hotm::MeshfreeConnectivity c(mp);
+    const auto diag = c.rebuild(d.mpX.data(), d.mpSpacing.data(), d.mpGid.data(), np, x.data(), d.nodeGid.data(), nn);
+    ASSERT_LT(diag.failedPoint, 0) << diag.failure;
+    if (s == steps) {
+      // A copy of ext's state before this call reproduces it.
+      hotm::SymmetricCorrection copy(1e-6, 3000, true, 4.0, 1500, 0.0, 2);
+      std::vector<double> global, nodal(hotm::SymmetricCorrection::kCoarseNodal * static_cast<std::size_t>(d.numOwnedNodes));
+      ext.saveCoarse(global, nodal);
+      copy.loadCoarse(d, global, nodal);
+      copy.warmStart() = ext.warmStart();
+      copy.history() = ext.history();
+      ASSERT_GE(ext.history().count, 3);  // the quadratic start is in use
+      const auto sc = copy.compute(d, c);
+      const auto se = ext.compute(d, c);
+      EXPECT_EQ(sc.iterations, se.iterations);
+      EXPECT_TRUE(copy.gradients() == ext.gradients()) << "the history does not reproduce the start";
+      itsExt += se.iterations;
+      EXPECT_TRUE(se.converged) << "step " << s << ": " << se.finalResidual;
+    } else {
+      const auto se = ext.compute(d, c);
+      EXPECT_TRUE(se.converged) << "step " << s << ": " << se.finalResidual;
+      itsExt += se.iterations;
+    }
+    const auto sp = plain.compute(d, c);
+    EXPECT_TRUE(sp.converged) << "step " << s << ": " << sp.finalResidual;
+    itsPlain += sp.iterations;
+  }
+  EXPECT_LT(itsExt, itsPlain) << "extrapolated " << itsExt << " CG iterations, plain " << itsPlain;
+  std::printf("CG iterations over %d moved steps: extrapolated start %d, last xi %d\n", steps, itsExt, itsPlain);
+}

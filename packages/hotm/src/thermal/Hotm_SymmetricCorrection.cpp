@@ -571,7 +571,10 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
                              },
                              Xs, R, bn, tolerance_, maxIterations_, rel);
     st.finalResidual = rel;
-    if (useCoarse && !replay && st.iterations > 0 && rel > 0) {
+    // With the extrapolated start, judge only solves of at least 5 iterations: most take 1-3 from it, whose rate
+    // says nothing (the first iterations gain least), and they rebuilt the coarse level 24 times in the static
+    // droplet's 529 steps (25 on 2 ranks, which broke its rank agreement; 1 from the last xi).
+    if (useCoarse && !replay && st.iterations >= (extrapolation_ > 0 ? 5 : 1) && rel > 0) {
       const double rate = std::log(st.initialResidual / rel) / st.iterations;  // log reduction per iteration
       if (coarseRate_ == 0) {
         coarseRate_ = rate;

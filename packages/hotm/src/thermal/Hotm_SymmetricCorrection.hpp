@@ -20,7 +20,8 @@
 // (sum_a r_a = 0 and sum_a r_a x_a^T = 0, both exact), so it is consistent. Solved by preconditioned CG,
 // three right-hand sides at once. The defect of the last xi on a new connectivity, R = r - L xi =
 // b - sum_p V_p G^_a, comes with forming G^ (no operator application): xi is reused while it stays below a reuse
-// tolerance, and CG (warm-started from xi) runs to the solve tolerance once it exceeds it. G^ keeps (i) and (ii)
+// tolerance, and CG (warm-started from xi, moved toward its extrapolation from the last solves: see compute)
+// runs to the solve tolerance once it exceeds it. G^ keeps (i) and (ii)
 // exactly for any xi; only (iii), the patch test, holds to the defect. L acts like a fourth-order operator
 // (Jacobi-CG needs O((L/h)^2) iterations); the two-level preconditioner adds a piecewise-linear coarse level on
 // aggregates (thermal/Hotm_LinearCoarseSpace), kept across solves while CG converges at least half as fast as on
@@ -61,9 +62,11 @@ class SymmetricCorrection {
   // preconditioned by Jacobi plus the piecewise-linear coarse level with cells of cellFactor nodal spacings (at
   // most maxAggregates); otherwise Jacobi alone. (Cells of 3 spacings took 35% fewer iterations on the
   // mechanics benchmark but broke the static droplet's 1-vs-2-rank agreement: docs/mechanics.md, Speed.)
-  // extrapolation: the order (0, 1 or 2) of the start's extrapolation from the last calls' xi (see compute).
+  // extrapolation: the order (0, 1 or 2) of the start's extrapolation from the last calls' xi (see compute);
+  // off by default: with it the static droplet's and the Marangoni layer's 1-vs-2-rank agreement fell to 7e-6
+  // and 3e-8 (verify_droplet b, e; docs/mechanics.md, Speed).
   SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel = true, double cellFactor = 4.0,
-                      int maxAggregates = 1500, double reuseTolerance = 0.0, int extrapolation = 2);
+                      int maxAggregates = 1500, double reuseTolerance = 0.0, int extrapolation = 0);
   ~SymmetricCorrection();  // both out of line: the coarse level's type is complete only there
   // Collective. Forms the corrected gradients on the connectivity c (current node positions c.nodePositions(),
   // weights d.mpVolume) with the last xi extrapolated from the history (the warm start, zero when the owned nodes
