@@ -252,33 +252,61 @@ void pointLoopsPortable(const LocalDiscretization& d, const MeshfreeConnectivity
 }
 
 #ifdef HOTM_SYMMETRIC_AVX2
-// The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector.
+// The same with AVX2 and FMA: a node's three components (and its position) are one 4-wide vector. The first
+// sweep keeps two sets of sums (even and odd entries): with one, each entry waits for the previous FMA's result
+// (the loop is latency-bound, perf: most of the operator's time).
 __attribute__((target("avx2,fma"))) void pointLoopsAvx2(const LocalDiscretization& d, const MeshfreeConnectivity& c,
                                                         const PointFrames& f, const double* q8, double* y4) {
-  const auto& off = c.offsets();
+  const std::int64_t* off = c.offsets().data();
   const LO* nodes = c.nodes().data();
   const double* N = c.shape().data();
-  for (std::size_t p = 0; p < c.numPoints(); ++p) {
-    const double* xb = &f.xbar[3 * p];
+  const double* xbar = f.xbar.data();
+  const double* cinv = f.cinv.data();
+  const double* vol = d.mpVolume.data();
+  const std::size_t np = c.numPoints();
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int64_t e0 = off[p], e1 = off[p + 1];
+    const double* xb = xbar + 3 * p;
     const __m256d xbv = _mm256_set_pd(0.0, xb[2], xb[1], xb[0]);
     __m256d ub = _mm256_setzero_pd(), E0 = ub, E1 = ub, E2 = ub;  // E_i: row i (direction), lanes the components
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+    __m256d ubB = ub, E0B = ub, E1B = ub, E2B = ub;
+    std::int64_t e = e0;
+    for (; e + 1 < e1; e += 2) {
       const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
-      const __m256d u = _mm256_loadu_pd(q);
+      const double* qB = q8 + 8 * static_cast<std::size_t>(nodes[e + 1]);
+      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), _mm256_loadu_pd(q));
+      const __m256d nuB = _mm256_mul_pd(_mm256_set1_pd(N[e + 1]), _mm256_loadu_pd(qB));
       const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
-      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), u);
+      const __m256d dxB = _mm256_sub_pd(_mm256_loadu_pd(qB + 4), xbv);
+      ub = _mm256_add_pd(ub, nu);
+      ubB = _mm256_add_pd(ubB, nuB);
+      E0 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), nu, E0);
+      E0B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0x00), nuB, E0B);
+      E1 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), nu, E1);
+      E1B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0x55), nuB, E1B);
+      E2 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), nu, E2);
+      E2B = _mm256_fmadd_pd(_mm256_permute4x64_pd(dxB, 0xAA), nuB, E2B);
+    }
+    if (e < e1) {
+      const double* q = q8 + 8 * static_cast<std::size_t>(nodes[e]);
+      const __m256d nu = _mm256_mul_pd(_mm256_set1_pd(N[e]), _mm256_loadu_pd(q));
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
       ub = _mm256_add_pd(ub, nu);
       E0 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x00), nu, E0);
       E1 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0x55), nu, E1);
       E2 = _mm256_fmadd_pd(_mm256_permute4x64_pd(dx, 0xAA), nu, E2);
     }
-    const double* Ci = &f.cinv[9 * p];
+    ub = _mm256_add_pd(ub, ubB);
+    E0 = _mm256_add_pd(E0, E0B);
+    E1 = _mm256_add_pd(E1, E1B);
+    E2 = _mm256_add_pd(E2, E2B);
+    const double* Ci = cinv + 9 * p;
     // CE_i = sum_j Ci[i][j] E_j (row i of C^-1 E).
     const __m256d CE0 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[0]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[1]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[2]), E2)));
     const __m256d CE1 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[3]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[4]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[5]), E2)));
     const __m256d CE2 = _mm256_fmadd_pd(_mm256_set1_pd(Ci[6]), E0, _mm256_fmadd_pd(_mm256_set1_pd(Ci[7]), E1, _mm256_mul_pd(_mm256_set1_pd(Ci[8]), E2)));
-    const double V = d.mpVolume[p];
-    for (std::int64_t e = off[p]; e < off[p + 1]; ++e) {
+    const double V = vol[p];
+    for (e = e0; e < e1; ++e) {
       const std::size_t a = static_cast<std::size_t>(nodes[e]);
       const double* q = q8 + 8 * a;
       const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(q + 4), xbv);
@@ -338,15 +366,16 @@ void applyL(const LocalDiscretization& d, const MeshfreeConnectivity& c, const P
 }  // namespace
 
 SymmetricCorrection::SymmetricCorrection(double tolerance, int maxIterations, bool twoLevel, double cellFactor,
-                                         int maxAggregates, double reuseTolerance)
+                                         int maxAggregates, double reuseTolerance, int extrapolation)
     : tolerance_(tolerance), reuseTolerance_(std::max(tolerance, reuseTolerance)), maxIterations_(maxIterations),
-      twoLevel_(twoLevel), cellFactor_(cellFactor), maxAggregates_(maxAggregates) {}
+      twoLevel_(twoLevel), cellFactor_(cellFactor), maxAggregates_(maxAggregates),
+      extrapolation_(std::max(0, std::min(extrapolation, 2))) {}
 
 SymmetricCorrection::~SymmetricCorrection() = default;
 
 struct SymmetricCorrection::Work {
   const map_t *owned = nullptr, *overlap = nullptr;  // the maps these were made for
-  Teuchos::RCP<mv_t> Xs, rhs, R, sums, ov, ov2, Yov, acc, invDiag, dOv;
+  Teuchos::RCP<mv_t> Xs, rhs, R, sums, ov, ov2, Yov, acc, invDiag, dOv, Xd, Re;
   std::vector<double> q8, a8, xs, ys, dg;
 };
 
@@ -390,6 +419,19 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
   Work& w = *work_;
   mv_t& Xs = *w.Xs;
   warm_.restore(d.nodeGid, no, Xs);
+  const bool sameNodes = warm_.gid.size() == static_cast<std::size_t>(no) &&
+                         std::equal(warm_.gid.begin(), warm_.gid.end(), d.nodeGid.begin());
+  // The start: the last xi, moved toward its extrapolation in the call count from the calls before it when they
+  // solved (quadratic after three solves in a row, on the same owned nodes and support components), as the nodes
+  // move smoothly from step to step. How far: per column the step t in [0, 1] along d = x_ext - x that makes the
+  // defect R(x + t d) = R(x) + t (R(x_ext) - R(x)) smallest (G^ is affine in xi, column by column), at the cost of
+  // a second pass. With the full step always (t = 1) the errors CG leaves in its slow modes are extrapolated as
+  // well and grow without bound: on the mechanics suite's spinning block (c_momentum) the start's defect grew
+  // from 1e-4 to 3e3 in 70 steps and the two-level CG diverged. Not across a change of the support components
+  // (bodies seizing each other: xi jumps there; restart_contact's CG diverged from the extrapolated start).
+  const SupportComponents comps = supportComponents(d, c);
+  const bool sameComponents = comps.count == history_.components;
+  const int order = sameNodes && sameComponents ? std::min(extrapolation_, history_.count - 1) : 0;
   mv_t &ov = *w.ov, &ov2 = *w.ov2;
   std::vector<double>& q8 = w.q8;  // (xi, 0, x, 0) per overlap node
   q8.assign(8 * static_cast<std::size_t>(nl), 0.0);
@@ -401,49 +443,81 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     for (LO a = 0; a < nl; ++a)
       for (int k = 0; k < 3; ++k) q8[8 * static_cast<std::size_t>(a) + k] = x(a, k);
   };
-  gatherXi();
   reserveHuge(gradients_, c.gradient().size());  // first touched below: huge pages fault 7 times cheaper
   gradients_.resize(c.gradient().size());
-  // G^ with the xi we have, and both halves of the residual: sum_p V_p G^_a and sum_p V_p g_a.
   mv_t &acc = *w.acc, &sums = *w.sums;
-  {
+  mv_t &rhs = *w.rhs, &R = *w.R;
+  // G^ at Xs and the defect there into Rout: r = b - sum_p V_p g_a (the system's right-hand side) into rhs when
+  // asked, and R = b - sum_p V_p G^_a = r - L xi (its residual at this xi: the divergence-theorem defect of G^,
+  // what the mechanical patch test sees). The frames are computed by the first call.
+  const auto defectAt = [&](bool newFrames, mv_t& Rout, bool withRhs) {
+    gatherXi();
     std::vector<double>& a8 = w.a8;
     a8.assign(8 * static_cast<std::size_t>(nl), 0.0);
-    correctedPass(d, c, q8.data(), true, frames_, gradients_.data(), a8.data());
-    auto v = acc.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LO a = 0; a < nl; ++a)
-      for (int k = 0; k < 3; ++k) {
-        v(a, k) = a8[8 * static_cast<std::size_t>(a) + k];
-        v(a, 3 + k) = a8[8 * static_cast<std::size_t>(a) + 4 + k];
-      }
-  }
-  sums.putScalar(0.0);
-  sums.doExport(acc, *d.nodeImporter, Tpetra::ADD);
-  // r = b - sum_p V_p g_a (the system's right-hand side) and R = b - sum_p V_p G^_a = r - L xi (its residual at
-  // this xi: the divergence-theorem defect of G^, what the mechanical patch test sees).
-  mv_t &rhs = *w.rhs, &R = *w.R;
-  {
+    correctedPass(d, c, q8.data(), newFrames, frames_, gradients_.data(), a8.data());
+    {
+      auto v = acc.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < nl; ++a)
+        for (int k = 0; k < 3; ++k) {
+          v(a, k) = a8[8 * static_cast<std::size_t>(a) + k];
+          v(a, 3 + k) = a8[8 * static_cast<std::size_t>(a) + 4 + k];
+        }
+    }
+    sums.putScalar(0.0);
+    sums.doExport(acc, *d.nodeImporter, Tpetra::ADD);
     auto sv = sums.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto b = rhs.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto r = Rout.getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LO a = 0; a < no; ++a)
-      for (int k = 0; k < 3; ++k) {
-        b(a, k) = -sv(a, 3 + k);
-        r(a, k) = -sv(a, k);
-      }
+      for (int k = 0; k < 3; ++k) r(a, k) = -sv(a, k);
     for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
-      for (int k = 0; k < 3; ++k) {
-        b(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
-        r(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
-      }
-  }
+      for (int k = 0; k < 3; ++k) r(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
+    if (withRhs) {
+      auto b = rhs.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (LO a = 0; a < no; ++a)
+        for (int k = 0; k < 3; ++k) b(a, k) = -sv(a, 3 + k);
+      for (std::size_t s = 0; s < d.surfaceNode.size(); ++s)
+        for (int k = 0; k < 3; ++k) b(d.surfaceNode[s], k) += d.surfaceAreaVector[3 * s + k];
+    }
+  };
+  defectAt(true, R, true);
   // L's null space holds the linear fields of each connected component of the supports (each body, until
   // bodies touch), so L xi = r needs r orthogonal to 1, x, y, z on each (per column). That holds exactly when the
   // area vectors b_a close each body's current surface; once nodes have moved, b_a carried along by a transform
   // closes it only approximately, and CG would chase the inconsistent part into a huge xi. Remove it, per
   // component, from r and from R (L xi has none): a no-op, to round-off, on a consistent r. (Once over all
   // nodes, two bodies far apart left each other's inconsistent part and CG diverged at the first step.)
-  removeComponentPolynomials(d, supportComponents(d, c), X, {&rhs, &R}, 1);
+  if (order > 0) {
+    // The direction d = x_ext - x into Xd, the defect at x_ext into Re; then x + t d, R + t (Re - R).
+    if (!w.Xd) w.Xd = Teuchos::rcp(new mv_t(d.ownedNodeMap, 3)), w.Re = Teuchos::rcp(new mv_t(d.ownedNodeMap, 3));
+    mv_t &Xd = *w.Xd, &Re = *w.Re;
+    {
+      auto dv = Xd.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      const double *x0 = warm_.x.data(), *x1 = history_.x1.data(), *x2 = history_.x2.data();
+      for (LO a = 0; a < no; ++a)
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t i = 3 * static_cast<std::size_t>(a) + k;
+          dv(a, k) = order == 1 ? x0[i] - x1[i] : 2.0 * x0[i] - 3.0 * x1[i] + x2[i];
+        }
+    }
+    // d's linear part on each component is in L's null space now, but not after the nodes have moved (unless
+    // rigidly): extrapolated, it grew step by step into the plain start's defect (6e5 on c_momentum). Without it
+    // the start differs from x + d by a null field only.
+    removeComponentPolynomials(d, comps, X, Xd, 1);
+    Xs.update(1.0, Xd, 1.0);
+    defectAt(false, Re, false);
+    removeComponentPolynomials(d, comps, X, {&rhs, &R, &Re}, 1);
+    Re.update(-1.0, R, 1.0);  // Re - R
+    Teuchos::Array<double> num(3), den(3);
+    R.dot(Re, num());
+    Re.dot(Re, den());
+    for (int k = 0; k < 3; ++k) {
+      const double t = den[k] > 0 ? std::min(1.0, std::max(0.0, -num[k] / den[k])) : 0.0;
+      Xs.getVectorNonConst(k)->update(t - 1.0, *Xd.getVector(k), 1.0);  // Xs = x + d  ->  x + t d
+      R.getVectorNonConst(k)->update(t, *Re.getVector(k), 1.0);
+    }
+  } else {
+    removeComponentPolynomials(d, comps, X, {&rhs, &R}, 1);
+  }
   Teuchos::Array<double> bn(3);
   rhs.norm2(bn());
   SymmetricCorrectionStats st;
@@ -497,7 +571,10 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
                              },
                              Xs, R, bn, tolerance_, maxIterations_, rel);
     st.finalResidual = rel;
-    if (useCoarse && !replay && st.iterations > 0 && rel > 0) {
+    // With the extrapolated start, judge only solves of at least 5 iterations: most take 1-3 from it, whose rate
+    // says nothing (the first iterations gain least), and they rebuilt the coarse level 24 times in the static
+    // droplet's 529 steps (25 on 2 ranks, which broke its rank agreement; 1 from the last xi).
+    if (useCoarse && !replay && st.iterations >= (extrapolation_ > 0 ? 5 : 1) && rel > 0) {
       const double rate = std::log(st.initialResidual / rel) / st.iterations;  // log reduction per iteration
       if (coarseRate_ == 0) {
         coarseRate_ = rate;
@@ -511,7 +588,21 @@ SymmetricCorrectionStats SymmetricCorrection::compute(const LocalDiscretization&
     gatherXi();
     correctedPass(d, c, q8.data(), false, frames_, gradients_.data(), nullptr);
   }
+  if (!st.solved && order > 0) {  // G^ of the pass is that of x_ext: form it at x + t d
+    gatherXi();
+    correctedPass(d, c, q8.data(), false, frames_, gradients_.data(), nullptr);
+  }
   st.converged = st.finalResidual <= (st.solved ? tolerance_ : reuseTolerance_);
+  // The history counts the solves in a row, and a difference of two xi is one step's change only if both solved:
+  // order k needs k + 1 solves in a row (a staircase of reuses and solves extrapolates to overshoots).
+  if (sameNodes && sameComponents && st.solved) {
+    history_.x2.swap(history_.x1);
+    history_.x1 = warm_.x;
+    history_.count = std::min(history_.count + 1, 3);
+  } else {
+    history_ = XiHistory{};
+  }
+  history_.components = comps.count;
   warm_.save(d.nodeGid, no, Xs);
   return st;
 }
