@@ -15,7 +15,6 @@
 namespace hotm {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A line is searched up to this many spacings h beyond its liquid point (the isotherm is within about one point
 // spacing, h / 2, of the outermost liquid point); lines whose linear estimate is more than kMargin h short of the
 // best estimate are not searched (the estimate's error, the field's curvature over up to 1.5 h, varies between the
