@@ -2271,13 +2271,17 @@ RunSummary Simulation::runLoop() {
         }
       }
     }
-    if (thermalDue(t, step)) {
+    const bool thermalRan = thermalDue(t, step);
+    if (thermalRan) {
       PhaseTimer::Scope scope(timer_, "thermal step");
       thermalStep(step, t, mech_ ? t - tThermal_ : dt);
       tThermal_ = t;
       sinceThermal_ = 0;
     }
-    if (meltPool_) {
+    // The pool is measured when the temperatures change: with mechanics, at the thermal steps only (between them
+    // the nodes move the isotherm by at most the flow speed times the thermal step, and the measure cost a third
+    // of the melt track's run when taken at each of its ~30 mechanical steps per thermal step).
+    if (meltPool_ && (thermalRan || !mech_)) {
       PhaseTimer::Scope scope(timer_, "melt pool");
       meltNow_ = updateMeltPool();
     }
