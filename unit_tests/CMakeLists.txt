@@ -114,6 +114,12 @@ add_test(NAME laser_example_np1_np2
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py
           ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_on_powder.xml $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
 set_tests_properties(laser_example_np1_np2 PROPERTIES LABELS "runs;mpi;np2" PROCESSORS 2)
+# The main job (xml_inputs/examples/laser_track_melt.xml, with mechanics) for its first 12 us on 2 ranks: it runs
+# (~380 explicit steps, 16 s), melts, closes its heat balance and writes the melt-pool metrics.
+add_test(NAME main_job_melt_np2
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs/run_laser_example.py --final-time 1.2e-5 --ranks 2
+          ${PROJECT_SOURCE_DIR}/xml_inputs/examples/laser_track_melt.xml $<TARGET_FILE:hotm_exe> ${HOTM_MPIEXEC} ${HOTM_MPI_FLAGS})
+set_tests_properties(main_job_melt_np2 PROPERTIES LABELS "runs;mpi;np2;mechanics" PROCESSORS 2)
 
 # Explicit mechanics: an elastic column under gravity on 1 and 2 ranks (energy balance, rank agreement).
 add_test(NAME mechanics_gravity_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mechanics/check_column.py

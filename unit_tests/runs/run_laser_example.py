@@ -5,16 +5,25 @@ write the melt-pool metrics, and give the same metrics on both rank counts.
 For a thermo-mechanical input (xml_inputs/examples/laser_track_melt.xml, the main job's successor), --thermal-only
 takes out its Mechanics, Tractions and Stress Models lists, so that this checks its thermal part and metrics in
 seconds: with the mechanics, 40 us are ~1,300 explicit steps per run, minutes each on 2 cores (docs/main_job.md).
-usage: run_laser_example.py [--thermal-only] <example.xml> <hotm> <mpiexec> [mpi flags...]"""
+--final-time T and --ranks N shorten differently and run on N ranks only (the melt track with its mechanics: a
+few hundred explicit steps on 2 ranks check that the main job runs, melts and closes its heat balance).
+usage: run_laser_example.py [--thermal-only] [--final-time T] [--ranks N] <example.xml> <hotm> <mpiexec> [mpi flags...]"""
 import csv, os, re, subprocess, sys, tempfile
 
 args = sys.argv[1:]
-thermal_only = args[0] == "--thermal-only"
-if thermal_only:
-    args = args[1:]
+thermal_only, final_time, rank_counts = False, "4e-5", (1, 2)
+while args and args[0].startswith("--"):
+    if args[0] == "--thermal-only":
+        thermal_only, args = True, args[1:]
+    elif args[0] == "--final-time":
+        final_time, args = args[1], args[2:]
+    elif args[0] == "--ranks":
+        rank_counts, args = (int(args[1]),), args[2:]
+    else:
+        sys.exit(f"run_laser_example.py: unknown option {args[0]}")
 example, hotm, mpiexec, flags = args[0], args[1], args[2], args[3:]
 text = open(example).read()
-text, n = re.subn(r'(<Parameter name="Final Time" type="double" value=")[^"]*', r'\g<1>4e-5', text)
+text, n = re.subn(r'(<Parameter name="Final Time" type="double" value=")[^"]*', r'\g<1>' + final_time, text)
 assert n == 1, "the example has no Final Time to shorten"
 if thermal_only:
     for name in ("Mechanics", "Tractions", "Stress Models"):
@@ -36,7 +45,7 @@ def check(cond, what):
 
 results = {}
 with tempfile.TemporaryDirectory() as work:
-    for np_ in (1, 2):
+    for np_ in rank_counts:
         xml = os.path.join(work, f"laser_np{np_}.xml")
         open(xml, "w").write(re.sub(r'(<Parameter name="Run Directory" type="string" value=")[^"]*', rf'\g<1>laser_np{np_}', text))
         cmd = [mpiexec, *flags, "-np", str(np_), hotm, xml]
