@@ -229,6 +229,18 @@ StressReport ExplicitMechanics::updateStress(const LocalDiscretization& d, Point
   return rep;
 }
 
+namespace {
+// The smallest value over the ranks and the smallest global id attaining it (the same on every rank).
+double globalMinWithId(const Teuchos::Comm<int>& comm, double value, long long id, long long& globalId) {
+  double g = value;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, value, Teuchos::outArg(g));
+  long long w = (value == g) ? id : std::numeric_limits<long long>::max();
+  globalId = w;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, w, Teuchos::outArg(globalId));
+  return g;
+}
+}  // namespace
+
 double ExplicitMechanics::stableStep(const LocalDiscretization& d, const PointFields& pf, const Teuchos::Comm<int>& comm,
                                      double* bound, long long* limitingPoint) const {
   const double* c = pf.data("wave_speed");
@@ -243,10 +255,8 @@ double ExplicitMechanics::stableStep(const LocalDiscretization& d, const PointFi
       who = static_cast<long long>(d.mpGid[p]);
     }
   }
-  double g = best;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, best, Teuchos::outArg(g));
-  long long w = (best == g) ? who : std::numeric_limits<long long>::max(), gw = w;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, w, Teuchos::outArg(gw));
+  long long gw = -1;
+  const double g = globalMinWithId(comm, best, who, gw);
   if (bound) *bound = g;
   if (limitingPoint) *limitingPoint = gw;
   return s_.safety * g;
@@ -292,10 +302,8 @@ double ExplicitMechanics::nodalStableStep(std::size_t numOwned, const double* ma
       who = static_cast<long long>(gid[a]);
     }
   }
-  double g = best;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, best, Teuchos::outArg(g));
-  long long w = (best == g) ? who : std::numeric_limits<long long>::max(), gw = w;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, w, Teuchos::outArg(gw));
+  long long gw = -1;
+  const double g = globalMinWithId(comm, best, who, gw);
   if (bound) *bound = g;
   if (limitingNode) *limitingNode = gw;
   return s_.nodalSafety * g;
